@@ -1,0 +1,116 @@
+// volskin command line: parses arguments, calls the library, prints.
+// Exit codes: 0 success, 2 bad input or usage, 1 internal error.
+#include <unistd.h>
+
+#include <CLI/CLI.hpp>
+#include <chrono>
+#include <cstdio>
+#include <iostream>
+
+#include "volskin/bake.h"
+#include "volskin/errors.h"
+#include "volskin/gltf_reader.h"
+#include "volskin/info.h"
+#include "volskin/topology.h"
+
+namespace {
+
+struct Progress {
+  bool enabled = false;
+  std::chrono::steady_clock::time_point start = std::chrono::steady_clock::now(), last{};
+  void operator()(size_t done, size_t total) {
+    if (!enabled) return;
+    const auto now = std::chrono::steady_clock::now();
+    if (done != total && now - last < std::chrono::milliseconds(100)) return;
+    last = now;
+    const double secs = std::chrono::duration<double>(now - start).count();
+    std::fprintf(stderr, "\r  frame %zu/%zu  %.1f frames/s ", done, total, secs > 0 ? double(done) / secs : 0.0);
+    if (done == total) std::fputc('\n', stderr);
+    std::fflush(stderr);
+  }
+};
+
+void print_warnings(const std::vector<std::string>& warnings) {
+  for (const auto& w : warnings) std::cerr << "warning: " << w << "\n";
+}
+
+int run(int argc, char** argv) {
+  CLI::App app{"volskin: constant-volume baking of skinned glTF 2.0 characters"};
+  app.require_subcommand(1);
+  app.set_version_flag("--version", "volskin 0.1.0");
+
+  volskin::BakeOptions bo;
+  std::string bake_input, format = "obj", oracle = "on";
+  bool quiet = false;
+  CLI::App* bake = app.add_subcommand("bake", "Skin every sampled frame, write it and report its volume");
+  bake->add_option("INPUT", bake_input, "Rigged glTF 2.0 character (.gltf or .glb)")->required();
+  bake->add_option("-o,--output", bo.output_dir, "Output folder (created; must be empty unless --force)");
+  bake->add_option("--animation", bo.animation, "Animation to bake, by name or index (default: the first)");
+  bake->add_option("--fps", bo.fps, "Frames per second of the sampling (default 30)");
+  bake->add_option("--format", format, "Frame output: obj or none (default obj)")->check(CLI::IsMember({"obj", "none"}));
+  bake->add_option("--report", bo.report_path, "Volume report CSV (default OUTPUT/volume.csv)");
+  bake->add_option("--oracle", oracle, "CGAL exact volume of every frame: on or off (default on)")
+      ->check(CLI::IsMember({"on", "off"}));
+  bake->add_option("--threads", bo.threads, "Worker threads (default: one per core)");
+  bake->add_flag("--force", bo.force, "Write into a non-empty output folder, replacing earlier frames");
+  bake->add_flag("-q,--quiet", quiet, "No progress or summary");
+
+  std::string info_input;
+  bool info_fast = false;
+  CLI::App* info = app.add_subcommand("info", "Describe a character: meshes, skins, animations, components");
+  info->add_option("INPUT", info_input, "Rigged glTF 2.0 character (.gltf or .glb)")->required();
+  info->add_flag("--no-exact", info_fast, "Skip CGAL's exact rest volumes");
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int code = app.exit(e);
+    return code == 0 ? 0 : 2;
+  }
+
+  if (info->parsed()) {
+    const volskin::Character ch = volskin::load_character(info_input);
+    const volskin::Topology topo = volskin::build_topology(ch);
+    std::cout << volskin::describe(ch, topo, !info_fast);
+    return 0;
+  }
+
+  bo.format = format == "none" ? volskin::OutputFormat::None : volskin::OutputFormat::Obj;
+  bo.oracle = oracle == "on";
+  const volskin::Character ch = volskin::load_character(bake_input);
+  Progress progress;
+  progress.enabled = !quiet && ::isatty(STDERR_FILENO);
+  const volskin::BakeSummary s =
+      volskin::bake(ch, bo, [&](size_t done, size_t total) { progress(done, total); });
+  if (!quiet) {
+    print_warnings(s.warnings);
+    char exact[64] = "";
+    if (bo.oracle) std::snprintf(exact, sizeof exact, " (CGAL exact: %.3g)", s.max_abs_exact_drift);
+    const std::string clip = s.clip_name.empty() ? "" : " of '" + s.clip_name + "'";
+    std::printf("baked %zu frames%s in %.2f s: max |drift| %.3g%s; report %s%s%s\n", s.frames, clip.c_str(),
+                s.seconds, s.max_abs_drift, exact, s.report_path.c_str(),
+                bo.format == volskin::OutputFormat::Obj ? ", frames in " : "",
+                bo.format == volskin::OutputFormat::Obj ? bo.output_dir.c_str() : "");
+  }
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  try {
+    return run(argc, argv);
+  } catch (const volskin::InputError& e) {
+    std::cerr << "volskin: error: " << e.what() << "\n";
+    return 2;
+  } catch (const volskin::OutputError& e) {
+    std::cerr << "volskin: error: " << e.what() << "\n";
+    return 2;
+  } catch (const std::bad_alloc&) {
+    std::cerr << "volskin: internal error: out of memory\n";
+    return 1;
+  } catch (const std::exception& e) {
+    std::cerr << "volskin: internal error: " << e.what() << "\n";
+    return 1;
+  }
+}

@@ -1,0 +1,34 @@
+// Reading glTF accessors into doubles, with every range checked first: byte
+// strides, sparse substitution, normalised integers, missing buffer views.
+#pragma once
+
+#include <cstddef>
+#include <string>
+#include <vector>
+
+namespace tinygltf {
+class Model;
+}
+
+namespace volskin {
+
+struct AccessorData {
+  int components = 0;          // per element: 1 (SCALAR) .. 16 (MAT4)
+  size_t count = 0;            // elements
+  int component_type = 0;      // glTF componentType (5120..5126)
+  bool normalized = false;
+  std::vector<double> values;  // count * components, normalised integers mapped to [0,1] / [-1,1]
+};
+
+/// Upper bound on elements in one accessor: a file that declares more is refused
+/// before anything is allocated.
+constexpr size_t kMaxAccessorElements = size_t(1) << 27;
+
+/// Reads accessor `index`. `usage` names where it is referenced (a glTF field
+/// path such as "meshes[0].primitives[1].attributes.POSITION") for messages.
+/// Throws InputError naming `file` and the accessor on any out-of-range offset,
+/// bad type, non-finite float or malformed sparse block.
+AccessorData read_accessor(const tinygltf::Model& model, int index, const std::string& file,
+                           const std::string& usage);
+
+}  // namespace volskin

@@ -1,0 +1,26 @@
+// glTF 2.0 in: parse with tinygltf, then validate everything skinning needs in a
+// pass of our own (tinygltf checks little) and build a Character.
+#pragma once
+
+#include <string>
+
+#include "volskin/character.h"
+
+namespace tinygltf {
+class Model;
+}
+
+namespace volskin {
+
+/// Parses a .gltf (external .bin or data: URIs) or .glb file. Throws InputError
+/// naming the file when it cannot be read or parsed.
+void read_gltf_model(const std::string& path, tinygltf::Model& model);
+
+/// Validates `model` and converts it to a Character. `path` is used in messages.
+/// Throws InputError naming the file, the glTF field and the problem.
+Character character_from_model(const tinygltf::Model& model, const std::string& path);
+
+/// read_gltf_model + character_from_model.
+Character load_character(const std::string& path);
+
+}  // namespace volskin

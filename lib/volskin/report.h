@@ -1,0 +1,37 @@
+// The per-frame volume report (CSV), written with full round-trip precision.
+#pragma once
+
+#include <cmath>
+#include <string>
+#include <vector>
+
+namespace volskin {
+
+/// One frame. Volumes are summed over the closed components; drifts are
+/// V / V_target - 1. NaN means "not computed" and is written as an empty field.
+struct FrameRow {
+  size_t frame = 0;
+  double time = 0;
+  double rest_volume = 0;
+  double target_volume = 0;
+  double skinned_volume = 0;
+  double corrected_volume = 0;
+  double skinned_drift = NAN;
+  double corrected_drift = NAN;
+  double exact_volume = NAN;
+  double exact_drift = NAN;
+  double max_displacement = 0;
+  double rms_displacement = 0;
+};
+
+/// The header line, without newline.
+const char* report_header();
+
+/// The CSV text for `rows` (header included).
+std::string format_report(const std::vector<FrameRow>& rows);
+
+/// Parses a report written by format_report. Throws InputError on a bad header
+/// or row, naming the file and line.
+std::vector<FrameRow> read_report(const std::string& path);
+
+}  // namespace volskin

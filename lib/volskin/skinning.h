@@ -1,0 +1,18 @@
+// Linear blend skinning in double precision, the glTF formula:
+// p' = (sum_j w_j * globalTransform(joint_j) * inverseBindMatrix_j) * (p + sum_t m_t d_t)
+// (morph targets first, in bind space, then the blended skinning matrix).
+#pragma once
+
+#include "volskin/character.h"
+#include "volskin/pose.h"
+
+namespace volskin {
+
+/// Skins every vertex of `ch` with `pose` (after evaluate_skeleton).
+/// `out`: 3 * vertex_count doubles, glTF vertex order.
+void skin_positions(const Character& ch, const Pose& pose, double* out);
+
+/// The blended 3x4 skinning matrix of vertex `v` (column-major, 12 doubles).
+void blended_matrix(const Character& ch, const Pose& pose, uint32_t v, double* m);
+
+}  // namespace volskin

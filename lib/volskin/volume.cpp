@@ -1,0 +1,42 @@
+#include "volskin/volume.h"
+
+namespace volskin {
+
+double signed_volume(const uint32_t* tris, size_t count, const double* pos) {
+  if (count == 0) return 0;
+  const double* o = pos + size_t(tris[0]) * 3;
+  const double ox = o[0], oy = o[1], oz = o[2];
+  double sum = 0;
+  for (size_t t = 0; t < count; ++t) {
+    const double* a = pos + size_t(tris[t * 3]) * 3;
+    const double* b = pos + size_t(tris[t * 3 + 1]) * 3;
+    const double* c = pos + size_t(tris[t * 3 + 2]) * 3;
+    const double ax = a[0] - ox, ay = a[1] - oy, az = a[2] - oz;
+    const double bx = b[0] - ox, by = b[1] - oy, bz = b[2] - oz;
+    const double cx = c[0] - ox, cy = c[1] - oy, cz = c[2] - oz;
+    sum += ax * (by * cz - bz * cy) + ay * (bz * cx - bx * cz) + az * (bx * cy - by * cx);
+  }
+  return sum / 6;
+}
+
+void joint_determinants(const Character& ch, const Pose& pose, double* dets) {
+  for (int j = 0; j < ch.joint_count; ++j) dets[j] = det3(pose.joint_matrices.data() + size_t(j) * 12);
+}
+
+double target_volume(const Character& ch, const Topology& topo, size_t ci, const double* dets) {
+  const Component& c = topo.components[ci];
+  const size_t width = size_t(ch.influences_per_vertex);
+  double weighted = 0, area = 0;
+  for (uint32_t k = 0; k < c.vertex_count; ++k) {
+    const uint32_t w = topo.component_vertices[c.first_vertex + k];
+    const uint32_t v = topo.representative[w];
+    double d = 0;
+    for (size_t i = 0; i < width; ++i)
+      d += ch.influence_weights[v * width + i] * dets[ch.influence_joints[v * width + i]];
+    weighted += topo.vertex_area[w] * d;
+    area += topo.vertex_area[w];
+  }
+  return area > 0 ? c.rest_volume * (weighted / area) : c.rest_volume;
+}
+
+}  // namespace volskin

@@ -1,0 +1,29 @@
+// Volume of closed triangle meshes by the divergence theorem,
+// V = 1/6 sum p1 . (p2 x p3), and the per-frame target volume.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+
+#include "volskin/character.h"
+#include "volskin/pose.h"
+#include "volskin/topology.h"
+
+namespace volskin {
+
+/// Signed volume of `count` triangles (index triples into `positions`, 3 doubles
+/// per vertex). Coordinates are taken relative to the first vertex: the volume
+/// of a closed mesh does not depend on the origin, and relative coordinates keep
+/// full precision for a character far from the world origin.
+double signed_volume(const uint32_t* triangles, size_t count, const double* positions);
+
+/// det of the 3x3 linear part of every joint's skinning matrix; `dets` has
+/// ch.joint_count entries.
+void joint_determinants(const Character& ch, const Pose& pose, double* dets);
+
+/// Target volume of component `c`: its rest volume times the area-weighted mean
+/// over its vertices of sum_j w_j det(A_j). Rigid motions leave it at the rest
+/// volume; joint scale keys scale it.
+double target_volume(const Character& ch, const Topology& topo, size_t c, const double* joint_dets);
+
+}  // namespace volskin

@@ -1,0 +1,1 @@
+add_executable(volskin_tests placeholder.cpp)
