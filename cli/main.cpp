@@ -52,6 +52,21 @@ int run(int argc, char** argv) {
   bake->add_option("--oracle", oracle, "CGAL exact volume of every frame: on or off (default on)")
       ->check(CLI::IsMember({"on", "off"}));
   bake->add_option("--threads", bo.threads, "Worker threads (default: one per core)");
+  std::string correction = "axis", weighting = "joint", reference = "scaled";
+  bake->add_option("--correction", correction, "Volume correction: axis, normal or none (default axis)")
+      ->check(CLI::IsMember({"axis", "normal", "none"}));
+  bake->add_option("--weighting", weighting, "Who moves: uniform or joint (default joint)")
+      ->check(CLI::IsMember({"uniform", "joint"}));
+  bake->add_option("--p", bo.correction.p, "Joint weighting gamma = (1 - w_max^q)^p: exponent p (default 1)");
+  bake->add_option("--q", bo.correction.q, "Joint weighting exponent q (default 2)");
+  bake->add_option("--smooth", bo.correction.smooth_iterations,
+                   "Laplacian smoothing iterations of gamma over the rest mesh (default 0)");
+  bake->add_option("--max-change", bo.correction.max_change,
+                   "Largest relative volume change corrected; beyond it the frame is left as skinned (default 0.5)");
+  bake->add_option("--reference", reference, "Volume held: scaled (bind volume scaled by joint scales), bind, first-frame")
+      ->check(CLI::IsMember({"scaled", "bind", "first-frame"}));
+  bake->add_option("--report-components", bo.component_report_path, "CSV with one row per frame and closed component");
+  bake->add_flag("--strict", bo.strict, "Fail when a component is open instead of leaving it uncorrected");
   bake->add_flag("--force", bo.force, "Write into a non-empty output folder, replacing earlier frames");
   bake->add_flag("-q,--quiet", quiet, "No progress or summary");
 
@@ -77,6 +92,13 @@ int run(int argc, char** argv) {
 
   bo.format = format == "none" ? volskin::OutputFormat::None : volskin::OutputFormat::Obj;
   bo.oracle = oracle == "on";
+  bo.correction.method = correction == "axis"     ? volskin::CorrectionMethod::Axis
+                         : correction == "normal" ? volskin::CorrectionMethod::Normal
+                                                  : volskin::CorrectionMethod::None;
+  bo.correction.weighting = weighting == "joint" ? volskin::Weighting::Joint : volskin::Weighting::Uniform;
+  bo.reference = reference == "bind"          ? volskin::ReferenceVolume::Bind
+                 : reference == "first-frame" ? volskin::ReferenceVolume::FirstFrame
+                                              : volskin::ReferenceVolume::Scaled;
   const volskin::Character ch = volskin::load_character(bake_input);
   Progress progress;
   progress.enabled = !quiet && ::isatty(STDERR_FILENO);
@@ -87,8 +109,8 @@ int run(int argc, char** argv) {
     char exact[64] = "";
     if (bo.oracle) std::snprintf(exact, sizeof exact, " (CGAL exact: %.3g)", s.max_abs_exact_drift);
     const std::string clip = s.clip_name.empty() ? "" : " of '" + s.clip_name + "'";
-    std::printf("baked %zu frames%s in %.2f s: max |drift| %.3g%s; report %s%s%s\n", s.frames, clip.c_str(),
-                s.seconds, s.max_abs_drift, exact, s.report_path.c_str(),
+    std::printf("baked %zu frames%s in %.2f s: max |drift| skinned %.3g, corrected %.3g%s; report %s%s%s\n",
+                s.frames, clip.c_str(), s.seconds, s.max_abs_skinned_drift, s.max_abs_drift, exact, s.report_path.c_str(),
                 bo.format == volskin::OutputFormat::Obj ? ", frames in " : "",
                 bo.format == volskin::OutputFormat::Obj ? bo.output_dir.c_str() : "");
   }

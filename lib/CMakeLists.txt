@@ -9,6 +9,7 @@ add_library(volskin STATIC
   volskin/accessor.cpp
   volskin/animation.cpp
   volskin/bake.cpp
+  volskin/correction.cpp
   volskin/file_util.cpp
   volskin/float_format.cpp
   volskin/gltf_reader.cpp

@@ -1,1 +1,21 @@
-add_executable(volskin_tests placeholder.cpp)
+include(${doctest_DIR}/doctest.cmake)
+
+add_executable(volskin_tests
+  main.cpp
+  test_support.cpp
+  animation_test.cpp
+  volume_test.cpp
+  topology_test.cpp
+  loader_test.cpp
+  errors_test.cpp
+  bake_test.cpp
+  cli_test.cpp
+)
+target_link_libraries(volskin_tests PRIVATE volskin doctest::doctest)
+target_compile_definitions(volskin_tests PRIVATE
+  VOLSKIN_TESTDATA="${PROJECT_SOURCE_DIR}/testdata"
+  VOLSKIN_SHARED_ASSETS="${PROJECT_SOURCE_DIR}/../shared/assets"
+  VOLSKIN_CLI="$<TARGET_FILE:volskin_cli>"
+  VOLSKIN_SCRATCH="${CMAKE_CURRENT_BINARY_DIR}/scratch")
+add_dependencies(volskin_tests volskin_cli)
+doctest_discover_tests(volskin_tests)

@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <exception>
 #include <filesystem>
+#include <map>
 #include <mutex>
 #include <thread>
 
@@ -20,16 +21,26 @@
 
 namespace volskin {
 
-FrameEvaluator::FrameEvaluator(const Character& ch, const Topology& topo, bool oracle)
-    : ch_(ch), topo_(topo), pose_(make_pose(ch)) {
+FrameEvaluator::FrameEvaluator(const Character& ch, const Topology& topo, const VolumeCorrector* corrector,
+                               bool oracle, ReferenceVolume reference, const std::vector<double>& first_frame)
+    : ch_(ch), topo_(topo), corrector_(corrector), reference_(reference), first_frame_(first_frame),
+      pose_(make_pose(ch)) {
   positions_.resize(size_t(ch.vertex_count()) * 3);
   normals_.resize(positions_.size());
   welded_.resize(size_t(topo.welded_count()) * 3);
   dets_.resize(size_t(ch.joint_count));
-  targets_.resize(topo.closed_components.size());
-  skinned_.resize(topo.closed_components.size());
   exact_.assign(topo.closed_components.size(), NAN);
+  components_.resize(topo.closed_components.size());
+  closed_index_.assign(topo.components.size(), UINT32_MAX);
+  for (size_t i = 0; i < topo.closed_components.size(); ++i) closed_index_[topo.closed_components[i]] = uint32_t(i);
+  for (uint32_t v = 0; v < ch.vertex_count(); ++v) {
+    const uint32_t c = topo.welded_component[topo.weld[v]];
+    if (c != UINT32_MAX && closed_index_[c] != UINT32_MAX) ++components_[closed_index_[c]].vertices;
+  }
+  if (corrector) workspace_ = std::make_unique<VolumeCorrector::Workspace>(corrector->make_workspace());
   if (oracle) oracle_ = std::make_unique<ExactVolume>(topo);
+  if (reference == ReferenceVolume::FirstFrame && first_frame_.size() != topo.closed_components.size())
+    throw std::logic_error("FrameEvaluator: first-frame reference needs one volume per closed component");
 }
 
 FrameEvaluator::~FrameEvaluator() = default;
@@ -48,28 +59,66 @@ void FrameEvaluator::evaluate(const Clip* clip, double time, FrameRow& row) {
   gather_welded(topo_, positions_.data(), welded_.data());
   joint_determinants(ch_, pose_, dets_.data());
 
-  row.time = time;
-  row.rest_volume = row.target_volume = row.skinned_volume = 0;
-  for (size_t i = 0; i < topo_.closed_components.size(); ++i) {
+  const size_t nc = topo_.closed_components.size();
+  for (size_t i = 0; i < nc; ++i) {
     const size_t ci = topo_.closed_components[i];
     const Component& c = topo_.components[ci];
-    targets_[i] = target_volume(ch_, topo_, ci, dets_.data());
-    skinned_[i] = signed_volume(topo_.component_triangles.data() + size_t(c.first_triangle) * 3,
-                                c.triangle_count, welded_.data());
-    row.rest_volume += c.rest_volume;
-    row.target_volume += targets_[i];
-    row.skinned_volume += skinned_[i];
+    ComponentRow& r = components_[i];
+    r.skinned = signed_volume(topo_.component_triangles.data() + size_t(c.first_triangle) * 3, c.triangle_count,
+                              welded_.data());
+    switch (reference_) {
+      case ReferenceVolume::Scaled: r.target = target_volume(ch_, topo_, ci, dets_.data()); break;
+      case ReferenceVolume::Bind: r.target = c.rest_volume; break;
+      case ReferenceVolume::FirstFrame: r.target = first_frame_[i]; break;
+    }
+    r.skip = corrector_ ? corrector_->correct(ci, r.target, welded_.data(), *workspace_) : CorrectionSkip::None;
+    r.corrected = corrector_ ? signed_volume(topo_.component_triangles.data() + size_t(c.first_triangle) * 3,
+                                             c.triangle_count, welded_.data())
+                             : r.skinned;
+    r.max_displacement = r.sum_sq_displacement = 0;
   }
-  // No correction yet: the written frame is the skinned frame.
-  row.corrected_volume = row.skinned_volume;
-  row.max_displacement = row.rms_displacement = 0;
-  const bool measurable = row.target_volume != 0 && !topo_.closed_components.empty();
+
+  // Every copy of a corrected welded vertex takes the corrected position, so
+  // seams stay shut; vertices of open components keep their skinned positions.
+  double max_d = 0, sum_sq = 0;
+  if (corrector_) {
+    const uint32_t nv = ch_.vertex_count();
+    for (uint32_t v = 0; v < nv; ++v) {
+      const uint32_t w = topo_.weld[v];
+      const uint32_t c = topo_.welded_component[w];
+      if (c == UINT32_MAX || closed_index_[c] == UINT32_MAX) continue;
+      double* p = positions_.data() + size_t(v) * 3;
+      const double* q = welded_.data() + size_t(w) * 3;
+      const double dx = q[0] - p[0], dy = q[1] - p[1], dz = q[2] - p[2];
+      const double d2 = dx * dx + dy * dy + dz * dz;
+      p[0] = q[0], p[1] = q[1], p[2] = q[2];
+      ComponentRow& r = components_[closed_index_[c]];
+      r.sum_sq_displacement += d2;
+      r.max_displacement = std::max(r.max_displacement, d2);
+      sum_sq += d2;
+      max_d = std::max(max_d, d2);
+    }
+    for (ComponentRow& r : components_) r.max_displacement = std::sqrt(r.max_displacement);
+  }
+
+  row.time = time;
+  row.rest_volume = row.target_volume = row.skinned_volume = row.corrected_volume = 0;
+  for (size_t i = 0; i < nc; ++i) {
+    row.rest_volume += topo_.components[topo_.closed_components[i]].rest_volume;
+    row.target_volume += components_[i].target;
+    row.skinned_volume += components_[i].skinned;
+    row.corrected_volume += components_[i].corrected;
+  }
+  row.max_displacement = std::sqrt(max_d);
+  row.rms_displacement = ch_.vertex_count() ? std::sqrt(sum_sq / ch_.vertex_count()) : 0;
+  const bool measurable = row.target_volume != 0 && nc > 0;
   row.skinned_drift = measurable ? row.skinned_volume / row.target_volume - 1 : NAN;
   row.corrected_drift = measurable ? row.corrected_volume / row.target_volume - 1 : NAN;
   if (oracle_) {
     // The written coordinates are these doubles exactly (shortest round-trip text).
     row.exact_volume = oracle_->compute(welded_.data(), exact_.data());
     row.exact_drift = measurable ? row.exact_volume / row.target_volume - 1 : NAN;
+    for (size_t i = 0; i < nc; ++i) components_[i].exact = exact_[i];
   } else {
     row.exact_volume = row.exact_drift = NAN;
   }
@@ -83,12 +132,35 @@ std::string frame_name(size_t k, const char* ext) {
   return buf;
 }
 
+const char* skip_reason(CorrectionSkip s) {
+  switch (s) {
+    case CorrectionSkip::TooLarge: return "need a volume change beyond --max-change; left uncorrected";
+    case CorrectionSkip::SignFlip: return "are turned inside out by the skinning (volume changes sign); left uncorrected";
+    case CorrectionSkip::NoFreedom: return "have no vertex free to move (zero volume gradient); left uncorrected";
+    default: return nullptr;
+  }
+}
+
+std::string csv_quoted(const std::string& s) {
+  std::string q = "\"";
+  for (char c : s) q += c == '"' ? std::string("\"\"") : std::string(1, c);
+  return q + "\"";
+}
+
+std::string drift(double v, double target) { return target != 0 ? [&] { std::string s; append_double(s, v / target - 1); return s; }() : ""; }
+
 }  // namespace
 
 BakeSummary bake(const Character& ch, const BakeOptions& opt, const ProgressFn& progress) {
   const auto start = std::chrono::steady_clock::now();
   if (!(opt.fps > 0) || !std::isfinite(opt.fps) || opt.fps > 10000)
     throw InputError("", "--fps", "must be a positive number of frames per second (at most 10000)");
+  const CorrectionOptions& co = opt.correction;
+  if (!(co.p > 0) || !(co.q > 0) || !std::isfinite(co.p) || !std::isfinite(co.q))
+    throw InputError("", "--p/--q", "joint weighting exponents must be positive numbers");
+  if (co.smooth_iterations < 0 || co.smooth_iterations > 1000)
+    throw InputError("", "--smooth", "must be between 0 and 1000 iterations");
+  if (!(co.max_change > 0)) throw InputError("", "--max-change", "must be a positive fraction");
   const bool writes_frames = opt.format != OutputFormat::None;
   if (opt.output_dir.empty() && (writes_frames || opt.report_path.empty()))
     throw InputError("", "-o", "an output folder is required");
@@ -103,10 +175,20 @@ BakeSummary bake(const Character& ch, const BakeOptions& opt, const ProgressFn& 
   if (!clip) summary.warnings.push_back("the file has no animation: baking the rest pose (one frame)");
 
   const Topology topo = build_topology(ch);
-  for (const Component& c : topo.components)
-    if (!c.closed)
-      summary.warnings.push_back("open component " + c.label + ": " + c.open_reason +
-                                 "; its volume is not tracked");
+  const bool correcting = co.method != CorrectionMethod::None;
+  for (const Component& c : topo.components) {
+    if (c.closed) {
+      if (c.rest_volume < 0)
+        summary.warnings.push_back("component " + c.label + " is inside out (negative volume " +
+                                   std::to_string(c.rest_volume) + "); its signed volume is kept");
+      continue;
+    }
+    if (opt.strict)
+      throw InputError(ch.source, "meshes", "open component " + c.label + ": " + c.open_reason +
+                                                " (--strict: every component must be closed)");
+    summary.warnings.push_back("open component " + c.label + ": " + c.open_reason +
+                               (correcting ? "; left uncorrected and not in the volumes" : "; not in the volumes"));
+  }
   if (topo.closed_components.empty())
     summary.warnings.push_back("no closed component: volumes and drifts are left empty");
   if (topo.degenerate_triangles)
@@ -114,13 +196,30 @@ BakeSummary bake(const Character& ch, const BakeOptions& opt, const ProgressFn& 
                                " degenerate triangles (a repeated vertex after welding) carry no volume");
   for (const std::string& w : ch.warnings) summary.warnings.push_back(w);
 
+  std::unique_ptr<VolumeCorrector> corrector;
+  if (correcting) {
+    corrector = std::make_unique<VolumeCorrector>(ch, topo, co);
+    for (const std::string& w : corrector->warnings()) summary.warnings.push_back(w);
+  }
+
+  std::vector<double> first_frame;
+  if (opt.reference == ReferenceVolume::FirstFrame) {
+    FrameEvaluator probe(ch, topo, nullptr, false);
+    FrameRow row;
+    probe.evaluate(clip, times.front(), row);
+    for (const ComponentRow& r : probe.components()) first_frame.push_back(r.skinned);
+  }
+
   if (!opt.output_dir.empty()) prepare_output_dir(opt.output_dir, opt.force);
   summary.report_path = opt.report_path.empty()
                             ? (std::filesystem::path(opt.output_dir) / "volume.csv").string()
                             : opt.report_path;
 
   const ObjWriter obj(ch);
+  const size_t nc = topo.closed_components.size();
   summary.rows.resize(times.size());
+  std::vector<ComponentRow> component_rows(opt.component_report_path.empty() ? 0 : times.size() * nc);
+  std::vector<CorrectionSkip> skips(times.size() * nc, CorrectionSkip::None);
   unsigned threads = opt.threads ? opt.threads : std::max(1u, std::thread::hardware_concurrency());
   threads = unsigned(std::min<size_t>(threads, times.size()));
 
@@ -130,12 +229,16 @@ BakeSummary bake(const Character& ch, const BakeOptions& opt, const ProgressFn& 
   std::mutex mutex;
   auto work = [&] {
     try {
-      FrameEvaluator eval(ch, topo, opt.oracle);
+      FrameEvaluator eval(ch, topo, corrector.get(), opt.oracle, opt.reference, first_frame);
       std::string buffer;
       for (size_t k; !stop && (k = next.fetch_add(1)) < times.size();) {
         FrameRow& row = summary.rows[k];
         row.frame = k;
         eval.evaluate(clip, times[k], row);
+        for (size_t i = 0; i < nc; ++i) {
+          skips[k * nc + i] = eval.components()[i].skip;
+          if (!component_rows.empty()) component_rows[k * nc + i] = eval.components()[i];
+        }
         if (opt.format == OutputFormat::Obj) {
           std::string header = "# volskin frame " + std::to_string(k) + " time ";
           append_double(header, times[k]);
@@ -161,11 +264,51 @@ BakeSummary bake(const Character& ch, const BakeOptions& opt, const ProgressFn& 
   for (auto& t : pool) t.join();
   if (failure) std::rethrow_exception(failure);
 
+  // Frames where a component could not be corrected, one warning per component and reason.
+  for (size_t i = 0; i < nc; ++i) {
+    std::map<CorrectionSkip, std::vector<size_t>> by_reason;
+    for (size_t k = 0; k < times.size(); ++k)
+      if (skip_reason(skips[k * nc + i])) by_reason[skips[k * nc + i]].push_back(k);
+    for (const auto& [reason, frames] : by_reason) {
+      std::string list;
+      for (size_t j = 0; j < frames.size() && j < 10; ++j) list += (j ? ", " : "") + std::to_string(frames[j]);
+      if (frames.size() > 10) list += ", ...";
+      summary.warnings.push_back("component " + topo.components[topo.closed_components[i]].label + ": " +
+                                 std::to_string(frames.size()) + " frames (" + list + ") " + skip_reason(reason));
+    }
+  }
+
   for (const FrameRow& r : summary.rows) {
+    if (!std::isnan(r.skinned_drift)) summary.max_abs_skinned_drift = std::max(summary.max_abs_skinned_drift, std::abs(r.skinned_drift));
     if (!std::isnan(r.corrected_drift)) summary.max_abs_drift = std::max(summary.max_abs_drift, std::abs(r.corrected_drift));
     if (!std::isnan(r.exact_drift)) summary.max_abs_exact_drift = std::max(summary.max_abs_exact_drift, std::abs(r.exact_drift));
   }
   write_file_atomic(summary.report_path, format_report(summary.rows));
+  if (!opt.component_report_path.empty()) {
+    std::string s =
+        "frame,time,component,label,target_volume,skinned_volume,corrected_volume,skinned_drift,corrected_drift,"
+        "exact_volume,exact_drift,max_displacement,rms_displacement\n";
+    for (size_t k = 0; k < times.size(); ++k)
+      for (size_t i = 0; i < nc; ++i) {
+        const ComponentRow& r = component_rows[k * nc + i];
+        s += std::to_string(k) + ',';
+        append_double(s, times[k]);
+        s += ',' + std::to_string(topo.closed_components[i]) + ',' + csv_quoted(topo.components[topo.closed_components[i]].label) + ',';
+        append_double(s, r.target);
+        s += ',';
+        append_double(s, r.skinned);
+        s += ',';
+        append_double(s, r.corrected);
+        s += ',' + drift(r.skinned, r.target) + ',' + drift(r.corrected, r.target) + ',';
+        append_optional(s, r.exact);
+        s += ',' + (std::isnan(r.exact) ? std::string() : drift(r.exact, r.target)) + ',';
+        append_double(s, r.max_displacement);
+        s += ',';
+        append_double(s, r.vertices ? std::sqrt(r.sum_sq_displacement / r.vertices) : 0.0);
+        s += '\n';
+      }
+    write_file_atomic(opt.component_report_path, s);
+  }
   summary.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return summary;
 }

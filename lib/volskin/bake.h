@@ -1,6 +1,6 @@
-// The bake: sample every frame of a clip, skin it, measure it, write it.
-// Frames are independent; workers each own their buffers, so the output is the
-// same bit for bit whatever the thread count.
+// The bake: sample every frame of a clip, skin it, correct its volume, measure
+// it, write it. Frames are independent; workers each own their buffers, so the
+// output is the same bit for bit whatever the thread count.
 #pragma once
 
 #include <functional>
@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "volskin/character.h"
+#include "volskin/correction.h"
 #include "volskin/pose.h"
 #include "volskin/report.h"
 #include "volskin/topology.h"
@@ -19,20 +20,33 @@ class ExactVolume;
 
 enum class OutputFormat { Obj, None };
 
+/// The volume each closed component is held to.
+enum class ReferenceVolume {
+  Scaled,      // bind volume scaled by the joints' determinants (joint scale keys)
+  Bind,        // the bind volume, whatever the joints do
+  FirstFrame,  // the skinned volume of frame 0
+};
+
 struct BakeOptions {
   std::string output_dir;          // required unless format == None and report_path is set
   std::string animation;           // name or index; empty: the first clip
   double fps = 30;
   OutputFormat format = OutputFormat::Obj;
   std::string report_path;         // empty: output_dir/volume.csv
+  std::string component_report_path;  // empty: none; else one row per frame and closed component
   bool force = false;              // write into a non-empty output_dir
   bool oracle = true;              // CGAL exact volume of every written frame
   unsigned threads = 0;            // 0: one per hardware thread
+  CorrectionOptions correction;    // method None: plain skinning, bit for bit
+  ReferenceVolume reference = ReferenceVolume::Scaled;
+  bool strict = false;             // an open component is an error
+  bool close_holes = false;        // cap nearly-closed parts (virtual triangles, never written)
 };
 
 struct BakeSummary {
   std::string clip_name;           // empty when the file has no animation (bind pose)
   size_t frames = 0;
+  double max_abs_skinned_drift = 0;  // over frames, of skinned_drift
   double max_abs_drift = 0;        // over frames, of corrected_drift
   double max_abs_exact_drift = 0;  // over frames, of exact_drift (oracle on)
   double seconds = 0;
@@ -49,30 +63,45 @@ using ProgressFn = std::function<void(size_t, size_t)>;
 /// options or input), OutputError (cannot write).
 BakeSummary bake(const Character& ch, const BakeOptions& options, const ProgressFn& progress = {});
 
+/// Per closed component of one frame (topo.closed_components order).
+struct ComponentRow {
+  double target = 0, skinned = 0, corrected = 0, exact = NAN;
+  double max_displacement = 0, sum_sq_displacement = 0;
+  uint32_t vertices = 0;  // glTF vertices of the component
+  CorrectionSkip skip = CorrectionSkip::None;
+};
+
 /// One frame's worth of work and buffers (allocated once, reused per frame).
 class FrameEvaluator {
 public:
-  FrameEvaluator(const Character& ch, const Topology& topo, bool oracle);
+  /// `corrector` may be null (no correction). `reference` says what each
+  /// component is held to; for FirstFrame, `first_frame_volumes` (one per closed
+  /// component) gives the volumes.
+  FrameEvaluator(const Character& ch, const Topology& topo, const VolumeCorrector* corrector, bool oracle,
+                 ReferenceVolume reference = ReferenceVolume::Scaled,
+                 const std::vector<double>& first_frame_volumes = {});
   ~FrameEvaluator();
 
-  /// Poses, skins and measures the frame at `time`; fills `row` (but row.frame).
+  /// Poses, skins, corrects and measures the frame at `time`; fills `row` (but row.frame).
   void evaluate(const Clip* clip, double time, FrameRow& row);
 
   /// The frame's output positions (3 per vertex, glTF order) and normals.
   const std::vector<double>& positions() const { return positions_; }
   const std::vector<double>& normals();
   const Pose& pose() const { return pose_; }
-  /// Per closed component (topo.closed_components order): target, skinned and exact volumes.
-  const std::vector<double>& component_targets() const { return targets_; }
-  const std::vector<double>& component_skinned() const { return skinned_; }
-  const std::vector<double>& component_exact() const { return exact_; }
+  const std::vector<ComponentRow>& components() const { return components_; }
 
 private:
   const Character& ch_;
   const Topology& topo_;
+  const VolumeCorrector* corrector_;
+  ReferenceVolume reference_;
+  std::vector<double> first_frame_;
   Pose pose_;
-  std::vector<double> positions_, welded_, normals_, normal_scratch_, dets_;
-  std::vector<double> targets_, skinned_, exact_;
+  std::vector<double> positions_, welded_, normals_, normal_scratch_, dets_, exact_;
+  std::vector<ComponentRow> components_;
+  std::vector<uint32_t> closed_index_;  // component -> index in closed_components, or UINT32_MAX
+  std::unique_ptr<VolumeCorrector::Workspace> workspace_;
   std::unique_ptr<ExactVolume> oracle_;
   bool normals_valid_ = false;
 };

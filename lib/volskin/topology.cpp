@@ -164,6 +164,7 @@ Topology build_topology(const Character& ch) {
       ++vcount[vert_component[w]];
     }
   }
+  topo.welded_component = vert_component;
   uint32_t toff = 0, voff = 0;
   for (size_t c = 0; c < nc; ++c) {
     topo.components[c].first_triangle = toff, topo.components[c].triangle_count = tcount[c];

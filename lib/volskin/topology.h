@@ -34,6 +34,7 @@ struct Topology {
   std::vector<uint32_t> component_vertices;   // welded ids, grouped by component
   std::vector<Component> components;
   std::vector<uint32_t> closed_components;    // indices of the closed ones
+  std::vector<uint32_t> welded_component;     // per welded vertex: its component, or UINT32_MAX
   std::vector<double> vertex_area;       // per welded vertex: a third of its triangles' rest area
   std::vector<uint32_t> normal_group;    // per vertex: vertices sharing a recomputed normal
   uint32_t normal_group_count = 0;
