@@ -12,6 +12,7 @@ add_library(volskin STATIC
   volskin/correction.cpp
   volskin/file_util.cpp
   volskin/float_format.cpp
+  volskin/gltf_diagnose.cpp
   volskin/gltf_reader.cpp
   volskin/info.cpp
   volskin/normals.cpp

@@ -8,7 +8,7 @@ build="${1:-$root/build}"
 shift || true
 
 packages=(build-essential cmake pkg-config libcgal-dev libgmp-dev libmpfr-dev libtinygltf-dev
-          libcli11-dev libopenexr-dev doctest-dev)
+          libcli11-dev libopenexr-dev doctest-dev nlohmann-json3-dev)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

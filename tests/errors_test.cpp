@@ -1,5 +1,94 @@
-// Every kind of bad input is an InputError naming the file, field and problem.
+// Every kind of bad input is an InputError naming the file, the glTF field and
+// the problem, and the CLI exits 2 on it.
 #include <doctest/doctest.h>
 
+#include <filesystem>
+#include <fstream>
+
 #include "test_support.h"
+#include "volskin/errors.h"
+#include "volskin/file_util.h"
 #include "volskin/gltf_reader.h"
+
+using namespace volskin;
+
+namespace {
+struct Bad {
+  const char* file;
+  const char* field;    // must appear in the message
+  const char* problem;  // must appear in the message
+};
+const Bad kBad[] = {
+    {"syntax.gltf", "", "JSON"},
+    {"missing_bin.gltf", "buffers[0].uri", "not found"},
+    {"short_bin.gltf", "buffers[0]", "byteLength"},
+    {"accessor_range.gltf", "accessors[0]", "buffer view has 96 bytes"},
+    {"view_range.gltf", "bufferViews[7]", "exceeds buffers[0]"},
+    {"count_mismatch.gltf", "meshes[0].primitives[0].attributes.JOINTS_0", "POSITION has 8"},
+    {"index_range.gltf", "meshes[0].primitives[0].indices", "out of range"},
+    {"joint_range.gltf", "meshes[0].primitives[0].attributes.JOINTS_0", "skin has 1 joints"},
+    {"nan_position.gltf", "accessors[0]", "NaN"},
+    {"inf_weight.gltf", "accessors[3]", "infinite"},
+    {"nan_ibm.gltf", "accessors[5]", "NaN"},
+    {"singular_ibm.gltf", "skins[0].inverseBindMatrices", "not invertible"},
+    {"no_joints.gltf", "skins[0].joints", "no joints"},
+    {"times_order.gltf", "animations[0].samplers[0].input", "strictly increase"},
+    {"output_length.gltf", "animations[0].samplers[0].output", "3 keys need 3"},
+    {"cycle.gltf", "nodes[", "cycle"},
+    {"draco.gltf", "extensionsRequired[0]", "KHR_draco_mesh_compression"},
+    {"lines.gltf", "meshes[0].primitives[0].mode", "LINES"},
+    {"no_skin.gltf", "nodes", "skin"},
+    {"no_weights.gltf", "meshes[0].primitives[0].attributes", "WEIGHTS_0"},
+    {"huge_count.gltf", "accessors[0]", "2147483648"},
+    {"truncated.glb", "GLB", "truncated"},
+};
+}  // namespace
+
+TEST_CASE("each malformed file is refused with file, field and problem in the message") {
+  for (const Bad& b : kBad) {
+    const std::string name = b.file;
+    CAPTURE(name);
+    const std::string path = test::testdata(std::string("bad/") + b.file);
+    std::string message;
+    try {
+      load_character(path);
+    } catch (const InputError& e) {
+      message = e.what();
+    }
+    REQUIRE_MESSAGE(!message.empty(), "no InputError for " << b.file);
+    CHECK(message.find(path) == 0);
+    CHECK(message.find(b.field) != std::string::npos);
+    CAPTURE(message);
+    CHECK(message.find(b.problem) != std::string::npos);
+  }
+}
+
+TEST_CASE("the CLI exits 2 on every malformed file and never leaves output behind") {
+  for (const Bad& b : kBad) {
+    const std::string name = b.file;
+    CAPTURE(name);
+    const std::string dir = test::scratch_dir("bad_cli");
+    std::filesystem::remove(dir);
+    std::string out;
+    CHECK(test::run_cli("bake \"" + test::testdata(std::string("bad/") + b.file) + "\" -o \"" + dir + "\"", &out) == 2);
+    CHECK(out.find("error") != std::string::npos);
+    CHECK(out.find(b.field) != std::string::npos);
+    CHECK_FALSE(std::filesystem::exists(dir));
+  }
+}
+
+TEST_CASE("every truncated prefix of a small .glb is refused cleanly") {
+  const std::string full = read_file(test::testdata("twist.glb"));
+  const std::string dir = test::scratch_dir("prefix");
+  const std::string path = dir + "/prefix.glb";
+  // Every length near the structure boundaries (header, chunk headers, the end),
+  // and a stride through the rest.
+  std::vector<size_t> lengths;
+  for (size_t n = 0; n < full.size(); ++n)
+    if (n < 64 || n + 64 > full.size() || n % 97 == 0) lengths.push_back(n);
+  for (size_t n : lengths) {
+    CAPTURE(n);
+    std::ofstream(path, std::ios::binary).write(full.data(), long(n));
+    CHECK_THROWS_AS(load_character(path), InputError);
+  }
+}

@@ -5,12 +5,14 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
-#include <fstream>
+#include <filesystem>
 #include <map>
 #include <set>
 
 #include "volskin/accessor.h"
 #include "volskin/errors.h"
+#include "volskin/file_util.h"
+#include "volskin/gltf_diagnose.h"
 
 namespace volskin {
 namespace {
@@ -164,6 +166,8 @@ struct Reader {
           Mat4 m;
           std::copy(ibm.values.begin() + long(j * 16), ibm.values.begin() + long(j * 16 + 16), m.begin());
           const std::string mf = f + ".inverseBindMatrices[" + std::to_string(j) + "]";
+          if (!(std::abs(det4(m)) > 0))
+            fail(mf, "is not invertible (determinant 0) for joint node " + std::to_string(skin.joints[j]));
           if (std::abs(m[3]) > 1e-5 || std::abs(m[7]) > 1e-5 || std::abs(m[11]) > 1e-5 ||
               std::abs(m[15] - 1) > 1e-5)
             fail(mf, "is not an affine transform (last row must be 0 0 0 1)");
@@ -553,26 +557,28 @@ struct Reader {
   }
 };
 
-bool looks_binary(const std::string& path) {
-  std::ifstream f(path, std::ios::binary);
-  char magic[4] = {0, 0, 0, 0};
-  f.read(magic, 4);
-  return f.gcount() == 4 && std::memcmp(magic, "glTF", 4) == 0;
-}
-
 }  // namespace
 
 void read_gltf_model(const std::string& path, tinygltf::Model& model) {
-  {
-    std::ifstream probe(path, std::ios::binary);
-    if (!probe) throw InputError(path, "", std::string("cannot open: ") + std::strerror(errno));
+  const std::string bytes = read_file(path);
+  if (bytes.size() > size_t(UINT32_MAX)) throw InputError(path, "", "files over 4 GiB are not supported");
+  const bool binary = bytes.size() >= 4 && std::memcmp(bytes.data(), "glTF", 4) == 0;
+  std::string json = bytes;
+  if (binary) {
+    check_glb_container(path, bytes);
+    uint32_t json_length;
+    std::memcpy(&json_length, bytes.data() + 12, 4);
+    json = bytes.substr(20, json_length);
   }
   tinygltf::TinyGLTF loader;
   loader.SetImageLoader(skip_image, nullptr);
   std::string err, warn;
-  const bool ok = looks_binary(path) ? loader.LoadBinaryFromFile(&model, &err, &warn, path)
-                                     : loader.LoadASCIIFromFile(&model, &err, &warn, path);
+  const std::string base = std::filesystem::path(path).parent_path().string();
+  const bool ok = binary ? loader.LoadBinaryFromMemory(&model, &err, &warn, reinterpret_cast<const unsigned char*>(bytes.data()),
+                                                       unsigned(bytes.size()), base)
+                         : loader.LoadASCIIFromString(&model, &err, &warn, bytes.data(), unsigned(bytes.size()), base);
   if (!ok) {
+    explain_load_failure(path, json);
     while (!err.empty() && (err.back() == '\n' || err.back() == ' ')) err.pop_back();
     throw InputError(path, "", "cannot parse glTF: " + (err.empty() ? std::string("unknown error") : err));
   }
