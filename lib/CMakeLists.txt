@@ -1,6 +1,6 @@
 # CGAL is slow to compile: it is confined to exact_volume.cpp, built as its own
 # small object library so that edits elsewhere never recompile it.
-add_library(volskin_exact OBJECT volskin/exact_volume.cpp)
+add_library(volskin_exact OBJECT volskin/exact_volume.cpp volskin/hole_filling.cpp)
 target_include_directories(volskin_exact PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(volskin_exact PUBLIC CGAL::CGAL)
 set_target_properties(volskin_exact PROPERTIES POSITION_INDEPENDENT_CODE ON)

@@ -10,6 +10,7 @@ add_executable(volskin_tests
   errors_test.cpp
   bake_test.cpp
   cli_test.cpp
+  correction_test.cpp
 )
 target_link_libraries(volskin_tests PRIVATE volskin doctest::doctest)
 target_compile_definitions(volskin_tests PRIVATE

@@ -1,5 +1,8 @@
 #include "volskin/skinning.h"
 
+#include <algorithm>
+#include <cmath>
+
 namespace volskin {
 
 void blended_matrix(const Character& ch, const Pose& pose, uint32_t v, double* m) {
@@ -13,6 +16,46 @@ void blended_matrix(const Character& ch, const Pose& pose, uint32_t v, double* m
     const double* jm = pose.joint_matrices.data() + size_t(joints[k]) * 12;
     for (int i = 0; i < 12; ++i) m[i] += w * jm[i];
   }
+}
+
+namespace {
+
+// Solves a x = b for a 3x3 column-major `a` with determinant `det`: the rows of
+// a^-1 are the cross products of its columns, over det.
+void solve3(const double* a, double det, const double* b, double* x) {
+  const Vec3 c0{a[0], a[1], a[2]}, c1{a[3], a[4], a[5]}, c2{a[6], a[7], a[8]};
+  const Vec3 bb{b[0], b[1], b[2]};
+  x[0] = dot(cross(c1, c2), bb) / det;
+  x[1] = dot(cross(c2, c0), bb) / det;
+  x[2] = dot(cross(c0, c1), bb) / det;
+}
+
+}  // namespace
+
+bool bind_space_delta(const Character& ch, const Pose& pose, uint32_t v, const double* u, double* d) {
+  double m[12];
+  blended_matrix(ch, pose, v, m);
+  const double det = det3(m);
+  double scale = 0;
+  for (int i = 0; i < 9; ++i) scale = std::max(scale, std::abs(m[i]));
+  if (std::abs(det) > 1e-8 * scale * scale * scale && std::isfinite(det)) {
+    solve3(m, det, u, d);
+    return true;
+  }
+  // Damped least squares: d = A^T (A A^T + eps I)^-1 u.
+  const double eps = 1e-12 * std::max(scale * scale, 1e-300);
+  double aat[9];
+  for (int r = 0; r < 3; ++r)
+    for (int c = 0; c < 3; ++c) {
+      double s = 0;
+      for (int k = 0; k < 3; ++k) s += m[k * 3 + r] * m[k * 3 + c];
+      aat[c * 3 + r] = s + (r == c ? eps : 0);
+    }
+  double y[3];
+  solve3(aat, det3(aat), u, y);
+  for (int r = 0; r < 3; ++r) d[r] = m[r * 3] * y[0] + m[r * 3 + 1] * y[1] + m[r * 3 + 2] * y[2];
+  if (!(std::isfinite(d[0]) && std::isfinite(d[1]) && std::isfinite(d[2]))) d[0] = d[1] = d[2] = 0;
+  return false;
 }
 
 void skin_positions(const Character& ch, const Pose& pose, double* out) {
