@@ -1,1 +1,4 @@
-# benchmarks come later
+# Benchmarks: built with the project, run by scripts/bench.sh. Never part of ctest.
+add_executable(volskin_bench bench_correction.cpp)
+target_link_libraries(volskin_bench PRIVATE volskin)
+target_compile_options(volskin_bench PRIVATE -Wall -Wextra)

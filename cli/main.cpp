@@ -66,6 +66,8 @@ int run(int argc, char** argv) {
   bake->add_option("--reference", reference, "Volume held: scaled (bind volume scaled by joint scales), bind, first-frame")
       ->check(CLI::IsMember({"scaled", "bind", "first-frame"}));
   bake->add_option("--report-components", bo.component_report_path, "CSV with one row per frame and closed component");
+  bake->add_flag("--close-holes", bo.close_holes,
+                 "Cap the boundary loops of nearly-closed parts with virtual triangles (CGAL hole filling) so their volume is kept");
   bake->add_flag("--strict", bo.strict, "Fail when a component is open instead of leaving it uncorrected");
   bake->add_flag("--force", bo.force, "Write into a non-empty output folder, replacing earlier frames");
   bake->add_flag("-q,--quiet", quiet, "No progress or summary");
@@ -75,6 +77,8 @@ int run(int argc, char** argv) {
   CLI::App* info = app.add_subcommand("info", "Describe a character: meshes, skins, animations, components");
   info->add_option("INPUT", info_input, "Rigged glTF 2.0 character (.gltf or .glb)")->required();
   info->add_flag("--no-exact", info_fast, "Skip CGAL's exact rest volumes");
+  bool info_close = false;
+  info->add_flag("--close-holes", info_close, "Cap nearly-closed parts as bake --close-holes does");
 
   try {
     app.parse(argc, argv);
@@ -85,7 +89,7 @@ int run(int argc, char** argv) {
 
   if (info->parsed()) {
     const volskin::Character ch = volskin::load_character(info_input);
-    const volskin::Topology topo = volskin::build_topology(ch);
+    const volskin::Topology topo = volskin::build_topology(ch, info_close);
     std::cout << volskin::describe(ch, topo, !info_fast);
     return 0;
   }

@@ -28,6 +28,7 @@ FrameEvaluator::FrameEvaluator(const Character& ch, const Topology& topo, const 
   positions_.resize(size_t(ch.vertex_count()) * 3);
   normals_.resize(positions_.size());
   welded_.resize(size_t(topo.welded_count()) * 3);
+  morphed_rest_.resize(welded_.size());
   dets_.resize(size_t(ch.joint_count));
   exact_.assign(topo.closed_components.size(), NAN);
   components_.resize(topo.closed_components.size());
@@ -51,6 +52,27 @@ const std::vector<double>& FrameEvaluator::normals() {
   return normals_;
 }
 
+double FrameEvaluator::morphed_rest_volume(const Component& c) {
+  const Instance& inst = ch_.instances[size_t(c.instance)];
+  const double* mw = pose_.morph_weights.data() + pose_.morph_offset[size_t(c.instance)];
+  bool any = false;
+  for (int t = 0; t < inst.morph_target_count; ++t) any |= mw[t] != 0;
+  if (!any) return c.rest_volume;
+  for (uint32_t k = 0; k < c.vertex_count; ++k) {
+    const uint32_t w = topo_.component_vertices[c.first_vertex + k];
+    const uint32_t lv = topo_.representative[w] - inst.first_vertex;
+    double* p = morphed_rest_.data() + size_t(w) * 3;
+    for (int a = 0; a < 3; ++a) p[a] = topo_.welded_rest[size_t(w) * 3 + size_t(a)];
+    for (int t = 0; t < inst.morph_target_count; ++t) {
+      if (mw[t] == 0) continue;
+      const double* d = inst.morph_deltas.data() + (size_t(t) * inst.vertex_count + lv) * 3;
+      for (int a = 0; a < 3; ++a) p[a] += mw[t] * d[a];
+    }
+  }
+  return signed_volume(topo_.component_triangles.data() + size_t(c.first_triangle) * 3, c.triangle_count,
+                       morphed_rest_.data());
+}
+
 void FrameEvaluator::evaluate(const Clip* clip, double time, FrameRow& row) {
   normals_valid_ = false;
   sample_clip(ch_, clip, time, pose_);
@@ -67,11 +89,17 @@ void FrameEvaluator::evaluate(const Clip* clip, double time, FrameRow& row) {
     r.skinned = signed_volume(topo_.component_triangles.data() + size_t(c.first_triangle) * 3, c.triangle_count,
                               welded_.data());
     switch (reference_) {
-      case ReferenceVolume::Scaled: r.target = target_volume(ch_, topo_, ci, dets_.data()); break;
+      case ReferenceVolume::Scaled: {
+        // Morph targets are deliberate shape changes, like scale keys: the
+        // reference follows the morphed bind mesh.
+        const double morphed = morphed_rest_volume(c);
+        r.target = target_volume(ch_, topo_, ci, dets_.data()) * (c.rest_volume != 0 ? morphed / c.rest_volume : 1.0);
+        break;
+      }
       case ReferenceVolume::Bind: r.target = c.rest_volume; break;
       case ReferenceVolume::FirstFrame: r.target = first_frame_[i]; break;
     }
-    r.skip = corrector_ ? corrector_->correct(ci, r.target, welded_.data(), *workspace_) : CorrectionSkip::None;
+    r.skip = corrector_ ? corrector_->correct(ci, r.target, pose_, welded_.data(), *workspace_) : CorrectionSkip::None;
     r.corrected = corrector_ ? signed_volume(topo_.component_triangles.data() + size_t(c.first_triangle) * 3,
                                              c.triangle_count, welded_.data())
                              : r.skinned;
@@ -174,9 +202,12 @@ BakeSummary bake(const Character& ch, const BakeOptions& opt, const ProgressFn& 
   summary.frames = times.size();
   if (!clip) summary.warnings.push_back("the file has no animation: baking the rest pose (one frame)");
 
-  const Topology topo = build_topology(ch);
+  const Topology topo = build_topology(ch, opt.close_holes);
   const bool correcting = co.method != CorrectionMethod::None;
   for (const Component& c : topo.components) {
+    if (c.cap_triangles)
+      summary.warnings.push_back("component " + c.label + ": holes capped with " + std::to_string(c.cap_triangles) +
+                                 " virtual triangles for its volume (--close-holes; not written out)");
     if (c.closed) {
       if (c.rest_volume < 0)
         summary.warnings.push_back("component " + c.label + " is inside out (negative volume " +

@@ -22,7 +22,7 @@ enum class OutputFormat { Obj, None };
 
 /// The volume each closed component is held to.
 enum class ReferenceVolume {
-  Scaled,      // bind volume scaled by the joints' determinants (joint scale keys)
+  Scaled,      // bind volume (after the frame's morph weights) scaled by the joints' determinants
   Bind,        // the bind volume, whatever the joints do
   FirstFrame,  // the skinned volume of frame 0
 };
@@ -92,13 +92,15 @@ public:
   const std::vector<ComponentRow>& components() const { return components_; }
 
 private:
+  double morphed_rest_volume(const Component& c);
+
   const Character& ch_;
   const Topology& topo_;
   const VolumeCorrector* corrector_;
   ReferenceVolume reference_;
   std::vector<double> first_frame_;
   Pose pose_;
-  std::vector<double> positions_, welded_, normals_, normal_scratch_, dets_, exact_;
+  std::vector<double> positions_, welded_, normals_, normal_scratch_, dets_, exact_, morphed_rest_;
   std::vector<ComponentRow> components_;
   std::vector<uint32_t> closed_index_;  // component -> index in closed_components, or UINT32_MAX
   std::unique_ptr<VolumeCorrector::Workspace> workspace_;

@@ -2,42 +2,71 @@
 
 #include <algorithm>
 #include <cmath>
-
-#include "volskin/volume.h"
+#include <map>
 
 namespace volskin {
+namespace {
+
+// 6 x the signed volume of `count` triangles, coordinates relative to `o`.
+double volume6(const uint32_t* tris, size_t count, const double* pos, const double* o) {
+  double sum = 0;
+  for (size_t t = 0; t < count; ++t) {
+    const double* a = pos + size_t(tris[t * 3]) * 3;
+    const double* b = pos + size_t(tris[t * 3 + 1]) * 3;
+    const double* c = pos + size_t(tris[t * 3 + 2]) * 3;
+    const double ax = a[0] - o[0], ay = a[1] - o[1], az = a[2] - o[2];
+    const double bx = b[0] - o[0], by = b[1] - o[1], bz = b[2] - o[2];
+    const double cx = c[0] - o[0], cy = c[1] - o[1], cz = c[2] - o[2];
+    sum += ax * (by * cz - bz * cy) + ay * (bz * cx - bx * cz) + az * (bx * cy - by * cx);
+  }
+  return sum;
+}
+
+// One pass over `tris` for `axis` (a) with the other two coordinates (b, c):
+// g_i += 6 dV/da_i, and returns 6 x the triangles' volume (det is linear in the
+// a-coordinates: 6 vol = sum over corners of a_i * its g contribution).
+double axis_pass(const uint32_t* tris, size_t count, const double* pos, const double* o, int axis, double* g) {
+  const int b = (axis + 1) % 3, c = (axis + 2) % 3;
+  double vol = 0;
+  for (size_t t = 0; t < count; ++t) {
+    const uint32_t i = tris[t * 3], j = tris[t * 3 + 1], k = tris[t * 3 + 2];
+    const double* pi = pos + size_t(i) * 3;
+    const double* pj = pos + size_t(j) * 3;
+    const double* pk = pos + size_t(k) * 3;
+    const double bi = pi[b] - o[b], ci = pi[c] - o[c];
+    const double bj = pj[b] - o[b], cj = pj[c] - o[c];
+    const double bk = pk[b] - o[b], ck = pk[c] - o[c];
+    const double gi = bj * ck - cj * bk, gj = bk * ci - ck * bi, gk = bi * cj - ci * bj;
+    g[i] += gi;
+    g[j] += gj;
+    g[k] += gk;
+    vol += (pi[axis] - o[axis]) * gi + (pj[axis] - o[axis]) * gj + (pk[axis] - o[axis]) * gk;
+  }
+  return vol;
+}
+
+}  // namespace
 
 double joint_gamma(double w_max, double p, double q) {
   const double base = 1 - std::pow(std::min(1.0, std::max(0.0, w_max)), q);
   return base <= 0 ? 0.0 : std::pow(base, p);
 }
 
-void axis_gradient(const uint32_t* tris, size_t count, const double* pos, const double* o, int axis, double* g) {
-  // Cyclic coordinates: for axis x, (a, b, c) = (x, y, z); for y, (y, z, x); for z, (z, x, y).
-  const int b = (axis + 1) % 3, c = (axis + 2) % 3;
-  for (size_t t = 0; t < count; ++t) {
-    const uint32_t i = tris[t * 3], j = tris[t * 3 + 1], k = tris[t * 3 + 2];
-    const double bi = pos[i * 3 + uint32_t(b)] - o[b], ci = pos[i * 3 + uint32_t(c)] - o[c];
-    const double bj = pos[j * 3 + uint32_t(b)] - o[b], cj = pos[j * 3 + uint32_t(c)] - o[c];
-    const double bk = pos[k * 3 + uint32_t(b)] - o[b], ck = pos[k * 3 + uint32_t(c)] - o[c];
-    g[i] += (bj * ck - cj * bk) / 6;
-    g[j] += (bk * ci - ck * bi) / 6;
-    g[k] += (bi * cj - ci * bj) / 6;
-  }
-}
-
 VolumeCorrector::VolumeCorrector(const Character& ch, const Topology& topo, const CorrectionOptions& options)
-    : topo_(topo), options_(options) {
+    : ch_(ch), topo_(topo), options_(options) {
   const uint32_t nw = topo.welded_count();
+  const size_t width = size_t(ch.influences_per_vertex);
   gamma_.assign(nw, 1.0);
-  if (options.weighting == Weighting::Joint) {
-    const size_t width = size_t(ch.influences_per_vertex);
-    for (uint32_t w = 0; w < nw; ++w) {
-      const uint32_t v = topo.representative[w];
-      double wmax = 0;
-      for (size_t k = 0; k < width; ++k) wmax = std::max(wmax, ch.influence_weights[v * width + k]);
-      gamma_[w] = joint_gamma(wmax, options.p, options.q);
-    }
+  // The single joint a welded vertex is wholly bound to, or -1.
+  std::vector<int64_t> sole_joint(nw, -1);
+  for (uint32_t w = 0; w < nw; ++w) {
+    const uint32_t v = topo.representative[w];
+    double wmax = 0;
+    for (size_t k = 0; k < width; ++k) wmax = std::max(wmax, ch.influence_weights[v * width + k]);
+    if (options.weighting == Weighting::Joint) gamma_[w] = joint_gamma(wmax, options.p, options.q);
+    if (wmax == 1.0)
+      for (size_t k = 0; k < width; ++k)
+        if (ch.influence_weights[v * width + k] == 1.0) sole_joint[w] = ch.influence_joints[v * width + k];
   }
   if (options.smooth_iterations > 0) {
     // Jacobi iterations of the umbrella Laplacian on the welded rest mesh:
@@ -59,14 +88,61 @@ VolumeCorrector::VolumeCorrector(const Character& ch, const Topology& topo, cons
       gamma_.swap(next);
     }
   }
+
+  parts_.resize(topo.components.size());
   for (uint32_t ci : topo.closed_components) {
     const Component& c = topo.components[ci];
     double total = 0;
     for (uint32_t k = 0; k < c.vertex_count; ++k) total += gamma_[topo.component_vertices[c.first_vertex + k]];
-    if (total > 0) continue;
-    for (uint32_t k = 0; k < c.vertex_count; ++k) gamma_[topo.component_vertices[c.first_vertex + k]] = 1.0;
-    warnings_.push_back("component " + c.label +
-                        ": joint weighting gives gamma = 0 on every vertex (all rigidly bound); using uniform weighting");
+    if (!(total > 0)) {
+      for (uint32_t k = 0; k < c.vertex_count; ++k) gamma_[topo.component_vertices[c.first_vertex + k]] = 1.0;
+      warnings_.push_back("component " + c.label +
+                          ": joint weighting gives gamma = 0 on every vertex (all rigidly bound); using uniform weighting");
+    }
+    Part& part = parts_[ci];
+    part.instance = c.instance;
+    const uint32_t* tris = topo.component_triangles.data() + size_t(c.first_triangle) * 3;
+    part.origin_vertex = tris[0];
+    for (int a = 0; a < 3; ++a) part.origin_rest[a] = topo.welded_rest[size_t(tris[0]) * 3 + size_t(a)];
+    for (uint32_t k = 0; k < c.vertex_count; ++k) {
+      const uint32_t w = topo.component_vertices[c.first_vertex + k];
+      if (gamma_[w] > 0) part.active.push_back(w);
+    }
+    std::vector<char> touched(nw, 0);
+    std::map<uint32_t, std::vector<uint32_t>> by_joint;
+    for (uint32_t t = 0; t < c.triangle_count; ++t) {
+      const uint32_t* tri = tris + size_t(t) * 3;
+      if (gamma_[tri[0]] > 0 || gamma_[tri[1]] > 0 || gamma_[tri[2]] > 0) {
+        part.active_tris.insert(part.active_tris.end(), tri, tri + 3);
+        for (int k = 0; k < 3; ++k) touched[tri[k]] = 1;
+      } else if (sole_joint[tri[0]] >= 0 && sole_joint[tri[0]] == sole_joint[tri[1]] && sole_joint[tri[0]] == sole_joint[tri[2]]) {
+        auto& list = by_joint[uint32_t(sole_joint[tri[0]])];
+        list.insert(list.end(), tri, tri + 3);
+      } else {
+        part.fixed_tris.insert(part.fixed_tris.end(), tri, tri + 3);
+      }
+    }
+    for (uint32_t k = 0; k < c.vertex_count; ++k) {
+      const uint32_t w = topo.component_vertices[c.first_vertex + k];
+      if (touched[w]) part.touched.push_back(w);
+    }
+    // Closed-form terms: for triangles moved by one affine map A p + t,
+    // det[A p1 + tau, A p2 + tau, A p3 + tau] = det(A) det[p1, p2, p3] + tau . cof(A) (p1 x p2 + p2 x p3 + p3 x p1).
+    for (const auto& [joint, list] : by_joint) {
+      RigidGroup g{joint, 0, {0, 0, 0}};
+      for (size_t t = 0; t < list.size(); t += 3) {
+        Vec3 p[3];
+        for (int k = 0; k < 3; ++k) {
+          const double* r = topo.welded_rest.data() + size_t(list[t + size_t(k)]) * 3;
+          p[k] = {r[0] - part.origin_rest[0], r[1] - part.origin_rest[1], r[2] - part.origin_rest[2]};
+        }
+        g.s0 += dot(p[0], cross(p[1], p[2]));
+        const Vec3 n = cross(p[0], p[1]) + cross(p[1], p[2]) + cross(p[2], p[0]);
+        g.n[0] += n.x, g.n[1] += n.y, g.n[2] += n.z;
+      }
+      part.rigid.push_back(g);
+      part.rigid_tris.insert(part.rigid_tris.end(), list.begin(), list.end());
+    }
   }
 }
 
@@ -77,60 +153,84 @@ VolumeCorrector::Workspace VolumeCorrector::make_workspace() const {
   return ws;
 }
 
-CorrectionSkip VolumeCorrector::correct(size_t ci, double target, double* welded, Workspace& ws) const {
-  const Component& c = topo_.components[ci];
-  const uint32_t* tris = topo_.component_triangles.data() + size_t(c.first_triangle) * 3;
-  const double current = signed_volume(tris, c.triangle_count, welded);
+CorrectionSkip VolumeCorrector::admissible(double current, double target) const {
   const double dv = target - current;
   if (std::abs(dv) <= 1e-15 * std::abs(target)) return CorrectionSkip::AtTarget;
   if (target != 0 && (current > 0) != (target > 0)) return CorrectionSkip::SignFlip;
   if (std::abs(dv) > options_.max_change * std::abs(target)) return CorrectionSkip::TooLarge;
+  return CorrectionSkip::None;
+}
+
+double VolumeCorrector::fixed_volume6(const Part& part, const Pose& pose, const double* welded, const double* o) const {
+  double v = volume6(part.fixed_tris.data(), part.fixed_tris.size() / 3, welded, o);
+  const Instance& inst = ch_.instances[size_t(part.instance)];
+  const double* mw = pose.morph_weights.data() + pose.morph_offset[size_t(part.instance)];
+  bool morphed = false;
+  for (int t = 0; t < inst.morph_target_count; ++t) morphed |= mw[t] != 0;
+  if (morphed)  // the closed form assumes the rest positions; morphs move them
+    return v + volume6(part.rigid_tris.data(), part.rigid_tris.size() / 3, welded, o);
+  for (const RigidGroup& g : part.rigid) {
+    const double* m = pose.joint_matrices.data() + size_t(g.joint) * 12;
+    const Vec3 a{m[0], m[1], m[2]}, b{m[3], m[4], m[5]}, c{m[6], m[7], m[8]};
+    const Vec3 tau{m[0] * part.origin_rest[0] + m[3] * part.origin_rest[1] + m[6] * part.origin_rest[2] + m[9] - o[0],
+                   m[1] * part.origin_rest[0] + m[4] * part.origin_rest[1] + m[7] * part.origin_rest[2] + m[10] - o[1],
+                   m[2] * part.origin_rest[0] + m[5] * part.origin_rest[1] + m[8] * part.origin_rest[2] + m[11] - o[2]};
+    const Vec3 cof_n = g.n[0] * cross(b, c) + g.n[1] * cross(c, a) + g.n[2] * cross(a, b);
+    v += det3(m) * g.s0 + dot(tau, cof_n);
+  }
+  return v;
+}
+
+CorrectionSkip VolumeCorrector::correct(size_t ci, double target, const Pose& pose, double* welded, Workspace& ws) const {
+  const Part& part = parts_[ci];
   switch (options_.method) {
-    case CorrectionMethod::Axis: return correct_axis(c, target, welded, ws);
-    case CorrectionMethod::Normal: return correct_normal(c, target, welded, ws);
+    case CorrectionMethod::Axis: return correct_axis(part, target, pose, welded, ws);
+    case CorrectionMethod::Normal: return correct_normal(part, target, pose, welded, ws);
     default: return CorrectionSkip::None;
   }
 }
 
-CorrectionSkip VolumeCorrector::correct_axis(const Component& c, double target, double* welded, Workspace& ws) const {
-  const uint32_t* tris = topo_.component_triangles.data() + size_t(c.first_triangle) * 3;
-  const uint32_t* verts = topo_.component_vertices.data() + c.first_vertex;
-  const double* o0 = welded + size_t(tris[0]) * 3;
+CorrectionSkip VolumeCorrector::correct_axis(const Part& part, double target, const Pose& pose, double* welded,
+                                             Workspace& ws) const {
+  const double* o0 = welded + size_t(part.origin_vertex) * 3;
   const double origin[3] = {o0[0], o0[1], o0[2]};  // copied: the vertex itself may move
+  // Triangles away from the free vertices never move: their volume is fixed for the frame.
+  const double fixed6 = fixed_volume6(part, pose, welded, origin);
+  const double target6 = 6 * target;
   double* g = ws.gradient.data();
   for (int axis = 0; axis < 3; ++axis) {
-    for (uint32_t k = 0; k < c.vertex_count; ++k) g[verts[k]] = 0;
-    axis_gradient(tris, c.triangle_count, welded, origin, axis, g);
-    // V is linear in this axis: V = <g, x - o>, exactly.
-    double volume = 0, norm = 0;
-    for (uint32_t k = 0; k < c.vertex_count; ++k) {
-      const uint32_t w = verts[k];
-      volume += g[w] * (welded[w * 3 + uint32_t(axis)] - origin[axis]);
-      norm += gamma_[w] * g[w] * g[w];
+    for (uint32_t w : part.touched) g[w] = 0;
+    const double volume6 = fixed6 + axis_pass(part.active_tris.data(), part.active_tris.size() / 3, welded, origin, axis, g);
+    if (axis == 0) {
+      const CorrectionSkip skip = admissible(volume6 / 6, target);
+      if (skip != CorrectionSkip::None) return skip;
     }
+    double norm = 0;
+    for (uint32_t w : part.active) norm += gamma_[w] * g[w] * g[w];
     if (!(norm > 0)) return CorrectionSkip::NoFreedom;
-    // The remaining residual split over the remaining axes: dV/3, then half of
-    // what is left, then all of it, so rounding of earlier passes is absorbed.
-    const double lambda = (target - volume) / double(3 - axis) / norm;
-    for (uint32_t k = 0; k < c.vertex_count; ++k) {
-      const uint32_t w = verts[k];
-      welded[w * 3 + uint32_t(axis)] += lambda * gamma_[w] * g[w];
-    }
+    // V is linear in this axis (gradient g / 6), so u = lambda gamma g meets
+    // the share exactly: dV/3, then half of what is left, then all of it, so
+    // the rounding of earlier passes is absorbed.
+    const double lambda = (target6 - volume6) / double(3 - axis) / norm;
+    for (uint32_t w : part.active) welded[w * 3 + uint32_t(axis)] += lambda * gamma_[w] * g[w];
   }
   return CorrectionSkip::None;
 }
 
-CorrectionSkip VolumeCorrector::correct_normal(const Component& c, double target, double* welded, Workspace& ws) const {
-  const uint32_t* tris = topo_.component_triangles.data() + size_t(c.first_triangle) * 3;
-  const uint32_t* verts = topo_.component_vertices.data() + c.first_vertex;
-  const double* o0 = welded + size_t(tris[0]) * 3;
+CorrectionSkip VolumeCorrector::correct_normal(const Part& part, double target, const Pose& pose, double* welded,
+                                               Workspace& ws) const {
+  const uint32_t* tris = part.active_tris.data();
+  const size_t count = part.active_tris.size() / 3;
+  const double* o0 = welded + size_t(part.origin_vertex) * 3;
   const double origin[3] = {o0[0], o0[1], o0[2]};
+  const double fixed6 = fixed_volume6(part, pose, welded, origin);
   double* n = ws.normal.data();
   double* g = ws.gradient.data();
 
-  // Unit vertex normals of the skinned frame: area-weighted face normals.
-  for (uint32_t k = 0; k < c.vertex_count; ++k) n[verts[k] * 3] = n[verts[k] * 3 + 1] = n[verts[k] * 3 + 2] = 0;
-  for (uint32_t t = 0; t < c.triangle_count; ++t) {
+  // Unit vertex normals of the skinned frame (area-weighted): every triangle
+  // around a free vertex is in active_tris.
+  for (uint32_t w : part.touched) n[w * 3] = n[w * 3 + 1] = n[w * 3 + 2] = 0;
+  for (size_t t = 0; t < count; ++t) {
     const double* a = welded + size_t(tris[t * 3]) * 3;
     const double* b = welded + size_t(tris[t * 3 + 1]) * 3;
     const double* d = welded + size_t(tris[t * 3 + 2]) * 3;
@@ -140,8 +240,8 @@ CorrectionSkip VolumeCorrector::correct_normal(const Component& c, double target
       nv[0] += fn.x, nv[1] += fn.y, nv[2] += fn.z;
     }
   }
-  for (uint32_t k = 0; k < c.vertex_count; ++k) {
-    double* nv = n + size_t(verts[k]) * 3;
+  for (uint32_t w : part.active) {
+    double* nv = n + size_t(w) * 3;
     const double len = std::sqrt(nv[0] * nv[0] + nv[1] * nv[1] + nv[2] * nv[2]);
     if (len > 0) nv[0] /= len, nv[1] /= len, nv[2] /= len;
   }
@@ -150,12 +250,10 @@ CorrectionSkip VolumeCorrector::correct_normal(const Component& c, double target
   // stops shrinking (rounding level): a few iterations.
   double previous = INFINITY;
   for (int it = 0; it < 30; ++it) {
-    for (uint32_t k = 0; k < c.vertex_count; ++k) {
-      double* gv = g + size_t(verts[k]) * 3;
-      gv[0] = gv[1] = gv[2] = 0;
-    }
-    // Full gradient v_i = (V^YZ_i, V^XZ_i, V^XY_i), accumulated per triangle.
-    for (uint32_t t = 0; t < c.triangle_count; ++t) {
+    for (uint32_t w : part.touched) g[w * 3] = g[w * 3 + 1] = g[w * 3 + 2] = 0;
+    // Full gradient 6 v_i = 6 (V^YZ_i, V^XZ_i, V^XY_i) and 6 x the volume.
+    double volume6 = fixed6;
+    for (size_t t = 0; t < count; ++t) {
       const uint32_t idx[3] = {tris[t * 3], tris[t * 3 + 1], tris[t * 3 + 2]};
       double p[3][3];
       for (int e = 0; e < 3; ++e)
@@ -164,27 +262,30 @@ CorrectionSkip VolumeCorrector::correct_normal(const Component& c, double target
         const double* pj = p[(e + 1) % 3];
         const double* pk = p[(e + 2) % 3];
         double* gv = g + size_t(idx[e]) * 3;
-        gv[0] += (pj[1] * pk[2] - pj[2] * pk[1]) / 6;
-        gv[1] += (pj[2] * pk[0] - pj[0] * pk[2]) / 6;
-        gv[2] += (pj[0] * pk[1] - pj[1] * pk[0]) / 6;
+        gv[0] += pj[1] * pk[2] - pj[2] * pk[1];
+        gv[1] += pj[2] * pk[0] - pj[0] * pk[2];
+        gv[2] += pj[0] * pk[1] - pj[1] * pk[0];
       }
+      volume6 += p[0][0] * (p[1][1] * p[2][2] - p[1][2] * p[2][1]) + p[0][1] * (p[1][2] * p[2][0] - p[1][0] * p[2][2]) +
+                 p[0][2] * (p[1][0] * p[2][1] - p[1][1] * p[2][0]);
     }
-    double volume = 0, norm = 0;
-    for (uint32_t k = 0; k < c.vertex_count; ++k) {
-      const uint32_t w = verts[k];
+    if (it == 0) {
+      const CorrectionSkip skip = admissible(volume6 / 6, target);
+      if (skip != CorrectionSkip::None) return skip;
+    }
+    const double residual6 = 6 * target - volume6;
+    if (std::abs(residual6) <= 6e-15 * std::abs(target) || std::abs(residual6) >= previous) break;
+    previous = std::abs(residual6);
+    double norm = 0;
+    for (uint32_t w : part.active) {
       const double* gv = g + size_t(w) * 3;
       const double* nv = n + size_t(w) * 3;
-      volume += gv[0] * (welded[w * 3] - origin[0]);  // V = <V^YZ, x>
       const double d = nv[0] * gv[0] + nv[1] * gv[1] + nv[2] * gv[2];
       norm += gamma_[w] * d * d;
     }
-    const double residual = target - volume;
-    if (std::abs(residual) <= 1e-15 * std::abs(target) || std::abs(residual) >= previous) break;
-    previous = std::abs(residual);
     if (!(norm > 0)) return CorrectionSkip::NoFreedom;
-    const double lambda = residual / norm;
-    for (uint32_t k = 0; k < c.vertex_count; ++k) {
-      const uint32_t w = verts[k];
+    const double lambda = residual6 / norm;
+    for (uint32_t w : part.active) {
       const double* gv = g + size_t(w) * 3;
       const double* nv = n + size_t(w) * 3;
       const double rho = lambda * gamma_[w] * (nv[0] * gv[0] + nv[1] * gv[1] + nv[2] * gv[2]);

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "volskin/character.h"
+#include "volskin/pose.h"
 #include "volskin/topology.h"
 
 namespace volskin {
@@ -25,7 +26,7 @@ enum class Weighting {
 struct CorrectionOptions {
   CorrectionMethod method = CorrectionMethod::Axis;
   Weighting weighting = Weighting::Joint;
-  double p = 1, q = 2;          // joint weighting exponents (see README for how they were chosen)
+  double p = 2, q = 2;          // joint weighting exponents (README: how they were chosen)
   int smooth_iterations = 0;    // Laplacian smoothing of gamma over the rest mesh
   double max_change = 0.5;      // |dV / V_target| beyond this is refused for that frame
 };
@@ -33,8 +34,11 @@ struct CorrectionOptions {
 /// Why a component was not corrected in a frame.
 enum class CorrectionSkip { None, AtTarget, TooLarge, SignFlip, NoFreedom };
 
-/// Everything that depends only on the rest mesh (gamma per welded vertex),
-/// computed once; correct() is then called per frame with caller-owned scratch.
+/// Everything that depends only on the rest mesh, computed once: gamma per
+/// welded vertex, and per closed component the vertices free to move (gamma >
+/// 0), the triangles touching them, and closed-form volume terms for the
+/// triangles bound rigidly to one joint. A frame then only visits the triangles
+/// around the joints: with joint weighting, a small part of the mesh.
 class VolumeCorrector {
 public:
   VolumeCorrector(const Character& ch, const Topology& topo, const CorrectionOptions& options);
@@ -47,9 +51,10 @@ public:
   Workspace make_workspace() const;
 
   /// Moves the welded vertices of closed component `ci` so that its volume is
-  /// `target`. `welded`: 3 doubles per welded vertex, updated in place.
-  /// Returns why nothing was done, or CorrectionSkip::None.
-  CorrectionSkip correct(size_t ci, double target, double* welded, Workspace& ws) const;
+  /// `target`. `welded`: the skinned frame's welded positions (3 doubles per
+  /// welded vertex), updated in place; `pose`: the frame's pose (joint matrices
+  /// and morph weights). Returns why nothing was done, or CorrectionSkip::None.
+  CorrectionSkip correct(size_t ci, double target, const Pose& pose, double* welded, Workspace& ws) const;
 
   const std::vector<double>& gamma() const { return gamma_; }
   /// Rest-time notes: components whose gamma is zero everywhere (uniform fallback).
@@ -57,23 +62,37 @@ public:
   const CorrectionOptions& options() const { return options_; }
 
 private:
-  CorrectionSkip correct_axis(const Component& c, double target, double* welded, Workspace& ws) const;
-  CorrectionSkip correct_normal(const Component& c, double target, double* welded, Workspace& ws) const;
+  struct RigidGroup {
+    uint32_t joint;
+    double s0;    // sum over its triangles of det[p1, p2, p3] (rest, relative to origin_rest)
+    double n[3];  // sum of p1 x p2 + p2 x p3 + p3 x p1
+  };
+  struct Part {
+    int instance = -1;
+    uint32_t origin_vertex = 0;          // welded id whose position is the frame's origin
+    double origin_rest[3] = {0, 0, 0};
+    std::vector<uint32_t> active;        // welded ids with gamma > 0
+    std::vector<uint32_t> touched;       // welded ids of active_tris
+    std::vector<uint32_t> active_tris;   // triangles with an active corner
+    std::vector<uint32_t> fixed_tris;    // other triangles not bound to one single joint
+    std::vector<uint32_t> rigid_tris;    // triangles bound wholly to one joint (explicit fallback)
+    std::vector<RigidGroup> rigid;
+  };
 
+  CorrectionSkip admissible(double current, double target) const;
+  double fixed_volume6(const Part& part, const Pose& pose, const double* welded, const double* origin) const;
+  CorrectionSkip correct_axis(const Part& part, double target, const Pose& pose, double* welded, Workspace& ws) const;
+  CorrectionSkip correct_normal(const Part& part, double target, const Pose& pose, double* welded, Workspace& ws) const;
+
+  const Character& ch_;
   const Topology& topo_;
   CorrectionOptions options_;
-  std::vector<double> gamma_;  // per welded vertex
+  std::vector<double> gamma_;   // per welded vertex
+  std::vector<Part> parts_;     // per component (empty for open ones)
   std::vector<std::string> warnings_;
 };
 
 /// gamma = (1 - w^q)^p for the largest skin weight w of a vertex.
 double joint_gamma(double w_max, double p, double q);
-
-/// Volume gradient of the triangles (welded triples) along `axis` (0 x, 1 y,
-/// 2 z): g_i = dV/dx_i, which depends only on the other two coordinates.
-/// Accumulated into `g` (one double per welded vertex, zeroed by the caller),
-/// with coordinates relative to `origin`; then V = <g, x - origin> exactly.
-void axis_gradient(const uint32_t* triangles, size_t count, const double* positions, const double* origin,
-                     int axis, double* g);
 
 }  // namespace volskin

@@ -90,6 +90,7 @@ std::string describe(const Character& ch, const Topology& topo, bool exact) {
          std::to_string(c.triangle_count) + " triangles, ";
     if (c.closed) {
       const double v = exact ? exact_volumes[closed_index] : c.rest_volume;
+      if (c.cap_triangles) s += "capped with " + std::to_string(c.cap_triangles) + " virtual triangles, ";
       s += "closed, rest volume " + num(v) + (exact ? " (exact)" : "") + (v < 0 ? " (negative: faces point inward)" : "") + "\n";
       ++closed_index;
     } else {

@@ -6,6 +6,7 @@
 #include <numeric>
 #include <unordered_map>
 
+#include "volskin/hole_filling.h"
 #include "volskin/volume.h"
 
 namespace volskin {
@@ -92,7 +93,7 @@ void gather_welded(const Topology& topo, const double* positions, double* welded
   }
 }
 
-Topology build_topology(const Character& ch) {
+Topology build_topology(const Character& ch, bool close_holes) {
   Topology topo;
   const uint32_t nv = ch.vertex_count();
   topo.weld.assign(nv, 0);
@@ -185,13 +186,48 @@ Topology build_topology(const Character& ch) {
     if (c != UINT32_MAX) topo.component_vertices[topo.components[c].first_vertex + vfill[c]++] = w;
   }
 
-  // Rest areas (for area-weighted means) and classification.
+  for (Component& c : topo.components) classify(c, topo.component_triangles.data() + size_t(c.first_triangle) * 3);
+  if (close_holes) {
+    // Caps go at the end of each component's range, so its real triangles stay first.
+    std::vector<uint32_t> grouped;
+    grouped.reserve(topo.component_triangles.size());
+    uint32_t offset = 0;
+    for (Component& c : topo.components) {
+      const uint32_t* tris = topo.component_triangles.data() + size_t(c.first_triangle) * 3;
+      grouped.insert(grouped.end(), tris, tris + size_t(c.triangle_count) * 3);
+      std::vector<uint32_t> capped(tris, tris + size_t(c.triangle_count) * 3);
+      if (!c.closed && c.nonmanifold_edges == 0 && c.misoriented_edges == 0 &&
+          cap_boundary_loops(tris, c.triangle_count, topo.welded_rest.data(), capped)) {
+        // Keep the caps only if they really close the part (a flat strip capped
+        // on both sides, say, becomes non-manifold instead).
+        Component trial;
+        trial.triangle_count = uint32_t(capped.size() / 3);
+        classify(trial, capped.data());
+        if (trial.closed) {
+          grouped.insert(grouped.end(), capped.begin() + long(c.triangle_count) * 3, capped.end());
+          c.cap_triangles = trial.triangle_count - c.triangle_count;
+        }
+      }
+      c.first_triangle = offset;
+      c.triangle_count += c.cap_triangles;
+      offset += c.triangle_count;
+    }
+    topo.component_triangles.swap(grouped);
+    for (Component& c : topo.components)
+      if (c.cap_triangles) {
+        c.boundary_edges = c.nonmanifold_edges = c.misoriented_edges = 0;
+        c.open_reason.clear();
+        classify(c, topo.component_triangles.data() + size_t(c.first_triangle) * 3);
+      }
+  }
+
+  // Rest areas (for area-weighted means; real triangles only) and volumes.
   topo.vertex_area.assign(nw, 0.0);
   std::vector<uint32_t> per_instance(ch.instances.size(), 0);
   for (size_t ci = 0; ci < nc; ++ci) {
     Component& c = topo.components[ci];
     const uint32_t* tris = topo.component_triangles.data() + size_t(c.first_triangle) * 3;
-    for (uint32_t t = 0; t < c.triangle_count; ++t) {
+    for (uint32_t t = 0; t + c.cap_triangles < c.triangle_count; ++t) {
       const double* p0 = &topo.welded_rest[size_t(tris[t * 3]) * 3];
       const double* p1 = &topo.welded_rest[size_t(tris[t * 3 + 1]) * 3];
       const double* p2 = &topo.welded_rest[size_t(tris[t * 3 + 2]) * 3];
@@ -202,7 +238,6 @@ Topology build_topology(const Character& ch) {
       c.rest_area += area;
       for (int k = 0; k < 3; ++k) topo.vertex_area[tris[t * 3 + uint32_t(k)]] += area / 3;
     }
-    classify(c, tris);
     c.rest_volume = signed_volume(tris, c.triangle_count, topo.welded_rest.data());
     if (c.closed) topo.closed_components.push_back(uint32_t(ci));
     const Instance& inst = ch.instances[size_t(c.instance)];

@@ -20,6 +20,8 @@ struct Component {
   uint32_t boundary_edges = 0;       // edges used by one triangle
   uint32_t nonmanifold_edges = 0;    // edges used by three or more
   uint32_t misoriented_edges = 0;    // edges whose two triangles traverse it the same way
+  uint32_t cap_triangles = 0;        // virtual triangles closing boundary loops (--close-holes),
+                                     // the last ones of the component's range; never written out
   double rest_volume = 0;            // signed, bind pose (mesh as stored)
   double rest_area = 0;
   std::string label;                 // human-readable name for messages
@@ -44,7 +46,9 @@ struct Topology {
 };
 
 /// Welds, finds components, classifies them and measures their rest volumes.
-Topology build_topology(const Character& ch);
+/// With `close_holes`, an open component whose boundary is a set of simple
+/// loops is capped (hole_filling.h) and counts as closed.
+Topology build_topology(const Character& ch, bool close_holes = false);
 
 /// Copies each welded vertex's position (from its representative) into `welded`.
 void gather_welded(const Topology& topo, const double* positions, double* welded);
