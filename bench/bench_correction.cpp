@@ -3,7 +3,7 @@
 //     100k-vertex elbow (ratios measured in one run);
 //  2. how the joint weighting exponents (p, q) localise the displacement on the
 //     bundled elbow (share of |u| on vertices with w_max < 0.9, max and RMS |u|).
-// Usage: volskin_bench [ELBOW_GLTF] [RINGS SEGMENTS]
+// Usage: volskin_bench [ELBOW_GLTF] [RINGS SEGMENTS [CHARACTER]]
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -102,6 +102,8 @@ Character big_elbow(int rings, int segments) {
 
 double seconds_since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
 
+void evaluator_cost(const char* label, const Character& ch, int rounds);
+
 void cost(int rings, int segments) {
   const Character ch = big_elbow(rings, segments);
   const Topology topo = build_topology(ch);
@@ -115,6 +117,10 @@ void cost(int rings, int segments) {
   const VolumeCorrector axis(ch, topo, axis_opt), normal(ch, topo, normal_opt);
   VolumeCorrector::Workspace ws = axis.make_workspace();
   const double rest = topo.components[0].rest_volume;
+  // Only the copies of vertices free to move need writing back.
+  std::vector<uint32_t> moving;
+  for (uint32_t v = 0; v < ch.vertex_count(); ++v)
+    if (axis.gamma()[topo.weld[v]] > 0) moving.push_back(v);
 
   // Interleave the variants round by round so machine noise hits them alike.
   double t_plain = 0, t_axis = 0, t_normal = 0;
@@ -130,7 +136,7 @@ void cost(int rings, int segments) {
         // What a corrected frame adds: gather to the welded mesh, solve, scatter back.
         gather_welded(topo, pos.data(), welded.data());
         (variant == 1 ? axis : normal).correct(topo.closed_components[0], rest, pose, welded.data(), ws);
-        for (uint32_t v = 0; v < ch.vertex_count(); ++v)
+        for (uint32_t v : moving)
           std::copy(welded.begin() + long(topo.weld[v]) * 3, welded.begin() + long(topo.weld[v]) * 3 + 3, pos.begin() + long(v) * 3);
       }
       (variant == 0 ? t_plain : variant == 1 ? t_axis : t_normal) += seconds_since(start);
@@ -140,6 +146,35 @@ void cost(int rings, int segments) {
   std::printf("  plain LBS frame        %8.3f ms\n", 1e3 * t_plain / frames);
   std::printf("  LBS + axis correction  %8.3f ms   ratio %.2f\n", 1e3 * t_axis / frames, t_axis / t_plain);
   std::printf("  LBS + normal correction%8.3f ms   ratio %.2f\n", 1e3 * t_normal / frames, t_normal / t_plain);
+  std::printf("  (%zu of %u vertices free to move with joint weighting p = q = %g)\n", moving.size(), ch.vertex_count(),
+              axis_opt.p);
+  evaluator_cost("generated elbow", ch, 5);
+}
+
+// Whole frames as `volskin bake --oracle off --format none` runs them: pose,
+// skin, volumes, target, correction, displacement statistics.
+void evaluator_cost(const char* label, const Character& ch, int rounds) {
+  const Topology topo = build_topology(ch);
+  CorrectionOptions axis_opt, normal_opt;
+  normal_opt.method = CorrectionMethod::Normal;
+  const VolumeCorrector axis(ch, topo, axis_opt), normal(ch, topo, normal_opt);
+  FrameEvaluator e_plain(ch, topo, nullptr, false), e_axis(ch, topo, &axis, false), e_normal(ch, topo, &normal, false);
+  const Clip& clip = ch.clips[0];
+  const auto times = frame_times(clip.start, clip.end, 30);
+  double t[3] = {0, 0, 0};
+  FrameRow row;
+  for (int round = 0; round < rounds; ++round) {
+    FrameEvaluator* evals[3] = {&e_plain, &e_axis, &e_normal};
+    for (int variant = 0; variant < 3; ++variant) {
+      const auto start = Clock::now();
+      for (double time : times) evals[variant]->evaluate(&clip, time, row);
+      t[variant] += seconds_since(start);
+    }
+  }
+  const double frames = double(rounds * times.size());
+  std::printf("whole frame (skin + measure%s), %s, %u vertices:\n", "", label, ch.vertex_count());
+  std::printf("  plain      %8.3f ms\n  axis       %8.3f ms   ratio %.2f\n  normal     %8.3f ms   ratio %.2f\n",
+              1e3 * t[0] / frames, 1e3 * t[1] / frames, t[1] / t[0], 1e3 * t[2] / frames, t[2] / t[0]);
 }
 
 void localisation(const std::string& elbow) {
@@ -193,6 +228,7 @@ int main(int argc, char** argv) {
   const std::string elbow = argc > 1 ? argv[1] : "testdata/elbow.gltf";
   const int rings = argc > 3 ? std::atoi(argv[2]) : 500, segments = argc > 3 ? std::atoi(argv[3]) : 200;
   cost(rings, segments);
+  if (argc > 4) evaluator_cost(argv[4], load_character(argv[4]), 3);
   localisation(elbow);
   return 0;
 }

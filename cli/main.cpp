@@ -57,7 +57,7 @@ int run(int argc, char** argv) {
       ->check(CLI::IsMember({"axis", "normal", "none"}));
   bake->add_option("--weighting", weighting, "Who moves: uniform or joint (default joint)")
       ->check(CLI::IsMember({"uniform", "joint"}));
-  bake->add_option("--p", bo.correction.p, "Joint weighting gamma = (1 - w_max^q)^p: exponent p (default 1)");
+  bake->add_option("--p", bo.correction.p, "Joint weighting gamma = (1 - w_max^q)^p: exponent p (default 2)");
   bake->add_option("--q", bo.correction.q, "Joint weighting exponent q (default 2)");
   bake->add_option("--smooth", bo.correction.smooth_iterations,
                    "Laplacian smoothing iterations of gamma over the rest mesh (default 0)");

@@ -1,16 +1,22 @@
 #!/usr/bin/env bash
 # One command from a fresh clone: install, build (Release), bake the bundled
-# collapsing-elbow character and print its volume per frame.
+# collapsing-elbow character with and without volume correction, and print the
+# volume drift of both side by side (CGAL exact volumes of the written frames).
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 "$root/scripts/setup.sh" "$root/build" -DVOLSKIN_BUILD_TESTS=OFF
 
-out="$root/out/elbow"
-"$root/build/bin/volskin" bake "$root/testdata/elbow.gltf" -o "$out" --force
+volskin="$root/build/bin/volskin"
+plain="$root/out/elbow_lbs"
+corrected="$root/out/elbow_corrected"
+"$volskin" bake "$root/testdata/elbow.gltf" -o "$plain" --force --correction none
+"$volskin" bake "$root/testdata/elbow.gltf" -o "$corrected" --force
 
 echo
-echo "Volume of the elbow per frame (plain linear blend skinning), CGAL exact:"
-awk -F, 'NR == 1 { printf "%6s %8s %14s %14s %12s\n", "frame", "time", "target", "exact", "drift" ; next }
-         (NR - 2) % 5 == 0 { printf "%6d %8.3f %14.9f %14.9f %+11.4f%%\n", $1, $2, $4, $9, 100 * $10 }' "$out/volume.csv"
+echo "Elbow bending 0 -> 120 deg: volume drift per frame, V / V_target - 1 (CGAL exact, on the written OBJ)"
+printf "%6s %7s %16s %16s %12s\n" frame time "plain LBS" corrected "max |u| (m)"
+paste -d, "$plain/volume.csv" "$corrected/volume.csv" |
+  awk -F, 'NR > 1 && (NR - 2) % 5 == 0 { printf "%6d %7.3f %+15.4f%% %+15.2e%% %12.5f\n", $1, $2, 100 * $10, 100 * $22, $23 }'
 echo
-echo "Frames: $out/frame_*.obj   Report: $out/volume.csv"
+echo "Frames: $corrected/frame_*.obj (corrected), $plain/frame_*.obj (plain LBS)"
+echo "Reports: $corrected/volume.csv, $plain/volume.csv"

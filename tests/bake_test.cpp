@@ -11,6 +11,7 @@
 #include "volskin/gltf_reader.h"
 #include "volskin/skinning.h"
 #include "volskin/topology.h"
+#include "volskin/volume.h"
 
 using namespace volskin;
 
@@ -71,6 +72,23 @@ TEST_CASE("joint scale keys scale the target volume by det(A)") {
   CHECK(row.skinned_volume == doctest::Approx(3.0).epsilon(1e-15));
   CHECK(row.exact_volume == doctest::Approx(3.0).epsilon(1e-15));
   CHECK(std::abs(row.skinned_drift) < 1e-15);
+}
+
+TEST_CASE("the precomputed joint shares give the same target volume as the per-vertex mean") {
+  if (!test::shared_assets_available("target volume shares on CesiumMan")) return;
+  const Character ch = load_character(test::asset("CesiumMan/glTF-Binary/CesiumMan.glb"));
+  const Topology topo = build_topology(ch);
+  Pose pose = make_pose(ch);
+  std::vector<double> dets(size_t(ch.joint_count));
+  for (double t : {0.1, 0.9, 1.7}) {
+    sample_clip(ch, &ch.clips[0], t, pose);
+    evaluate_skeleton(ch, pose);
+    joint_determinants(ch, pose, dets.data());
+    double mean = 0;
+    for (const auto& [j, share] : joint_area_shares(ch, topo, 0)) mean += share * dets[j];
+    CHECK(topo.components[0].rest_volume * mean == doctest::Approx(target_volume(ch, topo, 0, dets.data())).epsilon(1e-14));
+    CHECK(mean != 1.0);  // CesiumMan's clip has scale keys
+  }
 }
 
 namespace {

@@ -33,7 +33,10 @@ FrameEvaluator::FrameEvaluator(const Character& ch, const Topology& topo, const 
   exact_.assign(topo.closed_components.size(), NAN);
   components_.resize(topo.closed_components.size());
   closed_index_.assign(topo.components.size(), UINT32_MAX);
-  for (size_t i = 0; i < topo.closed_components.size(); ++i) closed_index_[topo.closed_components[i]] = uint32_t(i);
+  for (size_t i = 0; i < topo.closed_components.size(); ++i) {
+    closed_index_[topo.closed_components[i]] = uint32_t(i);
+    shares_.push_back(joint_area_shares(ch, topo, topo.closed_components[i]));
+  }
   for (uint32_t v = 0; v < ch.vertex_count(); ++v) {
     const uint32_t c = topo.welded_component[topo.weld[v]];
     if (c != UINT32_MAX && closed_index_[c] != UINT32_MAX) ++components_[closed_index_[c]].vertices;
@@ -92,8 +95,9 @@ void FrameEvaluator::evaluate(const Clip* clip, double time, FrameRow& row) {
       case ReferenceVolume::Scaled: {
         // Morph targets are deliberate shape changes, like scale keys: the
         // reference follows the morphed bind mesh.
-        const double morphed = morphed_rest_volume(c);
-        r.target = target_volume(ch_, topo_, ci, dets_.data()) * (c.rest_volume != 0 ? morphed / c.rest_volume : 1.0);
+        double mean_det = shares_[i].empty() ? 1.0 : 0.0;
+        for (const auto& [joint, share] : shares_[i]) mean_det += share * dets_[joint];
+        r.target = morphed_rest_volume(c) * mean_det;
         break;
       }
       case ReferenceVolume::Bind: r.target = c.rest_volume; break;

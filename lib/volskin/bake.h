@@ -102,7 +102,8 @@ private:
   Pose pose_;
   std::vector<double> positions_, welded_, normals_, normal_scratch_, dets_, exact_, morphed_rest_;
   std::vector<ComponentRow> components_;
-  std::vector<uint32_t> closed_index_;  // component -> index in closed_components, or UINT32_MAX
+  std::vector<uint32_t> closed_index_;
+  std::vector<std::vector<std::pair<uint32_t, double>>> shares_;  // per closed component: joint_area_shares  // component -> index in closed_components, or UINT32_MAX
   std::unique_ptr<VolumeCorrector::Workspace> workspace_;
   std::unique_ptr<ExactVolume> oracle_;
   bool normals_valid_ = false;

@@ -155,7 +155,7 @@ VolumeCorrector::Workspace VolumeCorrector::make_workspace() const {
 
 CorrectionSkip VolumeCorrector::admissible(double current, double target) const {
   const double dv = target - current;
-  if (std::abs(dv) <= 1e-15 * std::abs(target)) return CorrectionSkip::AtTarget;
+  if (std::abs(dv) <= 1e-14 * std::abs(target)) return CorrectionSkip::AtTarget;  // rounding level
   if (target != 0 && (current > 0) != (target > 0)) return CorrectionSkip::SignFlip;
   if (std::abs(dv) > options_.max_change * std::abs(target)) return CorrectionSkip::TooLarge;
   return CorrectionSkip::None;
@@ -198,23 +198,28 @@ CorrectionSkip VolumeCorrector::correct_axis(const Part& part, double target, co
   const double fixed6 = fixed_volume6(part, pose, welded, origin);
   const double target6 = 6 * target;
   double* g = ws.gradient.data();
-  for (int axis = 0; axis < 3; ++axis) {
+  // x, then y, then z. An axis along which no free vertex can change the volume
+  // (a straight cylinder along x has no x-gradient on its sides) passes its
+  // share on; a fourth to sixth pass only runs if such an axis left a residual.
+  bool moved = false;
+  for (int pass = 0; pass < 6; ++pass) {
+    const int axis = pass % 3;
     for (uint32_t w : part.touched) g[w] = 0;
     const double volume6 = fixed6 + axis_pass(part.active_tris.data(), part.active_tris.size() / 3, welded, origin, axis, g);
-    if (axis == 0) {
-      const CorrectionSkip skip = admissible(volume6 / 6, target);
-      if (skip != CorrectionSkip::None) return skip;
-    }
+    const CorrectionSkip state = admissible(volume6 / 6, target);
+    if (pass == 0 && state != CorrectionSkip::None) return state;
+    if (pass >= 3 && state == CorrectionSkip::AtTarget) break;
     double norm = 0;
     for (uint32_t w : part.active) norm += gamma_[w] * g[w] * g[w];
-    if (!(norm > 0)) return CorrectionSkip::NoFreedom;
+    if (!(norm > 0)) continue;
     // V is linear in this axis (gradient g / 6), so u = lambda gamma g meets
     // the share exactly: dV/3, then half of what is left, then all of it, so
     // the rounding of earlier passes is absorbed.
-    const double lambda = (target6 - volume6) / double(3 - axis) / norm;
+    const double lambda = (target6 - volume6) / double(pass < 3 ? 3 - axis : 1) / norm;
     for (uint32_t w : part.active) welded[w * 3 + uint32_t(axis)] += lambda * gamma_[w] * g[w];
+    moved = true;
   }
-  return CorrectionSkip::None;
+  return moved ? CorrectionSkip::None : CorrectionSkip::NoFreedom;
 }
 
 CorrectionSkip VolumeCorrector::correct_normal(const Part& part, double target, const Pose& pose, double* welded,

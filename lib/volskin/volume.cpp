@@ -39,4 +39,23 @@ double target_volume(const Character& ch, const Topology& topo, size_t ci, const
   return area > 0 ? c.rest_volume * (weighted / area) : c.rest_volume;
 }
 
+std::vector<std::pair<uint32_t, double>> joint_area_shares(const Character& ch, const Topology& topo, size_t ci) {
+  const Component& c = topo.components[ci];
+  const size_t width = size_t(ch.influences_per_vertex);
+  std::vector<double> share(size_t(ch.joint_count), 0.0);
+  double area = 0;
+  for (uint32_t k = 0; k < c.vertex_count; ++k) {
+    const uint32_t w = topo.component_vertices[c.first_vertex + k];
+    const uint32_t v = topo.representative[w];
+    for (size_t i = 0; i < width; ++i)
+      share[ch.influence_joints[v * width + i]] += topo.vertex_area[w] * ch.influence_weights[v * width + i];
+    area += topo.vertex_area[w];
+  }
+  std::vector<std::pair<uint32_t, double>> out;
+  for (size_t j = 0; j < share.size(); ++j)
+    if (share[j] != 0) out.emplace_back(uint32_t(j), share[j] / area);
+  if (out.empty() || !(area > 0)) return {};  // no area: the rest volume stands
+  return out;
+}
+
 }  // namespace volskin

@@ -4,6 +4,8 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <utility>
+#include <vector>
 
 #include "volskin/character.h"
 #include "volskin/pose.h"
@@ -25,5 +27,10 @@ void joint_determinants(const Character& ch, const Pose& pose, double* dets);
 /// over its vertices of sum_j w_j det(A_j). Rigid motions leave it at the rest
 /// volume; joint scale keys scale it.
 double target_volume(const Character& ch, const Topology& topo, size_t c, const double* joint_dets);
+
+/// The same mean, precomputed: for component `c`, pairs (joint, share) with
+/// share = sum over its vertices of area * w_j / total area, so that
+/// target = rest_volume * sum share * det(A_j) costs one term per joint.
+std::vector<std::pair<uint32_t, double>> joint_area_shares(const Character& ch, const Topology& topo, size_t c);
 
 }  // namespace volskin
