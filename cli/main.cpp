@@ -8,6 +8,8 @@
 #include <iostream>
 
 #include "volskin/bake.h"
+#include "volskin/diff.h"
+#include "volskin/file_util.h"
 #include "volskin/errors.h"
 #include "volskin/gltf_reader.h"
 #include "volskin/info.h"
@@ -29,6 +31,18 @@ struct Progress {
     std::fflush(stderr);
   }
 };
+
+void print_diff(const volskin::DiffResult& r, const volskin::DiffOptions& opt) {
+  for (const auto& d : r.differences) std::printf("differs: %s\n", d.c_str());
+  if (!r.frames.empty()) {
+    const volskin::FrameDiff& w = r.frames[r.worst_frame];
+    std::printf("%zu frames compared; worst frame %zu: max distance %.3g, rms %.3g, volume difference %.3g, drift "
+                "difference %.3g\n",
+                r.frames.size(), w.frame, w.max_distance, w.rms_distance, w.volume_difference, w.drift_difference);
+  }
+  std::printf("%s (tolerances: position %g, volume %g relative)\n",
+              r.within_tolerance ? "within tolerance" : "DIFFERENT", opt.tolerance_position, opt.tolerance_volume);
+}
 
 void print_warnings(const std::vector<std::string>& warnings) {
   for (const auto& w : warnings) std::cerr << "warning: " << w << "\n";
@@ -72,6 +86,24 @@ int run(int argc, char** argv) {
   bake->add_flag("--force", bo.force, "Write into a non-empty output folder, replacing earlier frames");
   bake->add_flag("-q,--quiet", quiet, "No progress or summary");
 
+  std::string check_golden;
+  bake->add_option("--check", check_golden, "After baking, diff the output against this golden bake (exit 1 if it differs)");
+
+  std::string diff_a, diff_b, diff_csv;
+  volskin::DiffOptions diff_opt;
+  CLI::App* diff = app.add_subcommand(
+      "diff", "Compare two bakes (folders of OBJ/glb frames with volume.csv), two reports or two frame files.\n"
+              "Exit code as diff(1): 0 within tolerance, 1 differs, 2 trouble");
+  diff->add_option("A", diff_a, "First bake folder, report (.csv) or frame file")->required();
+  diff->add_option("B", diff_b, "Second bake folder, report (.csv) or frame file")->required();
+  diff->add_option("--tolerance-position", diff_opt.tolerance_position,
+                   "Largest vertex distance allowed, in scene units (default 1e-6)");
+  diff->add_option("--tolerance-volume", diff_opt.tolerance_volume,
+                   "Largest relative volume difference allowed (default 1e-6)");
+  diff->add_option("--csv", diff_csv, "Write the per-frame table to this CSV file");
+  bool diff_quiet = false;
+  diff->add_flag("-q,--quiet", diff_quiet, "Print nothing; the exit code tells");
+
   std::string info_input;
   bool info_fast = false;
   CLI::App* info = app.add_subcommand("info", "Describe a character: meshes, skins, animations, components");
@@ -85,6 +117,13 @@ int run(int argc, char** argv) {
   } catch (const CLI::ParseError& e) {
     const int code = app.exit(e);
     return code == 0 ? 0 : 2;
+  }
+
+  if (diff->parsed()) {
+    const volskin::DiffResult r = volskin::diff_bakes(diff_a, diff_b, diff_opt);
+    if (!diff_csv.empty()) volskin::write_file_atomic(diff_csv, volskin::format_diff_csv(r));
+    if (!diff_quiet) print_diff(r, diff_opt);
+    return r.within_tolerance ? 0 : 1;
   }
 
   if (info->parsed()) {
@@ -118,12 +157,20 @@ int run(int argc, char** argv) {
                 bo.format == volskin::OutputFormat::Obj ? ", frames in " : "",
                 bo.format == volskin::OutputFormat::Obj ? bo.output_dir.c_str() : "");
   }
+  if (!check_golden.empty()) {
+    volskin::DiffOptions opt;
+    const volskin::DiffResult r = volskin::diff_bakes(check_golden, bo.output_dir.empty() ? bo.report_path : bo.output_dir, opt);
+    if (!quiet) print_diff(r, opt);
+    return r.within_tolerance ? 0 : 1;
+  }
   return 0;
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
+  // For `diff`, 1 means "differs" (as diff(1)): any failure is trouble, 2.
+  const bool diffing = argc > 1 && std::string(argv[1]) == "diff";
   try {
     return run(argc, argv);
   } catch (const volskin::InputError& e) {
@@ -134,9 +181,9 @@ int main(int argc, char** argv) {
     return 2;
   } catch (const std::bad_alloc&) {
     std::cerr << "volskin: internal error: out of memory\n";
-    return 1;
+    return diffing ? 2 : 1;
   } catch (const std::exception& e) {
     std::cerr << "volskin: internal error: " << e.what() << "\n";
-    return 1;
+    return diffing ? 2 : 1;
   }
 }

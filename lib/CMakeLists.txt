@@ -10,8 +10,10 @@ add_library(volskin STATIC
   volskin/animation.cpp
   volskin/bake.cpp
   volskin/correction.cpp
+  volskin/diff.cpp
   volskin/file_util.cpp
   volskin/float_format.cpp
+  volskin/frame_reader.cpp
   volskin/gltf_diagnose.cpp
   volskin/gltf_reader.cpp
   volskin/info.cpp

@@ -11,6 +11,7 @@ add_executable(volskin_tests
   bake_test.cpp
   cli_test.cpp
   correction_test.cpp
+  diff_test.cpp
 )
 target_link_libraries(volskin_tests PRIVATE volskin doctest::doctest)
 target_compile_definitions(volskin_tests PRIVATE

@@ -126,10 +126,10 @@ AccessorData read_accessor(const tinygltf::Model& model, int index, const std::s
     throw InputError(file, where + ".componentType",
                      "invalid componentType " + std::to_string(acc.componentType));
   if (acc.count == 0) throw InputError(file, where + ".count", "must be at least 1");
-  if (acc.count > kMaxAccessorElements)
+  if (acc.count > kMaxAccessorElements / size_t(out.components))
     throw InputError(file, where + ".count",
                      std::to_string(acc.count) + " elements is beyond the supported limit of " +
-                         std::to_string(kMaxAccessorElements));
+                         std::to_string(kMaxAccessorElements / size_t(out.components)) + " for this type");
   out.count = acc.count;
   out.component_type = acc.componentType;
   out.normalized = acc.normalized;

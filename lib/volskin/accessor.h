@@ -20,8 +20,8 @@ struct AccessorData {
   std::vector<double> values;  // count * components, normalised integers mapped to [0,1] / [-1,1]
 };
 
-/// Upper bound on elements in one accessor: a file that declares more is refused
-/// before anything is allocated.
+/// Upper bound on the numbers (elements x components) in one accessor: a file
+/// that declares more is refused before anything is allocated (1 GiB of doubles).
 constexpr size_t kMaxAccessorElements = size_t(1) << 27;
 
 /// Reads accessor `index`. `usage` names where it is referenced (a glTF field

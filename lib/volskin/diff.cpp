@@ -1,0 +1,179 @@
+#include "volskin/diff.h"
+
+#include <algorithm>
+#include <filesystem>
+#include <map>
+
+#include "volskin/errors.h"
+#include "volskin/float_format.h"
+#include "volskin/frame_reader.h"
+#include "volskin/report.h"
+
+namespace fs = std::filesystem;
+
+namespace volskin {
+namespace {
+
+// What one side of a diff holds: frame files by index and/or a report.
+struct Side {
+  std::map<size_t, std::string> frames;
+  std::vector<FrameRow> report;
+  bool has_report = false;
+};
+
+bool parse_frame_name(const std::string& name, size_t& index) {
+  // frame_NNNN.obj / frame_NNNN.glb
+  if (name.rfind("frame_", 0) != 0) return false;
+  const size_t dot = name.find('.', 6);
+  if (dot == std::string::npos || dot == 6) return false;
+  const std::string ext = name.substr(dot);
+  if (ext != ".obj" && ext != ".glb") return false;
+  for (size_t i = 6; i < dot; ++i)
+    if (name[i] < '0' || name[i] > '9') return false;
+  index = std::stoul(name.substr(6, dot - 6));
+  return true;
+}
+
+Side open_side(const std::string& path) {
+  Side side;
+  std::error_code ec;
+  if (fs::is_directory(path, ec)) {
+    for (const auto& e : fs::directory_iterator(path, ec)) {
+      size_t k;
+      const std::string name = e.path().filename().string();
+      if (e.is_regular_file() && parse_frame_name(name, k)) {
+        if (side.frames.count(k))
+          throw InputError(path, "", "two frame files for frame " + std::to_string(k) + " (" + name + " and " +
+                                         fs::path(side.frames[k]).filename().string() + ")");
+        side.frames[k] = e.path().string();
+      }
+    }
+    const fs::path csv = fs::path(path) / "volume.csv";
+    if (fs::exists(csv, ec)) {
+      side.report = read_report(csv.string());
+      side.has_report = true;
+    }
+    if (side.frames.empty() && !side.has_report)
+      throw InputError(path, "", "no frame_NNNN.obj/.glb files and no volume.csv: not a volskin bake folder");
+    return side;
+  }
+  if (!fs::exists(path, ec)) throw InputError(path, "", "does not exist");
+  if (path.size() >= 4 && path.compare(path.size() - 4, 4, ".csv") == 0) {
+    side.report = read_report(path);
+    side.has_report = true;
+  } else {
+    side.frames[0] = path;
+  }
+  return side;
+}
+
+const FrameRow* row_for(const Side& s, size_t k) {
+  for (const FrameRow& r : s.report)
+    if (r.frame == k) return &r;
+  return nullptr;
+}
+
+// The volume a report row stands for: the exact one when it was computed.
+double row_volume(const FrameRow& r) { return std::isnan(r.exact_volume) ? r.corrected_volume : r.exact_volume; }
+double row_drift(const FrameRow& r) { return std::isnan(r.exact_drift) ? r.corrected_drift : r.exact_drift; }
+
+}  // namespace
+
+DiffResult diff_bakes(const std::string& a_path, const std::string& b_path, const DiffOptions& opt) {
+  const Side a = open_side(a_path), b = open_side(b_path);
+  DiffResult result;
+  auto differ = [&](const std::string& what) {
+    result.differences.push_back(what);
+    result.within_tolerance = false;
+  };
+  const bool geometry = !a.frames.empty() && !b.frames.empty();
+  const bool reports = a.has_report && b.has_report;
+  if (!geometry && !reports)
+    throw InputError(a_path, "", "nothing to compare with " + b_path + " (one side has only frames, the other only a report)");
+
+  std::vector<size_t> indices;
+  if (geometry) {
+    if (a.frames.size() != b.frames.size())
+      differ("frame count differs: " + std::to_string(a.frames.size()) + " vs " + std::to_string(b.frames.size()));
+    for (const auto& [k, path] : a.frames)
+      if (b.frames.count(k)) indices.push_back(k);
+      else differ("frame " + std::to_string(k) + " only in " + a_path);
+    for (const auto& [k, path] : b.frames)
+      if (!a.frames.count(k)) differ("frame " + std::to_string(k) + " only in " + b_path);
+  } else {
+    if (a.report.size() != b.report.size())
+      differ("frame count differs: " + std::to_string(a.report.size()) + " vs " + std::to_string(b.report.size()));
+    for (const FrameRow& r : a.report)
+      if (row_for(b, r.frame)) indices.push_back(r.frame);
+  }
+
+  double worst_distance = -1, worst_volume = -1;
+  for (size_t k : indices) {
+    FrameDiff d;
+    d.frame = k;
+    if (geometry) {
+      const ObjMesh ma = read_frame(a.frames.at(k)), mb = read_frame(b.frames.at(k));
+      if (ma.positions.size() != mb.positions.size()) {
+        d.problem = "vertex count differs: " + std::to_string(ma.positions.size() / 3) + " vs " +
+                    std::to_string(mb.positions.size() / 3);
+      } else if (ma.triangles != mb.triangles) {
+        d.problem = "topology differs (" + std::to_string(ma.triangles.size() / 3) + " vs " +
+                    std::to_string(mb.triangles.size() / 3) + " triangles)";
+      } else {
+        double mx = 0, sq = 0;
+        for (size_t i = 0; i < ma.positions.size(); i += 3) {
+          const double dx = mb.positions[i] - ma.positions[i], dy = mb.positions[i + 1] - ma.positions[i + 1],
+                       dz = mb.positions[i + 2] - ma.positions[i + 2];
+          const double d2 = dx * dx + dy * dy + dz * dz;
+          mx = std::max(mx, d2);
+          sq += d2;
+        }
+        d.max_distance = std::sqrt(mx);
+        d.rms_distance = ma.positions.empty() ? 0 : std::sqrt(sq / double(ma.positions.size() / 3));
+      }
+      if (d.problem.empty() && !reports) {
+        d.volume_a = frame_volume(ma);
+        d.volume_b = frame_volume(mb);
+      }
+    }
+    if (reports) {
+      const FrameRow* ra = row_for(a, k);
+      const FrameRow* rb = row_for(b, k);
+      if (ra && rb) {
+        d.volume_a = row_volume(*ra), d.volume_b = row_volume(*rb);
+        d.drift_a = row_drift(*ra), d.drift_b = row_drift(*rb);
+        d.drift_difference = d.drift_b - d.drift_a;
+      }
+    }
+    if (!std::isnan(d.volume_a) && !std::isnan(d.volume_b))
+      d.volume_difference = d.volume_a != 0 ? (d.volume_b - d.volume_a) / std::abs(d.volume_a) : d.volume_b - d.volume_a;
+    if (!d.problem.empty()) differ("frame " + std::to_string(k) + ": " + d.problem);
+    if (d.max_distance > opt.tolerance_position) result.within_tolerance = false;
+    if (std::abs(d.volume_difference) > opt.tolerance_volume) result.within_tolerance = false;
+    if (std::isnan(d.volume_a) != std::isnan(d.volume_b)) differ("frame " + std::to_string(k) + ": volume defined on one side only");
+    const double dist = std::isnan(d.max_distance) ? -1 : d.max_distance;
+    const double vol = std::isnan(d.volume_difference) ? -1 : std::abs(d.volume_difference);
+    if (dist > worst_distance || (dist == worst_distance && vol > worst_volume)) {
+      worst_distance = dist, worst_volume = vol;
+      result.worst_frame = result.frames.size();
+    }
+    result.frames.push_back(d);
+  }
+  return result;
+}
+
+std::string format_diff_csv(const DiffResult& r) {
+  std::string s = "frame,max_distance,rms_distance,volume_a,volume_b,volume_difference,drift_a,drift_b,drift_difference,problem\n";
+  for (const FrameDiff& d : r.frames) {
+    s += std::to_string(d.frame);
+    for (double x : {d.max_distance, d.rms_distance, d.volume_a, d.volume_b, d.volume_difference, d.drift_a, d.drift_b,
+                     d.drift_difference}) {
+      s += ',';
+      append_optional(s, x);
+    }
+    s += ",\"" + d.problem + "\"\n";
+  }
+  return s;
+}
+
+}  // namespace volskin
