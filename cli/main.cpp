@@ -3,7 +3,9 @@
 #include <unistd.h>
 
 #include <CLI/CLI.hpp>
+#include <atomic>
 #include <chrono>
+#include <csignal>
 #include <cstdio>
 #include <iostream>
 
@@ -16,6 +18,9 @@
 #include "volskin/topology.h"
 
 namespace {
+
+std::atomic<bool> g_cancel{false};
+extern "C" void on_signal(int) { g_cancel = true; }
 
 struct Progress {
   bool enabled = false;
@@ -143,6 +148,10 @@ int run(int argc, char** argv) {
                  : reference == "first-frame" ? volskin::ReferenceVolume::FirstFrame
                                               : volskin::ReferenceVolume::Scaled;
   const volskin::Character ch = volskin::load_character(bake_input);
+  // Ctrl-C stops between frames: every frame file is complete or absent.
+  bo.cancel = &g_cancel;
+  std::signal(SIGINT, on_signal);
+  std::signal(SIGTERM, on_signal);
   Progress progress;
   progress.enabled = !quiet && ::isatty(STDERR_FILENO);
   const volskin::BakeSummary s =
@@ -176,6 +185,9 @@ int main(int argc, char** argv) {
   } catch (const volskin::InputError& e) {
     std::cerr << "volskin: error: " << e.what() << "\n";
     return 2;
+  } catch (const volskin::Interrupted&) {
+    std::cerr << "\nvolskin: interrupted; the frames written are complete, no report was written\n";
+    return 130;
   } catch (const volskin::OutputError& e) {
     std::cerr << "volskin: error: " << e.what() << "\n";
     return 2;

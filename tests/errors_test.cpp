@@ -4,6 +4,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <unistd.h>
 
 #include "test_support.h"
 #include "volskin/errors.h"
@@ -90,5 +91,77 @@ TEST_CASE("every truncated prefix of a small .glb is refused cleanly") {
     CAPTURE(n);
     std::ofstream(path, std::ios::binary).write(full.data(), long(n));
     CHECK_THROWS_AS(load_character(path), InputError);
+  }
+}
+
+TEST_CASE("every truncated prefix of an external .bin is refused cleanly") {
+  // elbow.gltf with its buffer cut short at every length near the ends and on a
+  // stride through the middle: a missing-bytes message naming buffers[0].
+  const std::string bin = read_file(test::testdata("elbow.bin"));
+  const std::string gltf = read_file(test::testdata("elbow.gltf"));
+  const std::string dir = test::scratch_dir("bin_prefix");
+  std::ofstream(dir + "/elbow.gltf", std::ios::binary) << gltf;
+  for (size_t n = 0; n < bin.size(); n += (n < 64 || n + 64 > bin.size()) ? 1 : 211) {
+    CAPTURE(n);
+    std::ofstream(dir + "/elbow.bin", std::ios::binary).write(bin.data(), long(n));
+    std::string message;
+    try {
+      load_character(dir + "/elbow.gltf");
+    } catch (const InputError& e) {
+      message = e.what();
+    }
+    CHECK(message.find("buffers[0]") != std::string::npos);
+  }
+}
+
+TEST_CASE("an unwritable output folder is a clear error (exit 2) and leaves nothing behind") {
+  if (::geteuid() == 0) {
+    // root ignores permission bits; a path under a regular file fails for everyone.
+    const std::string dir = test::scratch_dir("unwritable");
+    std::ofstream(dir + "/file") << "x";
+    std::string out;
+    CHECK(test::run_cli("bake \"" + test::testdata("elbow.gltf") + "\" -o \"" + dir + "/file/out\"", &out) == 2);
+    CHECK(out.find(dir + "/file/out") != std::string::npos);
+  }
+  const std::string dir = test::scratch_dir("readonly");
+  std::filesystem::permissions(dir, std::filesystem::perms::owner_read | std::filesystem::perms::owner_exec);
+  std::string out;
+  const int code = test::run_cli("bake \"" + test::testdata("elbow.gltf") + "\" -o \"" + dir + "\" --force", &out);
+  std::filesystem::permissions(dir, std::filesystem::perms::owner_all);
+  if (::geteuid() == 0) {
+    // As root the folder is writable after all: the bake succeeds.
+    CHECK(code == 0);
+  } else {
+    CHECK(code == 2);
+    CHECK(out.find("cannot write") != std::string::npos);
+    CHECK(std::filesystem::is_empty(dir));
+  }
+}
+
+TEST_CASE("a bake interrupted by SIGINT exits 130 and leaves only complete frames") {
+  const std::string dir = test::scratch_dir("interrupt");
+  // A long bake (CesiumMan-free: the elbow at a high rate), interrupted after it starts.
+  const std::string cmd = std::string("\"") + VOLSKIN_CLI + "\" bake \"" + test::testdata("elbow.gltf") + "\" -q --force --fps 3000 -o \"" + dir +
+                          "\" & pid=$!; sleep 0.5; kill -INT $pid; wait $pid; echo rc=$?";
+  FILE* p = popen(cmd.c_str(), "r");
+  REQUIRE(p);
+  char buf[256] = {0};
+  std::string out;
+  while (fgets(buf, sizeof buf, p)) out += buf;
+  pclose(p);
+  INFO(out);
+  if (out.find("rc=0") != std::string::npos) {
+    MESSAGE("the bake finished before the signal arrived; nothing to check");
+    return;
+  }
+  CHECK(out.find("rc=130") != std::string::npos);
+  CHECK_FALSE(std::filesystem::exists(dir + "/volume.csv"));
+  for (const auto& e : std::filesystem::directory_iterator(dir)) {
+    const std::string name = e.path().filename().string();
+    CAPTURE(name);
+    CHECK(name.find(".tmp") == std::string::npos);
+    const std::string text = read_file(e.path().string());
+    CHECK(text.size() > 1000);
+    CHECK(text.back() == '\n');  // complete: the last face line is whole
   }
 }

@@ -267,6 +267,7 @@ BakeSummary bake(const Character& ch, const BakeOptions& opt, const ProgressFn& 
       FrameEvaluator eval(ch, topo, corrector.get(), opt.oracle, opt.reference, first_frame);
       std::string buffer;
       for (size_t k; !stop && (k = next.fetch_add(1)) < times.size();) {
+        if (opt.cancel && opt.cancel->load()) throw Interrupted("interrupted");
         FrameRow& row = summary.rows[k];
         row.frame = k;
         eval.evaluate(clip, times[k], row);

@@ -3,6 +3,7 @@
 // output is the same bit for bit whatever the thread count.
 #pragma once
 
+#include <atomic>
 #include <functional>
 #include <memory>
 #include <string>
@@ -41,6 +42,7 @@ struct BakeOptions {
   ReferenceVolume reference = ReferenceVolume::Scaled;
   bool strict = false;             // an open component is an error
   bool close_holes = false;        // cap nearly-closed parts (virtual triangles, never written)
+  const std::atomic<bool>* cancel = nullptr;  // set (e.g. from a signal handler) to stop: throws Interrupted
 };
 
 struct BakeSummary {
@@ -60,7 +62,7 @@ struct BakeSummary {
 using ProgressFn = std::function<void(size_t, size_t)>;
 
 /// Checks options and output folder, then bakes. Throws InputError (bad
-/// options or input), OutputError (cannot write).
+/// options or input), OutputError (cannot write), Interrupted (cancelled).
 BakeSummary bake(const Character& ch, const BakeOptions& options, const ProgressFn& progress = {});
 
 /// Per closed component of one frame (topo.closed_components order).

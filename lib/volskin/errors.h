@@ -36,4 +36,11 @@ public:
   using std::runtime_error::runtime_error;
 };
 
+/// The caller asked the bake to stop (BakeOptions::cancel). Frames already
+/// written are complete; nothing partial is left.
+class Interrupted : public std::runtime_error {
+public:
+  using std::runtime_error::runtime_error;
+};
+
 }  // namespace volskin

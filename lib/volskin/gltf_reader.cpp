@@ -560,7 +560,10 @@ struct Reader {
 }  // namespace
 
 void read_gltf_model(const std::string& path, tinygltf::Model& model) {
-  const std::string bytes = read_file(path);
+  read_gltf_model_from_memory(read_file(path), path, model);
+}
+
+void read_gltf_model_from_memory(const std::string& bytes, const std::string& path, tinygltf::Model& model) {
   if (bytes.size() > size_t(UINT32_MAX)) throw InputError(path, "", "files over 4 GiB are not supported");
   const bool binary = bytes.size() >= 4 && std::memcmp(bytes.data(), "glTF", 4) == 0;
   std::string json = bytes;
@@ -597,6 +600,12 @@ Character character_from_model(const tinygltf::Model& model, const std::string& 
   r.read_instances();
   r.read_animations();
   return std::move(r.ch);
+}
+
+Character load_character_from_memory(const std::string& bytes, const std::string& path) {
+  tinygltf::Model model;
+  read_gltf_model_from_memory(bytes, path, model);
+  return character_from_model(model, path);
 }
 
 Character load_character(const std::string& path) {

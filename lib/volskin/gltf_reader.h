@@ -16,11 +16,16 @@ namespace volskin {
 /// naming the file when it cannot be read or parsed.
 void read_gltf_model(const std::string& path, tinygltf::Model& model);
 
+/// The same from bytes already in memory; `path` names them in messages and
+/// locates external buffers (relative to its folder).
+void read_gltf_model_from_memory(const std::string& bytes, const std::string& path, tinygltf::Model& model);
+
 /// Validates `model` and converts it to a Character. `path` is used in messages.
 /// Throws InputError naming the file, the glTF field and the problem.
 Character character_from_model(const tinygltf::Model& model, const std::string& path);
 
 /// read_gltf_model + character_from_model.
 Character load_character(const std::string& path);
+Character load_character_from_memory(const std::string& bytes, const std::string& path);
 
 }  // namespace volskin

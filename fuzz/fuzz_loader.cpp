@@ -1,0 +1,27 @@
+// libFuzzer target: any bytes through the glTF loader and validation, then
+// one skinned, corrected and measured frame. Build with -DVOLSKIN_FUZZ=ON
+// (clang); run e.g. build-fuzz/bin/volskin_fuzz_loader -max_total_time=600 corpus/
+#include <cstddef>
+#include <cstdint>
+#include <string>
+
+#include "volskin/bake.h"
+#include "volskin/errors.h"
+#include "volskin/gltf_reader.h"
+
+extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
+  const std::string bytes(reinterpret_cast<const char*>(data), size);
+  try {
+    const volskin::Character ch = volskin::load_character_from_memory(bytes, "/nonexistent/fuzz.glb");
+    const volskin::Topology topo = volskin::build_topology(ch, true);
+    volskin::CorrectionOptions co;
+    const volskin::VolumeCorrector corrector(ch, topo, co);
+    volskin::FrameEvaluator eval(ch, topo, &corrector, true);
+    volskin::FrameRow row;
+    const volskin::Clip* clip = ch.clips.empty() ? nullptr : &ch.clips[0];
+    eval.evaluate(clip, clip ? 0.5 * (clip->start + clip->end) : 0.0, row);
+  } catch (const volskin::InputError&) {
+    // A clean refusal is the expected outcome for most inputs.
+  }
+  return 0;
+}
