@@ -2,6 +2,7 @@
 // component, bit-for-bit plain skinning when off, localisation, degenerate cases.
 #include <doctest/doctest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 
@@ -333,4 +334,36 @@ TEST_CASE("open parts: left alone by default, an error with --strict, capped wit
   size_t faces = 0;
   for (size_t at = obj.find("\nf "); at != std::string::npos; at = obj.find("\nf ", at + 1)) ++faces;
   CHECK(faces == ch.triangle_count());
+}
+
+TEST_CASE("10 km from the origin the fast volume and the correction still agree with CGAL to 1e-9") {
+  Character ch = load_character(test::testdata("elbow.gltf"));
+  ch.nodes[1].translation = {10000.25, -3000.5, 7000.125};  // the root joint 'upper': the whole elbow moves
+  const Topology topo = build_topology(ch);
+  for (CorrectionMethod m : {CorrectionMethod::None, CorrectionMethod::Axis, CorrectionMethod::Normal}) {
+    CorrectionOptions co;
+    co.method = m;
+    const VolumeCorrector corrector(ch, topo, co);
+    FrameEvaluator eval(ch, topo, m == CorrectionMethod::None ? nullptr : &corrector, true);
+    for (double t : {0.0, 0.5, 1.0}) {
+      FrameRow row;
+      eval.evaluate(&ch.clips[0], t, row);
+      CHECK(std::abs(row.corrected_volume / row.exact_volume - 1) < 1e-9);
+      if (m != CorrectionMethod::None) CHECK(std::abs(row.exact_drift) < 1e-9);
+    }
+  }
+}
+
+TEST_CASE("--smooth spreads gamma over more vertices and stays exact") {
+  const Character ch = load_character(test::testdata("elbow.gltf"));
+  const Topology topo = build_topology(ch);
+  CorrectionOptions plain, smooth;
+  smooth.smooth_iterations = 5;
+  const VolumeCorrector a(ch, topo, plain), b(ch, topo, smooth);
+  const auto free = [](const VolumeCorrector& c) { return std::count_if(c.gamma().begin(), c.gamma().end(), [](double g) { return g > 0; }); };
+  CHECK(free(b) > free(a));
+  FrameEvaluator eval(ch, topo, &b, true);
+  FrameRow row;
+  eval.evaluate(&ch.clips[0], 1.0, row);
+  CHECK(std::abs(row.exact_drift) < 1e-9);
 }
