@@ -25,6 +25,8 @@ add_library(volskin STATIC
   volskin/skinning.cpp
   volskin/topology.cpp
   volskin/volume.cpp
+  volskin/gltf_images.cpp
+  volskin/glb_sequence.cpp
   $<TARGET_OBJECTS:volskin_exact>
 )
 target_include_directories(volskin PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

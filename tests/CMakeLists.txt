@@ -12,6 +12,7 @@ add_executable(volskin_tests
   cli_test.cpp
   correction_test.cpp
   diff_test.cpp
+  gltf_out_test.cpp
 )
 target_link_libraries(volskin_tests PRIVATE volskin doctest::doctest)
 target_compile_definitions(volskin_tests PRIVATE
@@ -19,5 +20,8 @@ target_compile_definitions(volskin_tests PRIVATE
   VOLSKIN_SHARED_ASSETS="${PROJECT_SOURCE_DIR}/../shared/assets"
   VOLSKIN_CLI="$<TARGET_FILE:volskin_cli>"
   VOLSKIN_SCRATCH="${CMAKE_CURRENT_BINARY_DIR}/scratch")
+target_compile_definitions(volskin_tests PRIVATE
+  VOLSKIN_VALIDATOR_DIR="${PROJECT_BINARY_DIR}/tools/validator"
+  VOLSKIN_SCRIPTS="${PROJECT_SOURCE_DIR}/scripts")
 add_dependencies(volskin_tests volskin_cli)
 doctest_discover_tests(volskin_tests)
