@@ -20,17 +20,8 @@ TEST_CASE("one joint rotating about Y moves every vertex by the closed-form rota
   std::vector<uint32_t> t;
   test::box(1, 0, 0, 2, 1, 1, p, t);
   Character ch = test::rigid_character(p, t);
-  Clip clip;
-  clip.name = "spin";
-  Channel c;
-  c.node = 0;
-  c.path = ChannelPath::Rotation;
-  c.width = 4;
-  c.times = {0, 1};
-  c.values = {0, 0, 0, 1, 0, std::sin(M_PI / 4), 0, std::cos(M_PI / 4)};  // 0 -> 90 deg about Y
-  clip.channels.push_back(c);
-  clip.start = 0, clip.end = 1;
-  ch.clips.push_back(clip);
+  // 0 -> 90 deg about Y
+  test::add_joint_clip(ch, ChannelPath::Rotation, {0, 1}, {0, 0, 0, 1, 0, std::sin(M_PI / 4), 0, std::cos(M_PI / 4)});
 
   Pose pose = make_pose(ch);
   std::vector<double> out(p.size());
@@ -53,16 +44,7 @@ TEST_CASE("joint scale keys scale the target volume by det(A)") {
   std::vector<uint32_t> t;
   test::box(0, 0, 0, 1, 1, 1, p, t);
   Character ch = test::rigid_character(p, t);
-  Clip clip;
-  Channel c;
-  c.node = 0;
-  c.path = ChannelPath::Scale;
-  c.width = 3;
-  c.times = {0, 1};
-  c.values = {1, 1, 1, 2, 1, 1.5};
-  clip.channels.push_back(c);
-  clip.start = 0, clip.end = 1;
-  ch.clips.push_back(clip);
+  test::add_joint_clip(ch, ChannelPath::Scale, {0, 1}, {1, 1, 1, 2, 1, 1.5});
   const Topology topo = build_topology(ch);
   FrameEvaluator eval(ch, topo, nullptr, true);
   FrameRow row;

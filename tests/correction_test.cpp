@@ -216,16 +216,7 @@ Character scaled_cube(double s, bool inward) {
   if (inward)
     for (size_t i = 0; i < t.size(); i += 3) std::swap(t[i + 1], t[i + 2]);
   Character ch = test::rigid_character(p, t);
-  Clip clip;
-  Channel c;
-  c.node = 0;
-  c.path = ChannelPath::Scale;
-  c.width = 3;
-  c.times = {0, 1};
-  c.values = {1, 1, 1, s, s, s};
-  clip.channels.push_back(c);
-  clip.start = 0, clip.end = 1;
-  ch.clips.push_back(clip);
+  test::add_joint_clip(ch, ChannelPath::Scale, {0, 1}, {1, 1, 1, s, s, s});
   return ch;
 }
 }  // namespace

@@ -85,6 +85,21 @@ volskin::Character rigid_character(const std::vector<double>& positions, const s
   return ch;
 }
 
+void add_joint_clip(volskin::Character& ch, volskin::ChannelPath path, std::vector<double> times,
+                    std::vector<double> values) {
+  volskin::Channel c;
+  c.node = 0;
+  c.path = path;
+  c.width = path == volskin::ChannelPath::Rotation ? 4 : 3;
+  c.times = std::move(times);
+  c.values = std::move(values);
+  volskin::Clip clip;
+  clip.start = c.times.front();
+  clip.end = c.times.back();
+  clip.channels.push_back(std::move(c));
+  ch.clips.push_back(std::move(clip));
+}
+
 void box(double x0, double y0, double z0, double x1, double y1, double z1, std::vector<double>& p,
          std::vector<uint32_t>& t) {
   const uint32_t b = uint32_t(p.size() / 3);

@@ -23,6 +23,11 @@ int run_cli(const std::string& args, std::string* output = nullptr);
 /// A Character with one instance and one joint (identity) from raw triangles.
 volskin::Character rigid_character(const std::vector<double>& positions, const std::vector<uint32_t>& triangles);
 
+/// Appends a clip with one LINEAR channel on node 0 (the joint of
+/// rigid_character); its key range is that of `times`.
+void add_joint_clip(volskin::Character& ch, volskin::ChannelPath path, std::vector<double> times,
+                    std::vector<double> values);
+
 /// Axis-aligned box [x0,x1]x[y0,y1]x[z0,z1], outward-facing, 8 vertices.
 void box(double x0, double y0, double z0, double x1, double y1, double z1, std::vector<double>& positions,
          std::vector<uint32_t>& triangles);
