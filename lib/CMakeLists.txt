@@ -27,6 +27,7 @@ add_library(volskin STATIC
   volskin/volume.cpp
   volskin/gltf_images.cpp
   volskin/glb_sequence.cpp
+  volskin/rig_writer.cpp
   $<TARGET_OBJECTS:volskin_exact>
 )
 target_include_directories(volskin PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
