@@ -2,6 +2,8 @@
 // Exit codes: 0 success, 2 bad input or usage, 1 internal error.
 #include <unistd.h>
 
+#include <tiny_gltf.h>
+
 #include <CLI/CLI.hpp>
 #include <atomic>
 #include <chrono>
@@ -66,7 +68,13 @@ int run(int argc, char** argv) {
   bake->add_option("-o,--output", bo.output_dir, "Output folder (created; must be empty unless --force)");
   bake->add_option("--animation", bo.animation, "Animation to bake, by name or index (default: the first)");
   bake->add_option("--fps", bo.fps, "Frames per second of the sampling (default 30)");
-  bake->add_option("--format", format, "Frame output: obj or none (default obj)")->check(CLI::IsMember({"obj", "none"}));
+  bake->add_option("--format", format,
+                   "Output: obj (frame_NNNN.obj, exact doubles), glb (frame_NNNN.glb, float32), rig (one .glb: the input "
+                   "rig with the correction as morph targets) or none (report only); default obj")
+      ->check(CLI::IsMember({"obj", "glb", "rig", "none"}));
+  std::string rig_storage = "sparse";
+  bake->add_option("--rig-targets", rig_storage, "Rig morph targets: sparse, dense or smallest (default sparse)")
+      ->check(CLI::IsMember({"sparse", "dense", "smallest"}));
   bake->add_option("--report", bo.report_path, "Volume report CSV (default OUTPUT/volume.csv)");
   bake->add_option("--oracle", oracle, "CGAL exact volume of every frame: on or off (default on)")
       ->check(CLI::IsMember({"on", "off"}));
@@ -82,8 +90,10 @@ int run(int argc, char** argv) {
                    "Laplacian smoothing iterations of gamma over the rest mesh (default 0)");
   bake->add_option("--max-change", bo.correction.max_change,
                    "Largest relative volume change corrected; beyond it the frame is left as skinned (default 0.5)");
-  bake->add_option("--reference", reference, "Volume held: scaled (bind volume scaled by joint scales), bind, first-frame")
-      ->check(CLI::IsMember({"scaled", "bind", "first-frame"}));
+  bake->add_option("--reference", reference,
+                   "Volume held: scaled (bind volume scaled by joint scales; default), morphed (the same from the bind "
+                   "mesh with the frame's morph weights), bind (constant), first-frame (frame 0's volume)")
+      ->check(CLI::IsMember({"scaled", "morphed", "bind", "first-frame"}));
   bake->add_option("--report-components", bo.component_report_path, "CSV with one row per frame and closed component");
   bake->add_flag("--close-holes", bo.close_holes,
                  "Cap the boundary loops of nearly-closed parts with virtual triangles (CGAL hole filling) so their volume is kept");
@@ -138,16 +148,27 @@ int run(int argc, char** argv) {
     return 0;
   }
 
-  bo.format = format == "none" ? volskin::OutputFormat::None : volskin::OutputFormat::Obj;
+  bo.format = format == "none"  ? volskin::OutputFormat::None
+              : format == "glb" ? volskin::OutputFormat::Glb
+              : format == "rig" ? volskin::OutputFormat::Rig
+                                : volskin::OutputFormat::Obj;
+  bo.rig_storage = rig_storage == "dense"      ? volskin::MorphStorage::Dense
+                   : rig_storage == "smallest" ? volskin::MorphStorage::Smallest
+                                               : volskin::MorphStorage::Sparse;
   bo.oracle = oracle == "on";
   bo.correction.method = correction == "axis"     ? volskin::CorrectionMethod::Axis
                          : correction == "normal" ? volskin::CorrectionMethod::Normal
                                                   : volskin::CorrectionMethod::None;
   bo.correction.weighting = weighting == "joint" ? volskin::Weighting::Joint : volskin::Weighting::Uniform;
   bo.reference = reference == "bind"          ? volskin::ReferenceVolume::Bind
+                 : reference == "morphed"     ? volskin::ReferenceVolume::Morphed
                  : reference == "first-frame" ? volskin::ReferenceVolume::FirstFrame
                                               : volskin::ReferenceVolume::Scaled;
-  const volskin::Character ch = volskin::load_character(bake_input);
+  tinygltf::Model model;
+  volskin::read_gltf_model(bake_input, model);
+  const volskin::Character ch = volskin::character_from_model(model, bake_input);
+  bo.model = &model;
+  bo.input_path = bake_input;
   // Ctrl-C stops between frames: every frame file is complete or absent.
   bo.cancel = &g_cancel;
   std::signal(SIGINT, on_signal);
@@ -163,8 +184,12 @@ int run(int argc, char** argv) {
     const std::string clip = s.clip_name.empty() ? "" : " of '" + s.clip_name + "'";
     std::printf("baked %zu frames%s in %.2f s: max |drift| skinned %.3g, corrected %.3g%s; report %s%s%s\n",
                 s.frames, clip.c_str(), s.seconds, s.max_abs_skinned_drift, s.max_abs_drift, exact, s.report_path.c_str(),
-                bo.format == volskin::OutputFormat::Obj ? ", frames in " : "",
-                bo.format == volskin::OutputFormat::Obj ? bo.output_dir.c_str() : "");
+                bo.format == volskin::OutputFormat::Rig    ? ", rig "
+                : bo.format != volskin::OutputFormat::None ? ", frames in "
+                                                           : "",
+                bo.format == volskin::OutputFormat::Rig    ? s.rig_path.c_str()
+                : bo.format != volskin::OutputFormat::None ? bo.output_dir.c_str()
+                                                           : "");
   }
   if (!check_golden.empty()) {
     volskin::DiffOptions opt;

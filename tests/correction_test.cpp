@@ -27,7 +27,10 @@ const char* name(const Config& c) {
   static thread_local std::string s;
   s = std::string(c.method == CorrectionMethod::Axis ? "axis" : "normal") + "/" +
       (c.weighting == Weighting::Joint ? "joint" : "uniform") + "/" +
-      (c.reference == ReferenceVolume::Scaled ? "scaled" : c.reference == ReferenceVolume::Bind ? "bind" : "first-frame");
+      (c.reference == ReferenceVolume::Scaled    ? "scaled"
+       : c.reference == ReferenceVolume::Morphed ? "morphed"
+       : c.reference == ReferenceVolume::Bind    ? "bind"
+                                                 : "first-frame");
   return s.c_str();
 }
 
@@ -41,7 +44,8 @@ double check_every_configuration(const Character& ch, bool allow_refusals = fals
   double worst = 0;
   for (CorrectionMethod m : {CorrectionMethod::Axis, CorrectionMethod::Normal})
     for (Weighting w : {Weighting::Uniform, Weighting::Joint})
-      for (ReferenceVolume r : {ReferenceVolume::Scaled, ReferenceVolume::Bind, ReferenceVolume::FirstFrame}) {
+      for (ReferenceVolume r : {ReferenceVolume::Scaled, ReferenceVolume::Morphed, ReferenceVolume::Bind,
+                                ReferenceVolume::FirstFrame}) {
         const Config config{m, w, r};
         const std::string config_name = name(config);
         CAPTURE(config_name);

@@ -13,6 +13,8 @@
 #include "volskin/errors.h"
 #include "volskin/exact_volume.h"
 #include "volskin/file_util.h"
+#include "volskin/glb_sequence.h"
+#include "volskin/rig_writer.h"
 #include "volskin/float_format.h"
 #include "volskin/normals.h"
 #include "volskin/obj_writer.h"
@@ -48,6 +50,14 @@ FrameEvaluator::FrameEvaluator(const Character& ch, const Topology& topo, const 
 }
 
 FrameEvaluator::~FrameEvaluator() = default;
+
+void FrameEvaluator::set_float32_output(bool on) { float32_ = on; }
+
+void FrameEvaluator::set_bind_deltas(bool on) {
+  want_deltas_ = on;
+  deltas_.assign(on ? positions_.size() : 0, 0.0);
+  delta_vertices_.clear();
+}
 
 const std::vector<double>& FrameEvaluator::normals() {
   if (!normals_valid_) compute_normals(ch_, topo_, positions_.data(), normal_scratch_, normals_.data());
@@ -92,12 +102,13 @@ void FrameEvaluator::evaluate(const Clip* clip, double time, FrameRow& row) {
     r.skinned = signed_volume(topo_.component_triangles.data() + size_t(c.first_triangle) * 3, c.triangle_count,
                               welded_.data());
     switch (reference_) {
-      case ReferenceVolume::Scaled: {
-        // Morph targets are deliberate shape changes, like scale keys: the
-        // reference follows the morphed bind mesh.
+      case ReferenceVolume::Scaled:
+      case ReferenceVolume::Morphed: {
         double mean_det = shares_[i].empty() ? 1.0 : 0.0;
         for (const auto& [joint, share] : shares_[i]) mean_det += share * dets_[joint];
-        r.target = morphed_rest_volume(c) * mean_det;
+        // Morphed: blend shapes are deliberate shape changes, like scale keys,
+        // so the reference follows the morphed bind mesh.
+        r.target = (reference_ == ReferenceVolume::Morphed ? morphed_rest_volume(c) : c.rest_volume) * mean_det;
         break;
       }
       case ReferenceVolume::Bind: r.target = c.rest_volume; break;
@@ -113,6 +124,9 @@ void FrameEvaluator::evaluate(const Clip* clip, double time, FrameRow& row) {
   // Every copy of a corrected welded vertex takes the corrected position, so
   // seams stay shut; vertices of open components keep their skinned positions.
   double max_d = 0, sum_sq = 0;
+  for (uint32_t v : delta_vertices_) deltas_[size_t(v) * 3] = deltas_[size_t(v) * 3 + 1] = deltas_[size_t(v) * 3 + 2] = 0;
+  delta_vertices_.clear();
+  damped_ = 0;
   if (corrector_) {
     const uint32_t nv = ch_.vertex_count();
     for (uint32_t v = 0; v < nv; ++v) {
@@ -123,6 +137,11 @@ void FrameEvaluator::evaluate(const Clip* clip, double time, FrameRow& row) {
       const double* q = welded_.data() + size_t(w) * 3;
       const double dx = q[0] - p[0], dy = q[1] - p[1], dz = q[2] - p[2];
       const double d2 = dx * dx + dy * dy + dz * dz;
+      if (want_deltas_ && d2 > 0) {
+        const double u[3] = {dx, dy, dz};
+        if (!bind_space_delta(ch_, pose_, v, u, deltas_.data() + size_t(v) * 3)) ++damped_;
+        delta_vertices_.push_back(v);
+      }
       p[0] = q[0], p[1] = q[1], p[2] = q[2];
       ComponentRow& r = components_[closed_index_[c]];
       r.sum_sq_displacement += d2;
@@ -131,6 +150,16 @@ void FrameEvaluator::evaluate(const Clip* clip, double time, FrameRow& row) {
       max_d = std::max(max_d, d2);
     }
     for (ComponentRow& r : components_) r.max_displacement = std::sqrt(r.max_displacement);
+  }
+  if (float32_) {
+    // What a float32 file holds: measure that, not the doubles.
+    round_to_float32(positions_.data(), positions_.size(), positions_.data());
+    gather_welded(topo_, positions_.data(), welded_.data());
+    for (size_t i = 0; i < nc; ++i) {
+      const Component& c = topo_.components[topo_.closed_components[i]];
+      components_[i].corrected =
+          signed_volume(topo_.component_triangles.data() + size_t(c.first_triangle) * 3, c.triangle_count, welded_.data());
+    }
   }
 
   row.time = time;
@@ -147,7 +176,8 @@ void FrameEvaluator::evaluate(const Clip* clip, double time, FrameRow& row) {
   row.skinned_drift = measurable ? row.skinned_volume / row.target_volume - 1 : NAN;
   row.corrected_drift = measurable ? row.corrected_volume / row.target_volume - 1 : NAN;
   if (oracle_) {
-    // The written coordinates are these doubles exactly (shortest round-trip text).
+    // The written coordinates are these numbers exactly: shortest round-trip
+    // text for OBJ, float32 (rounded above) for glb.
     row.exact_volume = oracle_->compute(welded_.data(), exact_.data());
     row.exact_drift = measurable ? row.exact_volume / row.target_volume - 1 : NAN;
     for (size_t i = 0; i < nc; ++i) components_[i].exact = exact_[i];
@@ -194,6 +224,8 @@ BakeSummary bake(const Character& ch, const BakeOptions& opt, const ProgressFn& 
     throw InputError("", "--smooth", "must be between 0 and 1000 iterations");
   if (!(co.max_change > 0)) throw InputError("", "--max-change", "must be a positive fraction");
   const bool writes_frames = opt.format != OutputFormat::None;
+  if ((opt.format == OutputFormat::Glb || opt.format == OutputFormat::Rig) && !opt.model)
+    throw std::invalid_argument("bake: glb and rig output need BakeOptions::model (the parsed input)");
   if (opt.output_dir.empty() && (writes_frames || opt.report_path.empty()))
     throw InputError("", "-o", "an output folder is required");
 
@@ -250,7 +282,19 @@ BakeSummary bake(const Character& ch, const BakeOptions& opt, const ProgressFn& 
                             ? (std::filesystem::path(opt.output_dir) / "volume.csv").string()
                             : opt.report_path;
 
-  const ObjWriter obj(ch);
+  std::unique_ptr<ObjWriter> obj;
+  std::unique_ptr<GlbSequenceWriter> glb;
+  std::unique_ptr<RigWriter> rig;
+  if (opt.format == OutputFormat::Obj) obj = std::make_unique<ObjWriter>(ch);
+  if (opt.format == OutputFormat::Glb) {
+    glb = std::make_unique<GlbSequenceWriter>(*opt.model, ch, opt.input_path);
+    for (const std::string& w : glb->warnings()) summary.warnings.push_back(w);
+  }
+  if (opt.format == OutputFormat::Rig) {
+    const int clip_index = clip ? int(clip - ch.clips.data()) : -1;
+    rig = std::make_unique<RigWriter>(*opt.model, ch, opt.input_path, clip_index, times);
+    for (const std::string& w : rig->warnings()) summary.warnings.push_back(w);
+  }
   const size_t nc = topo.closed_components.size();
   summary.rows.resize(times.size());
   std::vector<ComponentRow> component_rows(opt.component_report_path.empty() ? 0 : times.size() * nc);
@@ -258,13 +302,15 @@ BakeSummary bake(const Character& ch, const BakeOptions& opt, const ProgressFn& 
   unsigned threads = opt.threads ? opt.threads : std::max(1u, std::thread::hardware_concurrency());
   threads = unsigned(std::min<size_t>(threads, times.size()));
 
-  std::atomic<size_t> next{0}, done{0};
+  std::atomic<size_t> next{0}, done{0}, damped{0};
   std::atomic<bool> stop{false};
   std::exception_ptr failure;
   std::mutex mutex;
   auto work = [&] {
     try {
       FrameEvaluator eval(ch, topo, corrector.get(), opt.oracle, opt.reference, first_frame);
+      eval.set_float32_output(glb != nullptr);
+      eval.set_bind_deltas(rig != nullptr);
       std::string buffer;
       for (size_t k; !stop && (k = next.fetch_add(1)) < times.size();) {
         if (opt.cancel && opt.cancel->load()) throw Interrupted("interrupted");
@@ -275,13 +321,19 @@ BakeSummary bake(const Character& ch, const BakeOptions& opt, const ProgressFn& 
           skips[k * nc + i] = eval.components()[i].skip;
           if (!component_rows.empty()) component_rows[k * nc + i] = eval.components()[i];
         }
-        if (opt.format == OutputFormat::Obj) {
+        if (obj) {
           std::string header = "# volskin frame " + std::to_string(k) + " time ";
           append_double(header, times[k]);
           header += '\n';
-          obj.format(eval.positions().data(), eval.normals().data(), header, buffer);
+          obj->format(eval.positions().data(), eval.normals().data(), header, buffer);
           write_file_atomic((std::filesystem::path(opt.output_dir) / frame_name(k, "obj")).string(), buffer);
         }
+        if (glb) {
+          glb->format(eval.positions().data(), eval.normals().data(), buffer);
+          write_file_atomic((std::filesystem::path(opt.output_dir) / frame_name(k, "glb")).string(), buffer);
+        }
+        if (rig) rig->set_frame(k, eval.bind_deltas().data());
+        damped += eval.damped_deltas();
         const size_t finished = ++done;
         if (progress) {
           std::lock_guard<std::mutex> lock(mutex);
@@ -299,6 +351,15 @@ BakeSummary bake(const Character& ch, const BakeOptions& opt, const ProgressFn& 
   work();
   for (auto& t : pool) t.join();
   if (failure) std::rethrow_exception(failure);
+  if (damped)
+    summary.warnings.push_back(std::to_string(damped.load()) +
+                               " vertex-frames have a near-singular blended skinning matrix (a joint scaled to nearly 0): "
+                               "their morph deltas use a damped least-squares inverse and may not replay exactly");
+  if (rig) {
+    summary.rig_path = (std::filesystem::path(opt.output_dir) /
+                        (std::filesystem::path(opt.input_path).stem().string() + ".glb")).string();
+    write_file_atomic(summary.rig_path, rig->finish(opt.rig_storage));
+  }
 
   // Frames where a component could not be corrected, one warning per component and reason.
   for (size_t i = 0; i < nc; ++i) {

@@ -13,17 +13,28 @@
 #include "volskin/correction.h"
 #include "volskin/pose.h"
 #include "volskin/report.h"
+#include "volskin/rig_writer.h"
 #include "volskin/topology.h"
+
+namespace tinygltf {
+class Model;
+}
 
 namespace volskin {
 
 class ExactVolume;
 
-enum class OutputFormat { Obj, None };
+enum class OutputFormat {
+  Obj,   // frame_NNNN.obj, coordinates as shortest round-trip doubles
+  Glb,   // frame_NNNN.glb, one static mesh per frame, float32
+  Rig,   // <input-stem>.glb: the input rig plus the correction as morph targets
+  None,  // report only
+};
 
 /// The volume each closed component is held to.
 enum class ReferenceVolume {
-  Scaled,      // bind volume (after the frame's morph weights) scaled by the joints' determinants
+  Scaled,      // bind volume (the mesh as stored) scaled by the joints' determinants
+  Morphed,     // the same from the bind mesh with the frame's morph weights applied
   Bind,        // the bind volume, whatever the joints do
   FirstFrame,  // the skinned volume of frame 0
 };
@@ -43,6 +54,10 @@ struct BakeOptions {
   bool strict = false;             // an open component is an error
   bool close_holes = false;        // cap nearly-closed parts (virtual triangles, never written)
   const std::atomic<bool>* cancel = nullptr;  // set (e.g. from a signal handler) to stop: throws Interrupted
+  // Glb and Rig carry the input's materials (and, for Rig, everything else) over:
+  const tinygltf::Model* model = nullptr;  // the parsed input the Character was built from
+  std::string input_path;                  // locates external images; names the rig file
+  MorphStorage rig_storage = MorphStorage::Sparse;
 };
 
 struct BakeSummary {
@@ -53,6 +68,7 @@ struct BakeSummary {
   double max_abs_exact_drift = 0;  // over frames, of exact_drift (oracle on)
   double seconds = 0;
   std::string report_path;
+  std::string rig_path;            // format Rig: the .glb written
   std::vector<FrameRow> rows;
   std::vector<std::string> warnings;
 };
@@ -87,6 +103,17 @@ public:
   /// Poses, skins, corrects and measures the frame at `time`; fills `row` (but row.frame).
   void evaluate(const Clip* clip, double time, FrameRow& row);
 
+  /// Round the output positions to float32 (glb output) before measuring them.
+  void set_float32_output(bool on);
+  /// Also compute, per frame, the correction mapped to bind space (the rig
+  /// output's morph deltas; bind_space_delta), 3 per vertex, zero where
+  /// nothing moved.
+  void set_bind_deltas(bool on);
+  const std::vector<double>& bind_deltas() const { return deltas_; }
+  /// Vertices of the last frame whose blended skinning matrix was
+  /// near-singular, so that a damped inverse was used for their delta.
+  size_t damped_deltas() const { return damped_; }
+
   /// The frame's output positions (3 per vertex, glTF order) and normals.
   const std::vector<double>& positions() const { return positions_; }
   const std::vector<double>& normals();
@@ -109,6 +136,10 @@ private:
   std::unique_ptr<VolumeCorrector::Workspace> workspace_;
   std::unique_ptr<ExactVolume> oracle_;
   bool normals_valid_ = false;
+  bool float32_ = false, want_deltas_ = false;
+  std::vector<double> deltas_;
+  std::vector<uint32_t> delta_vertices_;  // vertices whose delta is non-zero this frame
+  size_t damped_ = 0;
 };
 
 }  // namespace volskin
