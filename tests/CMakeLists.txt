@@ -12,6 +12,7 @@ add_executable(volskin_tests
   cli_test.cpp
   correction_test.cpp
   diff_test.cpp
+  cli_gltf_test.cpp
   gltf_out_test.cpp
 )
 target_link_libraries(volskin_tests PRIVATE volskin doctest::doctest)
