@@ -165,3 +165,22 @@ TEST_CASE("a bake interrupted by SIGINT exits 130 and leaves only complete frame
     CHECK(text.back() == '\n');  // complete: the last face line is whole
   }
 }
+
+TEST_CASE("every prefix, of every length, of a small skinned .glb is refused cleanly") {
+  // A 2 KB skinned glb: the bind-only cube written by the rig output.
+  const std::string dir = test::scratch_dir("small_glb");
+  REQUIRE(test::run_cli("bake \"" + test::testdata("features/bind_only.gltf") + "\" -q -o \"" + dir +
+                        "\" --format rig --correction none") == 0);
+  const std::string full = read_file(dir + "/bind_only.glb");
+  REQUIRE(full.size() > 1000);
+  CHECK(load_character_from_memory(full, "small.glb").vertex_count() == 8);
+  size_t refused = 0;
+  for (size_t n = 0; n < full.size(); ++n) {
+    try {
+      load_character_from_memory(full.substr(0, n), "small.glb");
+    } catch (const InputError&) {
+      ++refused;
+    }
+  }
+  CHECK(refused == full.size());
+}
