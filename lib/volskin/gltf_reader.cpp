@@ -233,7 +233,13 @@ struct Reader {
     size_t unnormalized = 0;
     for (size_t i = 0; i < ch.nodes.size(); ++i) {
       const Node& node = ch.nodes[i];
-      if (node.mesh < 0 || !in_scene[i]) continue;
+      if (node.mesh < 0) continue;
+      if (!in_scene[i]) {
+        if (node.skin >= 0)
+          ch.warnings.push_back(idx("nodes", i) + quoted_name(node.name) +
+                                ": skinned mesh is not in the scene that is shown; not baked");
+        continue;
+      }
       if (node.skin < 0) {
         ch.warnings.push_back(idx("nodes", i) + quoted_name(node.name) +
                               ": mesh without a skin is not baked");
