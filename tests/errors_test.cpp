@@ -7,6 +7,7 @@
 #include <unistd.h>
 
 #include "test_support.h"
+#include "volskin/bake.h"
 #include "volskin/errors.h"
 #include "volskin/file_util.h"
 #include "volskin/gltf_reader.h"
@@ -183,4 +184,16 @@ TEST_CASE("every prefix, of every length, of a small skinned .glb is refused cle
     }
   }
   CHECK(refused == full.size());
+}
+
+TEST_CASE("a clip spanning an absurd time is refused before anything is allocated") {
+  // interp_linear's keys end at t = 4 s; at the highest allowed rate that is
+  // fine, but a key at 1e30 s is not.
+  Character ch = load_character(test::testdata("features/interp_linear.gltf"));
+  ch.clips[0].channels[0].times.back() = 1e30;
+  ch.clips[0].end = 1e30;
+  BakeOptions opt;
+  opt.output_dir = test::scratch_dir("absurd_clip");
+  opt.format = OutputFormat::None;
+  CHECK_THROWS_WITH_AS(bake(ch, opt), doctest::Contains("more than volskin bakes"), InputError);
 }

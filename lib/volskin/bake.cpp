@@ -232,9 +232,13 @@ BakeSummary bake(const Character& ch, const BakeOptions& opt, const ProgressFn& 
   BakeSummary summary;
   const Clip* clip = find_clip(ch, opt.animation);
   summary.clip_name = clip ? clip->name : "";
+  // Checked before anything is allocated: a clip may span 1e30 s.
+  const double frame_count = clip ? (clip->end - clip->start) * opt.fps + 1 : 1;
+  if (!(frame_count <= 1000000))
+    throw InputError(ch.source, "animations", "'" + (clip ? clip->name : std::string()) + "' at " +
+                                                  std::to_string(opt.fps) + " fps is " + std::to_string(frame_count) +
+                                                  " frames, more than volskin bakes in one go (1000000)");
   const std::vector<double> times = clip ? frame_times(clip->start, clip->end, opt.fps) : std::vector<double>{0.0};
-  if (times.size() > 1000000)
-    throw InputError("", "--fps", std::to_string(times.size()) + " frames is more than volskin bakes in one go (1000000)");
   summary.frames = times.size();
   if (!clip) summary.warnings.push_back("the file has no animation: baking the rest pose (one frame)");
 
