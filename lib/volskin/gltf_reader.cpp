@@ -37,6 +37,8 @@ bool extension_is_harmless(const std::string& name) {
   return false;
 }
 
+constexpr size_t kMaxVertices = size_t(1) << 26;
+
 bool all_finite(const std::vector<double>& v) {
   for (double x : v)
     if (!std::isfinite(x)) return false;
@@ -311,8 +313,10 @@ struct Reader {
       const AccessorData pos = attribute(prim, "POSITION", pf, 0);
       if (pos.components != 3) fail(pf + ".attributes.POSITION", "must be VEC3");
       const size_t n = pos.count;
-      if (size_t(ch.vertex_count()) + n > size_t(UINT32_MAX) / 4)
-        fail(pf + ".attributes.POSITION", "too many vertices in the character");
+      // A mesh instanced by many nodes multiplies its vertices: bound the total.
+      if (size_t(ch.vertex_count()) + n > kMaxVertices)
+        fail(pf + ".attributes.POSITION", "the character would have more than " + std::to_string(kMaxVertices) +
+                                              " vertices (skinned nodes x their meshes' vertices)");
       const uint32_t base = ch.vertex_count();
 
       PrimitiveRange range;
@@ -347,6 +351,10 @@ struct Reader {
       read_influences(prim, pf, n, skin, influences, unnormalized);
       read_triangles(prim, pf, mode, n, base);
 
+      const size_t mesh_vertices = size_t(ch.vertex_count()) - inst.first_vertex + n;
+      if (target_count && target_count * mesh_vertices * 3 > kMaxAccessorElements)
+        fail(pf + ".targets", std::to_string(target_count) + " morph targets of " + std::to_string(mesh_vertices) +
+                                  " vertices are beyond the supported size");
       if (prim.targets.size() != target_count)
         fail(pf + ".targets", "has " + std::to_string(prim.targets.size()) +
                                   " morph targets but primitive 0 has " + std::to_string(target_count));
