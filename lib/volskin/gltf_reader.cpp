@@ -351,7 +351,7 @@ struct Reader {
       read_influences(prim, pf, n, skin, influences, unnormalized);
       read_triangles(prim, pf, mode, n, base);
 
-      const size_t mesh_vertices = size_t(ch.vertex_count()) - inst.first_vertex + n;
+      const size_t mesh_vertices = size_t(ch.vertex_count()) - inst.first_vertex;  // this primitive included
       if (target_count && target_count * mesh_vertices * 3 > kMaxAccessorElements)
         fail(pf + ".targets", std::to_string(target_count) + " morph targets of " + std::to_string(mesh_vertices) +
                                   " vertices are beyond the supported size");
