@@ -209,7 +209,12 @@ std::string csv_quoted(const std::string& s) {
   return q + "\"";
 }
 
-std::string drift(double v, double target) { return target != 0 ? [&] { std::string s; append_double(s, v / target - 1); return s; }() : ""; }
+// V / V_target - 1 as CSV text; empty where the target is 0.
+std::string drift(double v, double target) {
+  std::string s;
+  if (target != 0) append_double(s, v / target - 1);
+  return s;
+}
 
 }  // namespace
 
