@@ -44,8 +44,8 @@ TEST_CASE("CLI --format rig: the rig replays the corrected frames, within float3
   for (const auto& [input, options] : cases) {
     const std::string name = input;
     CAPTURE(name);
-    const std::string corrected = test::scratch_dir("rig_obj"), rigdir = test::scratch_dir("rig_out"),
-                      replay = test::scratch_dir("rig_replay"), half = test::scratch_dir("rig_half");
+    const std::string corrected = test::scratch_dir("cli_rig_obj"), rigdir = test::scratch_dir("cli_rig_out"),
+                      replay = test::scratch_dir("cli_rig_replay"), half = test::scratch_dir("cli_rig_half");
     const std::string in = test::testdata(input);
     REQUIRE(test::run_cli("bake \"" + in + "\" -q -o \"" + corrected + "\" " + options) == 0);
     REQUIRE(test::run_cli("bake \"" + in + "\" -q -o \"" + rigdir + "\" --format rig " + options) == 0);
@@ -74,7 +74,7 @@ TEST_CASE("CLI --format rig: the rig replays the corrected frames, within float3
     CHECK(worst < 1e-5);
     // Half-way between samples the crossfaded corrections are not exact: measure how far off.
     // The true targets there come from a corrected bake of the input at 60 fps.
-    const std::string half_target = test::scratch_dir("rig_half_target");
+    const std::string half_target = test::scratch_dir("cli_rig_half_target");
     REQUIRE(test::run_cli("bake \"" + rig + "\" -q -o \"" + half + "\" --correction none --format none --fps 60") == 0);
     REQUIRE(test::run_cli("bake \"" + in + "\" -q -o \"" + half_target + "\" --format none --fps 60 " + options) == 0);
     const auto mid = read_report(half + "/volume.csv"), mid_target = read_report(half_target + "/volume.csv");
@@ -90,7 +90,7 @@ TEST_CASE("CLI --format rig: the rig replays the corrected frames, within float3
 }
 
 TEST_CASE("CLI --rig-targets: sparse targets are smaller than dense ones on the elbow") {
-  const std::string sparse = test::scratch_dir("rig_sparse"), dense = test::scratch_dir("rig_dense");
+  const std::string sparse = test::scratch_dir("cli_rig_sparse"), dense = test::scratch_dir("cli_rig_dense");
   REQUIRE(test::run_cli("bake \"" + test::testdata("elbow.gltf") + "\" -q -o \"" + sparse + "\" --format rig") == 0);
   REQUIRE(test::run_cli("bake \"" + test::testdata("elbow.gltf") + "\" -q -o \"" + dense + "\" --format rig --rig-targets dense") == 0);
   const auto s = fs::file_size(sparse + "/elbow.glb"), d = fs::file_size(dense + "/elbow.glb");
