@@ -82,8 +82,7 @@ double FrameEvaluator::morphed_rest_volume(const Component& c) {
       for (int a = 0; a < 3; ++a) p[a] += mw[t] * d[a];
     }
   }
-  return signed_volume(topo_.component_triangles.data() + size_t(c.first_triangle) * 3, c.triangle_count,
-                       morphed_rest_.data());
+  return component_volume(topo_, c, morphed_rest_.data());
 }
 
 void FrameEvaluator::evaluate(const Clip* clip, double time, FrameRow& row) {
@@ -99,8 +98,7 @@ void FrameEvaluator::evaluate(const Clip* clip, double time, FrameRow& row) {
     const size_t ci = topo_.closed_components[i];
     const Component& c = topo_.components[ci];
     ComponentRow& r = components_[i];
-    r.skinned = signed_volume(topo_.component_triangles.data() + size_t(c.first_triangle) * 3, c.triangle_count,
-                              welded_.data());
+    r.skinned = component_volume(topo_, c, welded_.data());
     switch (reference_) {
       case ReferenceVolume::Scaled:
       case ReferenceVolume::Morphed: {
@@ -115,9 +113,6 @@ void FrameEvaluator::evaluate(const Clip* clip, double time, FrameRow& row) {
       case ReferenceVolume::FirstFrame: r.target = first_frame_[i]; break;
     }
     r.skip = corrector_ ? corrector_->correct(ci, r.target, pose_, welded_.data(), *workspace_) : CorrectionSkip::None;
-    r.corrected = corrector_ ? signed_volume(topo_.component_triangles.data() + size_t(c.first_triangle) * 3,
-                                             c.triangle_count, welded_.data())
-                             : r.skinned;
     r.max_displacement = r.sum_sq_displacement = 0;
   }
 
@@ -155,12 +150,13 @@ void FrameEvaluator::evaluate(const Clip* clip, double time, FrameRow& row) {
     // What a float32 file holds: measure that, not the doubles.
     round_to_float32(positions_.data(), positions_.size(), positions_.data());
     gather_welded(topo_, positions_.data(), welded_.data());
-    for (size_t i = 0; i < nc; ++i) {
-      const Component& c = topo_.components[topo_.closed_components[i]];
-      components_[i].corrected =
-          signed_volume(topo_.component_triangles.data() + size_t(c.first_triangle) * 3, c.triangle_count, welded_.data());
-    }
   }
+  // The written frame's volume, once: unchanged from the skinned one when
+  // nothing moved and nothing was rounded.
+  for (size_t i = 0; i < nc; ++i)
+    components_[i].corrected = corrector_ || float32_
+                                   ? component_volume(topo_, topo_.components[topo_.closed_components[i]], welded_.data())
+                                   : components_[i].skinned;
 
   row.time = time;
   row.rest_volume = row.target_volume = row.skinned_volume = row.corrected_volume = 0;

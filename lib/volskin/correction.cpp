@@ -4,23 +4,10 @@
 #include <cmath>
 #include <map>
 
+#include "volskin/volume.h"
+
 namespace volskin {
 namespace {
-
-// 6 x the signed volume of `count` triangles, coordinates relative to `o`.
-double volume6(const uint32_t* tris, size_t count, const double* pos, const double* o) {
-  double sum = 0;
-  for (size_t t = 0; t < count; ++t) {
-    const double* a = pos + size_t(tris[t * 3]) * 3;
-    const double* b = pos + size_t(tris[t * 3 + 1]) * 3;
-    const double* c = pos + size_t(tris[t * 3 + 2]) * 3;
-    const double ax = a[0] - o[0], ay = a[1] - o[1], az = a[2] - o[2];
-    const double bx = b[0] - o[0], by = b[1] - o[1], bz = b[2] - o[2];
-    const double cx = c[0] - o[0], cy = c[1] - o[1], cz = c[2] - o[2];
-    sum += ax * (by * cz - bz * cy) + ay * (bz * cx - bx * cz) + az * (bx * cy - by * cx);
-  }
-  return sum;
-}
 
 // One pass over `tris` for `axis` (a) with the other two coordinates (b, c):
 // g_i += 6 dV/da_i, and returns 6 x the triangles' volume (det is linear in the
@@ -162,13 +149,13 @@ CorrectionSkip VolumeCorrector::admissible(double current, double target) const 
 }
 
 double VolumeCorrector::fixed_volume6(const Part& part, const Pose& pose, const double* welded, const double* o) const {
-  double v = volume6(part.fixed_tris.data(), part.fixed_tris.size() / 3, welded, o);
+  double v = volume6_about(part.fixed_tris.data(), part.fixed_tris.size() / 3, welded, o);
   const Instance& inst = ch_.instances[size_t(part.instance)];
   const double* mw = pose.morph_weights.data() + pose.morph_offset[size_t(part.instance)];
   bool morphed = false;
   for (int t = 0; t < inst.morph_target_count; ++t) morphed |= mw[t] != 0;
   if (morphed)  // the closed form assumes the rest positions; morphs move them
-    return v + volume6(part.rigid_tris.data(), part.rigid_tris.size() / 3, welded, o);
+    return v + volume6_about(part.rigid_tris.data(), part.rigid_tris.size() / 3, welded, o);
   for (const RigidGroup& g : part.rigid) {
     const double* m = pose.joint_matrices.data() + size_t(g.joint) * 12;
     const Vec3 a{m[0], m[1], m[2]}, b{m[3], m[4], m[5]}, c{m[6], m[7], m[8]};

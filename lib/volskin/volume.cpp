@@ -2,9 +2,7 @@
 
 namespace volskin {
 
-double signed_volume(const uint32_t* tris, size_t count, const double* pos) {
-  if (count == 0) return 0;
-  const double* o = pos + size_t(tris[0]) * 3;
+double volume6_about(const uint32_t* tris, size_t count, const double* pos, const double* o) {
   const double ox = o[0], oy = o[1], oz = o[2];
   double sum = 0;
   for (size_t t = 0; t < count; ++t) {
@@ -16,7 +14,19 @@ double signed_volume(const uint32_t* tris, size_t count, const double* pos) {
     const double cx = c[0] - ox, cy = c[1] - oy, cz = c[2] - oz;
     sum += ax * (by * cz - bz * cy) + ay * (bz * cx - bx * cz) + az * (bx * cy - by * cx);
   }
-  return sum / 6;
+  return sum;
+}
+
+double signed_volume(const uint32_t* tris, size_t count, const double* pos) {
+  if (count == 0) return 0;
+  // A copy: the origin must not alias a coordinate the sum reads.
+  const double* first = pos + size_t(tris[0]) * 3;
+  const double o[3] = {first[0], first[1], first[2]};
+  return volume6_about(tris, count, pos, o) / 6;
+}
+
+double component_volume(const Topology& topo, const Component& c, const double* welded) {
+  return signed_volume(topo.component_triangles.data() + size_t(c.first_triangle) * 3, c.triangle_count, welded);
 }
 
 void joint_determinants(const Character& ch, const Pose& pose, double* dets) {

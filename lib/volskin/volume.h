@@ -19,6 +19,14 @@ namespace volskin {
 /// full precision for a character far from the world origin.
 double signed_volume(const uint32_t* triangles, size_t count, const double* positions);
 
+/// 6 x the signed volume of the triangles with coordinates relative to
+/// `origin` (3 doubles); for a closed mesh, any origin gives the same value.
+double volume6_about(const uint32_t* triangles, size_t count, const double* positions, const double* origin);
+
+/// signed_volume of closed or open component `c` of `topo` (caps included),
+/// `welded`: 3 doubles per welded vertex.
+double component_volume(const Topology& topo, const Component& c, const double* welded);
+
 /// det of the 3x3 linear part of every joint's skinning matrix; `dets` has
 /// ch.joint_count entries.
 void joint_determinants(const Character& ch, const Pose& pose, double* dets);
