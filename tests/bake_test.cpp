@@ -56,6 +56,26 @@ TEST_CASE("joint scale keys scale the target volume by det(A)") {
   CHECK(std::abs(row.skinned_drift) < 1e-15);
 }
 
+namespace {
+// The target volume computed the long way, vertex by vertex: the reference
+// the precomputed joint shares are checked against.
+double per_vertex_target(const Character& ch, const Topology& topo, size_t ci, const double* dets) {
+  const Component& c = topo.components[ci];
+  const size_t width = size_t(ch.influences_per_vertex);
+  double weighted = 0, area = 0;
+  for (uint32_t k = 0; k < c.vertex_count; ++k) {
+    const uint32_t w = topo.component_vertices[c.first_vertex + k];
+    const uint32_t v = topo.representative[w];
+    double d = 0;
+    for (size_t i = 0; i < width; ++i)
+      d += ch.influence_weights[v * width + i] * dets[ch.influence_joints[v * width + i]];
+    weighted += topo.vertex_area[w] * d;
+    area += topo.vertex_area[w];
+  }
+  return area > 0 ? c.rest_volume * (weighted / area) : c.rest_volume;
+}
+}  // namespace
+
 TEST_CASE("the precomputed joint shares give the same target volume as the per-vertex mean") {
   if (!test::shared_assets_available("target volume shares on CesiumMan")) return;
   const Character ch = load_character(test::asset("CesiumMan/glTF-Binary/CesiumMan.glb"));
@@ -68,7 +88,7 @@ TEST_CASE("the precomputed joint shares give the same target volume as the per-v
     joint_determinants(ch, pose, dets.data());
     double mean = 0;
     for (const auto& [j, share] : joint_area_shares(ch, topo, 0)) mean += share * dets[j];
-    CHECK(topo.components[0].rest_volume * mean == doctest::Approx(target_volume(ch, topo, 0, dets.data())).epsilon(1e-14));
+    CHECK(topo.components[0].rest_volume * mean == doctest::Approx(per_vertex_target(ch, topo, 0, dets.data())).epsilon(1e-14));
     CHECK(mean != 1.0);  // CesiumMan's clip has scale keys
   }
 }

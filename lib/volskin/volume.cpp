@@ -33,22 +33,6 @@ void joint_determinants(const Character& ch, const Pose& pose, double* dets) {
   for (int j = 0; j < ch.joint_count; ++j) dets[j] = det3(pose.joint_matrices.data() + size_t(j) * 12);
 }
 
-double target_volume(const Character& ch, const Topology& topo, size_t ci, const double* dets) {
-  const Component& c = topo.components[ci];
-  const size_t width = size_t(ch.influences_per_vertex);
-  double weighted = 0, area = 0;
-  for (uint32_t k = 0; k < c.vertex_count; ++k) {
-    const uint32_t w = topo.component_vertices[c.first_vertex + k];
-    const uint32_t v = topo.representative[w];
-    double d = 0;
-    for (size_t i = 0; i < width; ++i)
-      d += ch.influence_weights[v * width + i] * dets[ch.influence_joints[v * width + i]];
-    weighted += topo.vertex_area[w] * d;
-    area += topo.vertex_area[w];
-  }
-  return area > 0 ? c.rest_volume * (weighted / area) : c.rest_volume;
-}
-
 std::vector<std::pair<uint32_t, double>> joint_area_shares(const Character& ch, const Topology& topo, size_t ci) {
   const Component& c = topo.components[ci];
   const size_t width = size_t(ch.influences_per_vertex);

@@ -31,14 +31,12 @@ double component_volume(const Topology& topo, const Component& c, const double* 
 /// ch.joint_count entries.
 void joint_determinants(const Character& ch, const Pose& pose, double* dets);
 
-/// Target volume of component `c`: its rest volume times the area-weighted mean
-/// over its vertices of sum_j w_j det(A_j). Rigid motions leave it at the rest
-/// volume; joint scale keys scale it.
-double target_volume(const Character& ch, const Topology& topo, size_t c, const double* joint_dets);
-
-/// The same mean, precomputed: for component `c`, pairs (joint, share) with
-/// share = sum over its vertices of area * w_j / total area, so that
-/// target = rest_volume * sum share * det(A_j) costs one term per joint.
+/// The target volume of component `c` is its rest volume times the
+/// area-weighted mean over its vertices of sum_j w_j det(A_j): rigid motions
+/// leave it at the rest volume, joint scale keys scale it. Precomputed here as
+/// pairs (joint, share) with share = sum over its vertices of area * w_j /
+/// total area, so that target = rest_volume * sum share * det(A_j) costs one
+/// term per joint.
 std::vector<std::pair<uint32_t, double>> joint_area_shares(const Character& ch, const Topology& topo, size_t c);
 
 }  // namespace volskin
