@@ -195,17 +195,21 @@ Topology build_topology(const Character& ch, bool close_holes) {
     for (Component& c : topo.components) {
       const uint32_t* tris = topo.component_triangles.data() + size_t(c.first_triangle) * 3;
       grouped.insert(grouped.end(), tris, tris + size_t(c.triangle_count) * 3);
-      std::vector<uint32_t> capped(tris, tris + size_t(c.triangle_count) * 3);
-      if (!c.closed && c.nonmanifold_edges == 0 && c.misoriented_edges == 0 &&
-          cap_boundary_loops(tris, c.triangle_count, topo.welded_rest.data(), capped)) {
+      if (!c.closed && c.nonmanifold_edges == 0 && c.misoriented_edges == 0) {
+        std::vector<uint32_t> capped(tris, tris + size_t(c.triangle_count) * 3);
         // Keep the caps only if they really close the part (a flat strip capped
         // on both sides, say, becomes non-manifold instead).
         Component trial;
-        trial.triangle_count = uint32_t(capped.size() / 3);
-        classify(trial, capped.data());
+        if (cap_boundary_loops(tris, c.triangle_count, topo.welded_rest.data(), capped)) {
+          trial.triangle_count = uint32_t(capped.size() / 3);
+          classify(trial, capped.data());
+        }
         if (trial.closed) {
           grouped.insert(grouped.end(), capped.begin() + long(c.triangle_count) * 3, capped.end());
           c.cap_triangles = trial.triangle_count - c.triangle_count;
+          c.closed = true;
+          c.boundary_edges = 0;
+          c.open_reason.clear();
         }
       }
       c.first_triangle = offset;
@@ -213,12 +217,6 @@ Topology build_topology(const Character& ch, bool close_holes) {
       offset += c.triangle_count;
     }
     topo.component_triangles.swap(grouped);
-    for (Component& c : topo.components)
-      if (c.cap_triangles) {
-        c.boundary_edges = c.nonmanifold_edges = c.misoriented_edges = 0;
-        c.open_reason.clear();
-        classify(c, topo.component_triangles.data() + size_t(c.first_triangle) * 3);
-      }
   }
 
   // Rest areas (for area-weighted means; real triangles only) and volumes.
