@@ -17,7 +17,7 @@ namespace {
 // What one side of a diff holds: frame files by index and/or a report.
 struct Side {
   std::map<size_t, std::string> frames;
-  std::vector<FrameRow> report;
+  std::map<size_t, FrameRow> report;  // by frame index
   bool has_report = false;
 };
 
@@ -32,6 +32,12 @@ bool parse_frame_name(const std::string& name, size_t& index) {
     if (name[i] < '0' || name[i] > '9') return false;
   index = std::stoul(name.substr(6, dot - 6));
   return true;
+}
+
+std::map<size_t, FrameRow> index_rows(const std::vector<FrameRow>& rows) {
+  std::map<size_t, FrameRow> by_frame;
+  for (const FrameRow& r : rows) by_frame[r.frame] = r;
+  return by_frame;
 }
 
 Side open_side(const std::string& path) {
@@ -50,7 +56,7 @@ Side open_side(const std::string& path) {
     }
     const fs::path csv = fs::path(path) / "volume.csv";
     if (fs::exists(csv, ec)) {
-      side.report = read_report(csv.string());
+      side.report = index_rows(read_report(csv.string()));
       side.has_report = true;
     }
     if (side.frames.empty() && !side.has_report)
@@ -59,7 +65,7 @@ Side open_side(const std::string& path) {
   }
   if (!fs::exists(path, ec)) throw InputError(path, "", "does not exist");
   if (path.size() >= 4 && path.compare(path.size() - 4, 4, ".csv") == 0) {
-    side.report = read_report(path);
+    side.report = index_rows(read_report(path));
     side.has_report = true;
   } else {
     side.frames[0] = path;
@@ -68,9 +74,8 @@ Side open_side(const std::string& path) {
 }
 
 const FrameRow* row_for(const Side& s, size_t k) {
-  for (const FrameRow& r : s.report)
-    if (r.frame == k) return &r;
-  return nullptr;
+  const auto it = s.report.find(k);
+  return it == s.report.end() ? nullptr : &it->second;
 }
 
 // The volume a report row stands for: the exact one when it was computed.
@@ -103,8 +108,8 @@ DiffResult diff_bakes(const std::string& a_path, const std::string& b_path, cons
   } else {
     if (a.report.size() != b.report.size())
       differ("frame count differs: " + std::to_string(a.report.size()) + " vs " + std::to_string(b.report.size()));
-    for (const FrameRow& r : a.report)
-      if (row_for(b, r.frame)) indices.push_back(r.frame);
+    for (const auto& [k, r] : a.report)
+      if (row_for(b, k)) indices.push_back(k);
   }
 
   double worst_distance = -1, worst_volume = -1;
