@@ -1,4 +1,5 @@
 # Benchmarks: built with the project, run by scripts/bench.sh. Never part of ctest.
 add_executable(volskin_bench bench_correction.cpp)
 target_link_libraries(volskin_bench PRIVATE volskin)
+target_include_directories(volskin_bench PRIVATE ${PROJECT_SOURCE_DIR}/lib/volskin)
 target_compile_options(volskin_bench PRIVATE -Wall -Wextra)

@@ -11,9 +11,10 @@
 #include <string>
 
 #include "volskin/bake.h"
+#include "volskin/frame_evaluator.h"
 #include "volskin/correction.h"
-#include "volskin/gltf_reader.h"
-#include "volskin/skinning.h"
+#include "volskin/gltf.h"
+#include "rig/skinning.h"
 #include "volskin/topology.h"
 
 using namespace volskin;
@@ -158,7 +159,7 @@ void evaluator_cost(const char* label, const Character& ch, int rounds) {
   CorrectionOptions axis_opt, normal_opt;
   normal_opt.method = CorrectionMethod::Normal;
   const VolumeCorrector axis(ch, topo, axis_opt), normal(ch, topo, normal_opt);
-  FrameEvaluator e_plain(ch, topo, nullptr, false), e_axis(ch, topo, &axis, false), e_normal(ch, topo, &normal, false);
+  FrameEvaluator e_plain(ch, topo, nullptr), e_axis(ch, topo, &axis), e_normal(ch, topo, &normal);
   const Clip& clip = ch.clips[0];
   const auto times = frame_times(clip.start, clip.end, 30);
   double t[3] = {0, 0, 0};
@@ -184,7 +185,7 @@ void localisation(const std::string& elbow) {
   std::vector<double> wmax(topo.welded_count(), 0.0);
   for (uint32_t w = 0; w < topo.welded_count(); ++w)
     for (size_t k = 0; k < width; ++k) wmax[w] = std::max(wmax[w], ch.influence_weights[topo.representative[w] * width + k]);
-  FrameEvaluator plain(ch, topo, nullptr, false);
+  FrameEvaluator plain(ch, topo, nullptr);
   FrameRow row;
   plain.evaluate(&ch.clips[0], 1.0, row);
   std::printf("\nlocalisation on %s at 120 deg (skinned drift %.4f):\n", elbow.c_str(), row.skinned_drift);
@@ -200,7 +201,7 @@ void localisation(const std::string& elbow) {
       co.weighting = g.w;
       if (g.w == Weighting::Joint) co.p = g.p, co.q = g.q;
       const VolumeCorrector corrector(ch, topo, co);
-      FrameEvaluator eval(ch, topo, &corrector, false);
+      FrameEvaluator eval(ch, topo, &corrector);
       FrameRow r;
       eval.evaluate(&ch.clips[0], 1.0, r);
       double near = 0, total = 0, mx = 0, sq = 0;

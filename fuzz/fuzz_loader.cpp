@@ -6,17 +6,18 @@
 #include <string>
 
 #include "volskin/bake.h"
+#include "volskin/frame_evaluator.h"
 #include "volskin/errors.h"
-#include "volskin/gltf_reader.h"
+#include "volskin/gltf.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   const std::string bytes(reinterpret_cast<const char*>(data), size);
   try {
     const volskin::Character ch = volskin::load_character_from_memory(bytes, "/nonexistent/fuzz.glb");
-    const volskin::Topology topo = volskin::build_topology(ch, true);
+    const volskin::Topology topo = volskin::build_topology(ch, {.close_holes = true});
     volskin::CorrectionOptions co;
     const volskin::VolumeCorrector corrector(ch, topo, co);
-    volskin::FrameEvaluator eval(ch, topo, &corrector, true);
+    volskin::FrameEvaluator eval(ch, topo, &corrector, {.oracle = true});
     volskin::FrameRow row;
     const volskin::Clip* clip = ch.clips.empty() ? nullptr : &ch.clips[0];
     eval.evaluate(clip, clip ? 0.5 * (clip->start + clip->end) : 0.0, row);

@@ -1,35 +1,65 @@
-# CGAL is slow to compile: it is confined to exact_volume.cpp, built as its own
-# small object library so that edits elsewhere never recompile it.
-add_library(volskin_exact OBJECT volskin/exact_volume.cpp volskin/hole_filling.cpp)
-target_include_directories(volskin_exact PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(volskin_exact PUBLIC CGAL::CGAL)
-set_target_properties(volskin_exact PROPERTIES POSITION_INDEPENDENT_CODE ON)
+# The library, one folder per layer (ARCHITECTURE.md): core -> mesh -> rig ->
+# gltf -> correction -> output -> bake. Public headers are in include/volskin;
+# everything under volskin/ is private (included as "layer/file.h").
+
+# CGAL is slow to compile: it is confined to the oracle and the hole filling,
+# built as their own object library so that edits elsewhere never recompile it.
+add_library(volskin_cgal OBJECT volskin/mesh/exact_volume.cpp volskin/mesh/hole_filling.cpp)
+target_include_directories(volskin_cgal PRIVATE include volskin)
+target_link_libraries(volskin_cgal PRIVATE CGAL::CGAL)
+set_target_properties(volskin_cgal PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 add_library(volskin STATIC
-  volskin/accessor.cpp
-  volskin/animation.cpp
-  volskin/bake.cpp
-  volskin/correction.cpp
-  volskin/diff.cpp
-  volskin/file_util.cpp
-  volskin/float_format.cpp
-  volskin/frame_reader.cpp
-  volskin/gltf_diagnose.cpp
-  volskin/gltf_reader.cpp
-  volskin/info.cpp
-  volskin/normals.cpp
-  volskin/obj_reader.cpp
-  volskin/obj_writer.cpp
-  volskin/report.cpp
-  volskin/skeleton.cpp
-  volskin/skinning.cpp
-  volskin/topology.cpp
-  volskin/volume.cpp
-  volskin/gltf_images.cpp
-  volskin/glb_sequence.cpp
-  volskin/rig_writer.cpp
-  $<TARGET_OBJECTS:volskin_exact>
+  volskin/core/file_util.cpp
+  volskin/core/float_format.cpp
+
+  volskin/mesh/components.cpp
+  volskin/mesh/normals.cpp
+  volskin/mesh/topology.cpp
+  volskin/mesh/volume.cpp
+  volskin/mesh/weld.cpp
+
+  volskin/rig/animation.cpp
+  volskin/rig/character_topology.cpp
+  volskin/rig/skeleton.cpp
+  volskin/rig/skinning.cpp
+
+  volskin/gltf/accessor.cpp
+  volskin/gltf/build_animations.cpp
+  volskin/gltf/build_meshes.cpp
+  volskin/gltf/build_skeleton.cpp
+  volskin/gltf/diagnose.cpp
+  volskin/gltf/images.cpp
+  volskin/gltf/reader.cpp
+
+  volskin/correction/corrector.cpp
+  volskin/correction/gamma.cpp
+  volskin/correction/solve_axis.cpp
+  volskin/correction/solve_normal.cpp
+  volskin/correction/target_volume.cpp
+
+  volskin/output/bake_folder.cpp
+  volskin/output/frame_reader.cpp
+  volskin/output/frame_sinks.cpp
+  volskin/output/glb_builder.cpp
+  volskin/output/glb_sequence.cpp
+  volskin/output/gltf_appearance.cpp
+  volskin/output/obj_reader.cpp
+  volskin/output/obj_writer.cpp
+  volskin/output/report.cpp
+  volskin/output/rig_edit.cpp
+  volskin/output/rig_weights.cpp
+  volskin/output/rig_writer.cpp
+
+  volskin/bake/bake.cpp
+  volskin/bake/bake_warnings.cpp
+  volskin/bake/diff.cpp
+  volskin/bake/frame_evaluator.cpp
+  volskin/bake/frame_pool.cpp
+  volskin/bake/info.cpp
+  $<TARGET_OBJECTS:volskin_cgal>
 )
-target_include_directories(volskin PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(volskin PUBLIC TinyGLTF::TinyGLTF CGAL::CGAL Threads::Threads)
+target_include_directories(volskin PUBLIC include PRIVATE volskin)
+# Static library: its private dependencies still reach the final link.
+target_link_libraries(volskin PRIVATE TinyGLTF::TinyGLTF CGAL::CGAL Threads::Threads)
 target_compile_options(volskin PRIVATE -Wall -Wextra)

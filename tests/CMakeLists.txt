@@ -1,21 +1,27 @@
 include(${doctest_DIR}/doctest.cmake)
 
+# Tests mirror the library's folders; end-to-end tests of the CLI are in cli/.
 add_executable(volskin_tests
   main.cpp
   test_support.cpp
-  animation_test.cpp
-  volume_test.cpp
-  topology_test.cpp
-  loader_test.cpp
-  errors_test.cpp
-  bake_test.cpp
-  cli_test.cpp
-  correction_test.cpp
-  diff_test.cpp
-  cli_gltf_test.cpp
-  gltf_out_test.cpp
+  mesh/topology_test.cpp
+  mesh/volume_test.cpp
+  rig/animation_test.cpp
+  gltf/errors_test.cpp
+  gltf/loader_test.cpp
+  correction/correction_test.cpp
+  output/gltf_out_support.cpp
+  output/glb_sequence_test.cpp
+  output/rig_writer_test.cpp
+  output/validator_test.cpp
+  bake/bake_test.cpp
+  bake/diff_test.cpp
+  cli/cli_test.cpp
+  cli/cli_gltf_test.cpp
 )
-target_link_libraries(volskin_tests PRIVATE volskin doctest::doctest)
+# White-box tests: the library's private headers and dependencies too.
+target_include_directories(volskin_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/lib/volskin)
+target_link_libraries(volskin_tests PRIVATE volskin doctest::doctest TinyGLTF::TinyGLTF CGAL::CGAL)
 target_compile_definitions(volskin_tests PRIVATE
   VOLSKIN_TESTDATA="${PROJECT_SOURCE_DIR}/testdata"
   VOLSKIN_SHARED_ASSETS="${PROJECT_SOURCE_DIR}/../shared/assets"

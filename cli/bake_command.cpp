@@ -1,0 +1,154 @@
+// `volskin bake`: options -> BakeOptions, progress on a terminal, warnings and
+// the one-line summary, and --check against a golden bake.
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdio>
+#include <iostream>
+#include <map>
+#include <memory>
+
+#include "commands.h"
+#include "volskin/bake.h"
+#include "volskin/gltf.h"
+
+namespace cli {
+namespace {
+
+struct Progress {
+  bool enabled = false;
+  std::chrono::steady_clock::time_point start = std::chrono::steady_clock::now(), last{};
+  void operator()(size_t done, size_t total) {
+    if (!enabled) return;
+    const auto now = std::chrono::steady_clock::now();
+    if (done != total && now - last < std::chrono::milliseconds(100)) return;
+    last = now;
+    const double secs = std::chrono::duration<double>(now - start).count();
+    std::fprintf(stderr, "\r  frame %zu/%zu  %.1f frames/s ", done, total, secs > 0 ? double(done) / secs : 0.0);
+    if (done == total) std::fputc('\n', stderr);
+    std::fflush(stderr);
+  }
+};
+
+struct BakeArgs {
+  volskin::BakeOptions options;
+  std::string input, format = "obj", rig_storage = "sparse", oracle = "on";
+  std::string correction = "axis", weighting = "joint", reference = "scaled";
+  std::string check_golden;
+  bool quiet = false;
+};
+
+template <class E>
+E pick(const std::string& name, const std::map<std::string, E>& names) {
+  return names.at(name);  // CLI11 has checked the name
+}
+
+void to_options(BakeArgs& a) {
+  volskin::BakeOptions& o = a.options;
+  using volskin::OutputFormat, volskin::MorphStorage, volskin::CorrectionMethod, volskin::Weighting,
+      volskin::ReferenceVolume;
+  o.format = pick<OutputFormat>(a.format, {{"obj", OutputFormat::Obj}, {"glb", OutputFormat::Glb},
+                                           {"rig", OutputFormat::Rig}, {"none", OutputFormat::None}});
+  o.rig_storage = pick<MorphStorage>(a.rig_storage, {{"sparse", MorphStorage::Sparse},
+                                                     {"dense", MorphStorage::Dense},
+                                                     {"smallest", MorphStorage::Smallest}});
+  o.oracle = a.oracle == "on";
+  o.correction.method = pick<CorrectionMethod>(
+      a.correction, {{"axis", CorrectionMethod::Axis}, {"normal", CorrectionMethod::Normal}, {"none", CorrectionMethod::None}});
+  o.correction.weighting = pick<Weighting>(a.weighting, {{"joint", Weighting::Joint}, {"uniform", Weighting::Uniform}});
+  o.reference = pick<ReferenceVolume>(a.reference, {{"scaled", ReferenceVolume::Scaled},
+                                                    {"morphed", ReferenceVolume::Morphed},
+                                                    {"bind", ReferenceVolume::Bind},
+                                                    {"first-frame", ReferenceVolume::FirstFrame}});
+}
+
+void add_options(CLI::App* bake, BakeArgs& a) {
+  volskin::BakeOptions& o = a.options;
+  bake->add_option("INPUT", a.input, "Rigged glTF 2.0 character (.gltf or .glb)")->required();
+  bake->add_option("-o,--output", o.output_dir, "Output folder (created; must be empty unless --force)");
+  bake->add_option("--animation", o.animation, "Animation to bake, by name or index (default: the first)");
+  bake->add_option("--fps", o.fps, "Frames per second of the sampling (default 30)");
+  bake->add_option("--format", a.format,
+                   "Output: obj (frame_NNNN.obj, exact doubles), glb (frame_NNNN.glb, float32), rig (one .glb: the input "
+                   "rig with the correction as morph targets) or none (report only); default obj")
+      ->check(CLI::IsMember({"obj", "glb", "rig", "none"}));
+  bake->add_option("--rig-targets", a.rig_storage, "Rig morph targets: sparse, dense or smallest (default sparse)")
+      ->check(CLI::IsMember({"sparse", "dense", "smallest"}));
+  bake->add_option("--report", o.report_path, "Volume report CSV (default OUTPUT/volume.csv)");
+  bake->add_option("--oracle", a.oracle, "CGAL exact volume of every frame: on or off (default on)")
+      ->check(CLI::IsMember({"on", "off"}));
+  bake->add_option("--threads", o.threads, "Worker threads (default: one per core)");
+  bake->add_option("--correction", a.correction, "Volume correction: axis, normal or none (default axis)")
+      ->check(CLI::IsMember({"axis", "normal", "none"}));
+  bake->add_option("--weighting", a.weighting, "Who moves: uniform or joint (default joint)")
+      ->check(CLI::IsMember({"uniform", "joint"}));
+  bake->add_option("--p", o.correction.p, "Joint weighting gamma = (1 - w_max^q)^p: exponent p (default 2)");
+  bake->add_option("--q", o.correction.q, "Joint weighting exponent q (default 2)");
+  bake->add_option("--smooth", o.correction.smooth_iterations,
+                   "Laplacian smoothing iterations of gamma over the rest mesh (default 0)");
+  bake->add_option("--max-change", o.correction.max_change,
+                   "Largest relative volume change corrected; beyond it the frame is left as skinned (default 0.5)");
+  bake->add_option("--reference", a.reference,
+                   "Volume held: scaled (bind volume scaled by joint scales; default), morphed (the same from the bind "
+                   "mesh with the frame's morph weights), bind (constant), first-frame (frame 0's volume)")
+      ->check(CLI::IsMember({"scaled", "morphed", "bind", "first-frame"}));
+  bake->add_option("--report-components", o.component_report_path, "CSV with one row per frame and closed component");
+  bake->add_flag("--close-holes", o.close_holes,
+                 "Cap the boundary loops of nearly-closed parts with virtual triangles (CGAL hole filling) so their volume is kept");
+  bake->add_flag("--strict", o.strict, "Fail when a component is open instead of leaving it uncorrected");
+  bake->add_flag("--force", o.force, "Write into a non-empty output folder, replacing earlier frames");
+  bake->add_flag("-q,--quiet", a.quiet, "No progress or summary");
+  bake->add_option("--check", a.check_golden, "After baking, diff the output against this golden bake (exit 1 if it differs)");
+}
+
+void print_summary(const BakeArgs& a, const volskin::BakeSummary& s) {
+  for (const auto& w : s.warnings) std::cerr << "warning: " << w << "\n";
+  char exact[64] = "";
+  if (a.options.oracle) std::snprintf(exact, sizeof exact, " (CGAL exact: %.3g)", s.max_abs_exact_drift);
+  const std::string clip = s.clip_name.empty() ? "" : " of '" + s.clip_name + "'";
+  const bool rig = a.options.format == volskin::OutputFormat::Rig;
+  const bool frames = a.options.format != volskin::OutputFormat::None;
+  std::printf("baked %zu frames%s in %.2f s: max |drift| skinned %.3g, corrected %.3g%s; report %s%s%s\n", s.frames,
+              clip.c_str(), s.seconds, s.max_abs_skinned_drift, s.max_abs_drift, exact, s.report_path.c_str(),
+              rig ? ", rig " : frames ? ", frames in " : "", frames ? s.output.c_str() : "");
+}
+
+int run_bake(BakeArgs& a, const std::atomic<bool>& cancel) {
+  to_options(a);
+  const volskin::Character ch = volskin::load_character(a.input);
+  a.options.cancel = &cancel;
+  Progress progress;
+  progress.enabled = !a.quiet && ::isatty(STDERR_FILENO);
+  const volskin::BakeSummary s =
+      volskin::bake(ch, a.options, [&](size_t done, size_t total) { progress(done, total); });
+  if (!a.quiet) print_summary(a, s);
+  if (a.check_golden.empty()) return 0;
+  volskin::DiffOptions opt;
+  const volskin::DiffResult r =
+      volskin::diff_bakes(a.check_golden, a.options.output_dir.empty() ? a.options.report_path : a.options.output_dir, opt);
+  if (!a.quiet) print_diff(r, opt);
+  return r.within_tolerance ? 0 : 1;
+}
+
+}  // namespace
+
+std::string flag_for_option(const std::string& option) {
+  static const std::map<std::string, std::string> flags = {
+      {"fps", "--fps"},
+      {"output_dir", "-o"},
+      {"correction.p/q", "--p/--q"},
+      {"correction.smooth_iterations", "--smooth"},
+      {"correction.max_change", "--max-change"},
+  };
+  const auto it = flags.find(option);
+  return it == flags.end() ? option : it->second;
+}
+
+Command add_bake(CLI::App& app, const std::atomic<bool>& cancel) {
+  auto args = std::make_shared<BakeArgs>();
+  CLI::App* bake = app.add_subcommand("bake", "Skin every sampled frame, write it and report its volume");
+  add_options(bake, *args);
+  return [args, &cancel] { return run_bake(*args, cancel); };
+}
+
+}  // namespace cli

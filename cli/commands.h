@@ -1,0 +1,29 @@
+// The CLI's subcommands: each registers its options on the CLI11 app and, when
+// parsed, calls the library and prints. Exit codes: 0 success, 2 bad input or
+// usage, 1 internal error (main.cpp maps exceptions); diff as diff(1).
+#pragma once
+
+#include <CLI/CLI.hpp>
+
+#include <atomic>
+#include <functional>
+#include <string>
+
+#include "volskin/diff.h"
+
+namespace cli {
+
+/// A subcommand after parsing: runs it and returns the exit code.
+using Command = std::function<int()>;
+
+Command add_bake(CLI::App& app, const std::atomic<bool>& cancel);
+Command add_diff(CLI::App& app);
+Command add_info(CLI::App& app);
+
+/// The diff summary lines (shared by `diff` and `bake --check`).
+void print_diff(const volskin::DiffResult& r, const volskin::DiffOptions& opt);
+
+/// The CLI's spelling of a library option name in messages ("fps" -> "--fps").
+std::string flag_for_option(const std::string& option);
+
+}  // namespace cli

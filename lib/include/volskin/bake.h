@@ -1,0 +1,64 @@
+// The bake: sample every frame of a clip, skin it, correct its volume, measure
+// it, hand it to a FrameSink (the output format). Frames are independent;
+// workers each own their buffers, so the output is the same bit for bit
+// whatever the thread count.
+#pragma once
+
+#include <atomic>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "volskin/character.h"
+#include "volskin/correction.h"
+#include "volskin/frame_sink.h"
+#include "volskin/report.h"
+
+namespace volskin {
+
+struct BakeOptions {
+  std::string output_dir;          // required unless format == None and report_path is set
+  std::string animation;           // name or index; empty: the first clip
+  double fps = 30;
+  OutputFormat format = OutputFormat::Obj;
+  MorphStorage rig_storage = MorphStorage::Sparse;
+  std::string report_path;         // empty: output_dir/volume.csv
+  std::string component_report_path;  // empty: none; else one row per frame and closed component
+  bool force = false;              // write into a non-empty output_dir
+  bool oracle = true;              // CGAL exact volume of every written frame
+  unsigned threads = 0;            // 0: one per hardware thread
+  CorrectionOptions correction;    // method None: plain skinning, bit for bit
+  ReferenceVolume reference = ReferenceVolume::Scaled;
+  bool strict = false;             // an open component is an error
+  bool close_holes = false;        // cap nearly-closed parts (virtual triangles, never written)
+  const std::atomic<bool>* cancel = nullptr;  // set (e.g. from a signal handler) to stop: throws Interrupted
+};
+
+/// Checks `options` in library terms. Throws OptionError naming the field
+/// ("fps", "output_dir", "correction.p/q", ...).
+void validate(const BakeOptions& options);
+
+struct BakeSummary {
+  std::string clip_name;           // empty when the file has no animation (bind pose)
+  size_t frames = 0;
+  double max_abs_skinned_drift = 0;  // over frames, of skinned_drift
+  double max_abs_drift = 0;        // over frames, of corrected_drift
+  double max_abs_exact_drift = 0;  // over frames, of exact_drift (oracle on)
+  double seconds = 0;
+  std::string report_path;
+  std::string output;              // the sink's output: the frame folder, the rig file, or empty
+  std::vector<FrameRow> rows;
+  std::vector<std::string> warnings;
+};
+
+/// Called after each finished frame with (frames done, frames in all); from
+/// worker threads, one call at a time.
+using ProgressFn = std::function<void(size_t, size_t)>;
+
+/// Checks options and output folder, then bakes. Glb and Rig output need the
+/// character's input document (load_character keeps it). Throws InputError
+/// (bad options or input; OptionError for an option), OutputError (cannot
+/// write), Interrupted (cancelled).
+BakeSummary bake(const Character& ch, const BakeOptions& options, const ProgressFn& progress = {});
+
+}  // namespace volskin

@@ -1,0 +1,76 @@
+// One frame's work -- pose, skin, correct, measure -- with buffers allocated
+// once and reused, so that a worker evaluates any number of frames with no
+// allocation. Frames are independent: any order gives the same numbers.
+#pragma once
+
+#include <memory>
+#include <vector>
+
+#include "volskin/character.h"
+#include "volskin/correction.h"
+#include "volskin/pose.h"
+#include "volskin/report.h"
+#include "volskin/topology.h"
+
+namespace volskin {
+
+class ExactVolume;
+class TargetVolumes;
+
+struct EvaluatorOptions {
+  bool oracle = false;  // CGAL exact volume of the positions as written
+  ReferenceVolume reference = ReferenceVolume::Scaled;
+  std::vector<double> first_frame_volumes;  // FirstFrame: one per closed component
+  bool float32_output = false;  // round the output positions to float32 (glb) before measuring them
+  bool bind_deltas = false;     // also map the correction back to bind space (the rig's morph deltas)
+};
+
+class FrameEvaluator {
+public:
+  /// `corrector` may be null (no correction). `ch`, `topo` and `corrector`
+  /// must outlive the evaluator.
+  FrameEvaluator(const Character& ch, const Topology& topo, const VolumeCorrector* corrector,
+                 const EvaluatorOptions& options = {});
+  ~FrameEvaluator();
+
+  /// Poses, skins, corrects and measures the frame at `time`; fills `row` (but row.frame).
+  void evaluate(const Clip* clip, double time, FrameRow& row);
+
+  /// The frame's output positions (3 per vertex, glTF order) and normals.
+  const std::vector<double>& positions() const { return positions_; }
+  const std::vector<double>& normals();
+  /// With options.bind_deltas: the correction mapped to bind space
+  /// (bind_space_delta), 3 per vertex, zero where nothing moved.
+  const std::vector<double>& bind_deltas() const { return deltas_; }
+  /// Vertices of the last frame whose blended skinning matrix was
+  /// near-singular, so that a damped inverse was used for their delta.
+  size_t damped_deltas() const { return damped_; }
+  const Pose& pose() const { return pose_; }
+  /// Per closed component (topo.closed_components order).
+  const std::vector<ComponentRow>& components() const { return components_; }
+
+private:
+  void set_targets_and_correct();
+  void apply_correction(double& max_sq, double& sum_sq);
+  void fill_row(double time, double max_sq, double sum_sq, FrameRow& row);
+
+  const Character& ch_;
+  const Topology& topo_;
+  const VolumeCorrector* corrector_;
+  EvaluatorOptions options_;
+  Pose pose_;
+  std::vector<double> positions_, welded_, normals_, normal_scratch_, exact_;
+  std::vector<ComponentRow> components_;
+  std::vector<uint32_t> closed_index_;  // component -> index in closed_components, or UINT32_MAX
+  std::unique_ptr<TargetVolumes> targets_;
+  struct TargetScratch;
+  std::unique_ptr<TargetScratch> target_scratch_;
+  std::unique_ptr<VolumeCorrector::Workspace> workspace_;
+  std::unique_ptr<ExactVolume> oracle_;
+  bool normals_valid_ = false;
+  std::vector<double> deltas_;
+  std::vector<uint32_t> delta_vertices_;  // vertices whose delta is non-zero this frame
+  size_t damped_ = 0;
+};
+
+}  // namespace volskin

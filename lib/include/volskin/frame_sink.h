@@ -1,0 +1,75 @@
+// Where finished frames go. Every output format is a FrameSink: the bake
+// evaluates frames on worker threads and hands each to the sink, then calls
+// finish() once. A new format is one new sink (see ARCHITECTURE.md).
+#pragma once
+
+#include <cstddef>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace volskin {
+
+struct Character;
+
+enum class OutputFormat {
+  Obj,   // frame_NNNN.obj, coordinates as shortest round-trip doubles
+  Glb,   // frame_NNNN.glb, one static mesh per frame, float32
+  Rig,   // <input-stem>.glb: the input rig plus the correction as morph targets
+  None,  // report only
+};
+
+/// How the rig output stores its morph targets.
+enum class MorphStorage {
+  Sparse,    // accessors without bufferView: a sparse block of the non-zero deltas
+  Dense,     // every vertex's delta, zeros included (for comparison)
+  Smallest,  // per target, whichever of the two takes fewer bytes (a correction
+             // that moves most vertices, e.g. CesiumMan's, is smaller dense)
+};
+
+/// What a sink needs from each frame besides its positions.
+struct SinkNeeds {
+  bool normals = false;            // recomputed vertex normals
+  bool float32_positions = false;  // the file stores float32: positions (and the
+                                   // volumes reported) are rounded to float first
+  bool bind_deltas = false;        // the correction mapped back to bind space
+};
+
+/// One finished frame. The pointers are valid for the duration of write().
+struct FrameView {
+  size_t index = 0;                     // k in the clip's frame grid
+  double time = 0;                      // t_k, seconds
+  const double* positions = nullptr;    // 3 per Character vertex, glTF order, as written
+  const double* normals = nullptr;      // 3 per vertex, when needs().normals
+  const double* bind_deltas = nullptr;  // 3 per vertex, when needs().bind_deltas
+};
+
+class FrameSink {
+public:
+  virtual ~FrameSink() = default;
+  virtual SinkNeeds needs() const = 0;
+  /// Called from worker threads, frames in any order, different frames at once.
+  /// `scratch` belongs to the calling worker (reuse it to avoid allocation).
+  virtual void write(const FrameView& frame, std::string& scratch) = 0;
+  /// After every frame was written, from one thread: what needs all frames.
+  virtual void finish() {}
+  /// The file or folder written, for the summary ("" for none).
+  virtual std::string output() const = 0;
+  /// Notes from setting the sink up (e.g. an image that could not be embedded).
+  virtual std::vector<std::string> warnings() const { return {}; }
+};
+
+/// What the built-in sinks need to know.
+struct SinkSpec {
+  OutputFormat format = OutputFormat::Obj;
+  std::string output_dir;        // the bake folder (exists)
+  const Character* character = nullptr;  // must outlive the sink; Glb and Rig need its document
+  std::vector<double> times;     // the frame times t_k
+  int clip = -1;                 // the baked clip's index, -1 when the file has none
+  MorphStorage rig_storage = MorphStorage::Sparse;
+};
+
+/// The sink for `spec.format`.
+std::unique_ptr<FrameSink> make_frame_sink(const SinkSpec& spec);
+
+}  // namespace volskin

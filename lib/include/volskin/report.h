@@ -1,0 +1,54 @@
+// The per-frame volume report (CSV), written with full round-trip precision.
+#pragma once
+
+#include <cmath>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "volskin/correction.h"
+#include "volskin/topology.h"
+
+namespace volskin {
+
+/// One frame. Volumes are summed over the closed components; drifts are
+/// V / V_target - 1. NaN means "not computed" and is written as an empty field.
+struct FrameRow {
+  size_t frame = 0;
+  double time = 0;
+  double rest_volume = 0;
+  double target_volume = 0;
+  double skinned_volume = 0;
+  double corrected_volume = 0;
+  double skinned_drift = NAN;
+  double corrected_drift = NAN;
+  double exact_volume = NAN;
+  double exact_drift = NAN;
+  double max_displacement = 0;
+  double rms_displacement = 0;
+};
+
+/// One frame of one closed component (Topology::closed_components order).
+struct ComponentRow {
+  double target = 0, skinned = 0, corrected = 0, exact = NAN;
+  double max_displacement = 0, sum_sq_displacement = 0;
+  uint32_t vertices = 0;  // glTF vertices of the component
+  CorrectionSkip skip = CorrectionSkip::None;
+};
+
+/// The header line, without newline.
+const char* report_header();
+
+/// The CSV text for `rows` (header included).
+std::string format_report(const std::vector<FrameRow>& rows);
+
+/// The per-component CSV (--report-components): one row per frame and closed
+/// component, `rows[k * closed + i]` for frame k at `times[k]`.
+std::string format_component_report(const std::vector<double>& times, const Topology& topo,
+                                    const std::vector<ComponentRow>& rows);
+
+/// Parses a report written by format_report. Throws InputError on a bad header
+/// or row, naming the file and line.
+std::vector<FrameRow> read_report(const std::string& path);
+
+}  // namespace volskin

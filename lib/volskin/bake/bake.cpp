@@ -1,0 +1,159 @@
+#include "volskin/bake.h"
+
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <memory>
+#include <thread>
+
+#include "bake/bake_warnings.h"
+#include "bake/frame_pool.h"
+#include "core/file_util.h"
+#include "output/bake_folder.h"
+#include "volskin/errors.h"
+#include "volskin/frame_evaluator.h"
+
+namespace volskin {
+namespace {
+
+constexpr double kMaxFrames = 1000000;
+
+// Frame k's results gathered from the workers, in frame order.
+struct FrameResults {
+  std::vector<FrameRow> rows;
+  std::vector<ComponentRow> components;  // k * closed + i, only with a component report
+  std::vector<CorrectionSkip> skips;     // k * closed + i
+  std::atomic<size_t> damped{0};
+};
+
+std::vector<double> probe_first_frame(const Character& ch, const Topology& topo, const Clip* clip, double t0) {
+  FrameEvaluator probe(ch, topo, nullptr);
+  FrameRow row;
+  probe.evaluate(clip, t0, row);
+  std::vector<double> volumes;
+  for (const ComponentRow& r : probe.components()) volumes.push_back(r.skinned);
+  return volumes;
+}
+
+// What every frame shares.
+struct FrameSetup {
+  const Character& ch;
+  const Topology& topo;
+  const VolumeCorrector* corrector;
+  const EvaluatorOptions& eo;
+  const Clip* clip;
+  const std::vector<double>& times;
+  FrameSink& sink;
+  const BakeOptions& opt;
+};
+
+// Every frame on the worker threads: evaluate, keep its rows, hand it to the sink.
+void run_all_frames(const FrameSetup& s, const ProgressFn& progress, FrameResults& out) {
+  const size_t nc = s.topo.closed_components.size(), frames = s.times.size();
+  out.rows.resize(frames);
+  out.components.resize(s.opt.component_report_path.empty() ? 0 : frames * nc);
+  out.skips.assign(frames * nc, CorrectionSkip::None);
+  const SinkNeeds needs = s.sink.needs();
+  auto make_job = [&]() -> FrameJob {
+    auto eval = std::make_shared<FrameEvaluator>(s.ch, s.topo, s.corrector, s.eo);
+    auto buffer = std::make_shared<std::string>();
+    return [&, eval, buffer](size_t k) {
+      FrameRow& row = out.rows[k];
+      row.frame = k;
+      eval->evaluate(s.clip, s.times[k], row);
+      for (size_t i = 0; i < nc; ++i) {
+        out.skips[k * nc + i] = eval->components()[i].skip;
+        if (!out.components.empty()) out.components[k * nc + i] = eval->components()[i];
+      }
+      FrameView view{k, s.times[k], eval->positions().data(), nullptr, nullptr};
+      if (needs.normals) view.normals = eval->normals().data();
+      if (needs.bind_deltas) view.bind_deltas = eval->bind_deltas().data();
+      s.sink.write(view, *buffer);
+      out.damped += eval->damped_deltas();
+    };
+  };
+  unsigned threads = s.opt.threads ? s.opt.threads : std::max(1u, std::thread::hardware_concurrency());
+  threads = unsigned(std::min<size_t>(threads, frames));
+  run_frames(frames, threads, make_job, s.opt.cancel, [&](size_t done) {
+    if (progress) progress(done, frames);
+  });
+}
+
+void summarise(const std::vector<FrameRow>& rows, BakeSummary& s) {
+  for (const FrameRow& r : rows) {
+    if (!std::isnan(r.skinned_drift)) s.max_abs_skinned_drift = std::max(s.max_abs_skinned_drift, std::abs(r.skinned_drift));
+    if (!std::isnan(r.corrected_drift)) s.max_abs_drift = std::max(s.max_abs_drift, std::abs(r.corrected_drift));
+    if (!std::isnan(r.exact_drift)) s.max_abs_exact_drift = std::max(s.max_abs_exact_drift, std::abs(r.exact_drift));
+  }
+}
+
+}  // namespace
+
+void validate(const BakeOptions& opt) {
+  if (!(opt.fps > 0) || !std::isfinite(opt.fps) || opt.fps > 10000)
+    throw OptionError("fps", "must be a positive number of frames per second (at most 10000)");
+  validate(opt.correction);
+  if (opt.output_dir.empty() && (opt.format != OutputFormat::None || opt.report_path.empty()))
+    throw OptionError("output_dir", "an output folder is required");
+}
+
+BakeSummary bake(const Character& ch, const BakeOptions& opt, const ProgressFn& progress) {
+  const auto start = std::chrono::steady_clock::now();
+  validate(opt);
+  if ((opt.format == OutputFormat::Glb || opt.format == OutputFormat::Rig) && !ch.document)
+    throw std::invalid_argument("bake: glb and rig output need the character's input document (load_character)");
+
+  BakeSummary summary;
+  const Clip* clip = find_clip(ch, opt.animation);
+  summary.clip_name = clip ? clip->name : "";
+  // Checked before anything is allocated: a clip may span 1e30 s.
+  const double frame_count = clip ? (clip->end - clip->start) * opt.fps + 1 : 1;
+  if (!(frame_count <= kMaxFrames))
+    throw InputError(ch.source, "animations", "'" + (clip ? clip->name : std::string()) + "' at " +
+                                                  std::to_string(opt.fps) + " fps is " + std::to_string(frame_count) +
+                                                  " frames, more than volskin bakes in one go (1000000)");
+  const std::vector<double> times = clip ? frame_times(clip->start, clip->end, opt.fps) : std::vector<double>{0.0};
+  summary.frames = times.size();
+  if (!clip) summary.warnings.push_back("the file has no animation: baking the rest pose (one frame)");
+
+  const Topology topo = build_topology(ch, {.close_holes = opt.close_holes});
+  const bool correcting = opt.correction.method != CorrectionMethod::None;
+  add_topology_warnings(ch, topo, correcting, opt.strict, summary.warnings);
+  std::unique_ptr<VolumeCorrector> corrector;
+  if (correcting) {
+    corrector = std::make_unique<VolumeCorrector>(ch, topo, opt.correction);
+    for (const std::string& w : corrector->warnings()) summary.warnings.push_back(w);
+  }
+  EvaluatorOptions eo;
+  eo.oracle = opt.oracle;
+  eo.reference = opt.reference;
+  if (opt.reference == ReferenceVolume::FirstFrame) eo.first_frame_volumes = probe_first_frame(ch, topo, clip, times.front());
+
+  if (!opt.output_dir.empty()) prepare_output_dir(opt.output_dir, opt.force);
+  summary.report_path = opt.report_path.empty()
+                            ? (std::filesystem::path(opt.output_dir) / kReportFileName).string()
+                            : opt.report_path;
+  const int clip_index = clip ? int(clip - ch.clips.data()) : -1;
+  const std::unique_ptr<FrameSink> sink =
+      make_frame_sink({opt.format, opt.output_dir, &ch, times, clip_index, opt.rig_storage});
+  for (const std::string& w : sink->warnings()) summary.warnings.push_back(w);
+  eo.float32_output = sink->needs().float32_positions;
+  eo.bind_deltas = sink->needs().bind_deltas;
+
+  FrameResults out;
+  run_all_frames({ch, topo, corrector.get(), eo, clip, times, *sink, opt}, progress, out);
+  if (out.damped) summary.warnings.push_back(damped_warning(out.damped));
+  sink->finish();
+  summary.output = sink->output();
+
+  add_skip_warnings(topo, out.skips, times.size(), summary.warnings);
+  summarise(out.rows, summary);
+  write_file_atomic(summary.report_path, format_report(out.rows));
+  if (!opt.component_report_path.empty())
+    write_file_atomic(opt.component_report_path, format_component_report(times, topo, out.components));
+  summary.rows = std::move(out.rows);
+  summary.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return summary;
+}
+
+}  // namespace volskin

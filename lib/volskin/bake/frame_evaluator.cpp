@@ -1,0 +1,141 @@
+#include "volskin/frame_evaluator.h"
+
+#include <cmath>
+
+#include "correction/target_volume.h"
+#include "mesh/exact_volume.h"
+#include "mesh/normals.h"
+#include "output/glb_sequence.h"
+#include "rig/skinning.h"
+
+namespace volskin {
+
+struct FrameEvaluator::TargetScratch {
+  TargetVolumes::Workspace ws;
+};
+
+FrameEvaluator::FrameEvaluator(const Character& ch, const Topology& topo, const VolumeCorrector* corrector,
+                               const EvaluatorOptions& options)
+    : ch_(ch), topo_(topo), corrector_(corrector), options_(options), pose_(make_pose(ch)) {
+  positions_.resize(size_t(ch.vertex_count()) * 3);
+  normals_.resize(positions_.size());
+  welded_.resize(size_t(topo.welded_count()) * 3);
+  exact_.assign(topo.closed_components.size(), NAN);
+  components_.resize(topo.closed_components.size());
+  closed_index_.assign(topo.components.size(), UINT32_MAX);
+  for (size_t i = 0; i < topo.closed_components.size(); ++i) closed_index_[topo.closed_components[i]] = uint32_t(i);
+  for (uint32_t v = 0; v < ch.vertex_count(); ++v) {
+    const uint32_t c = topo.welded_component[topo.weld[v]];
+    if (c != UINT32_MAX && closed_index_[c] != UINT32_MAX) ++components_[closed_index_[c]].vertices;
+  }
+  targets_ = std::make_unique<TargetVolumes>(ch, topo, options.reference, options.first_frame_volumes);
+  target_scratch_ = std::make_unique<TargetScratch>(TargetScratch{targets_->make_workspace()});
+  if (corrector) workspace_ = std::make_unique<VolumeCorrector::Workspace>(corrector->make_workspace());
+  if (options.oracle) oracle_ = std::make_unique<ExactVolume>(topo);
+  deltas_.assign(options.bind_deltas ? positions_.size() : 0, 0.0);
+}
+
+FrameEvaluator::~FrameEvaluator() = default;
+
+const std::vector<double>& FrameEvaluator::normals() {
+  if (!normals_valid_)
+    compute_vertex_normals(topo_, ch_.triangles.data(), ch_.triangle_count(), positions_.data(), normal_scratch_,
+                           normals_.data());
+  normals_valid_ = true;
+  return normals_;
+}
+
+void FrameEvaluator::evaluate(const Clip* clip, double time, FrameRow& row) {
+  normals_valid_ = false;
+  sample_clip(ch_, clip, time, pose_);
+  evaluate_skeleton(ch_, pose_);
+  skin_positions(ch_, pose_, positions_.data());
+  gather_welded(topo_, positions_.data(), welded_.data());
+  joint_determinants(ch_, pose_, target_scratch_->ws.dets.data());
+  set_targets_and_correct();
+  double max_sq = 0, sum_sq = 0;
+  apply_correction(max_sq, sum_sq);
+  if (options_.float32_output) {
+    // What a float32 file holds: measure that, not the doubles.
+    round_to_float32(positions_.data(), positions_.size(), positions_.data());
+    gather_welded(topo_, positions_.data(), welded_.data());
+  }
+  // The written frame's volume, once: unchanged from the skinned one when
+  // nothing moved and nothing was rounded.
+  const size_t nc = topo_.closed_components.size();
+  for (size_t i = 0; i < nc; ++i)
+    components_[i].corrected = corrector_ || options_.float32_output
+                                   ? component_volume(topo_, topo_.components[topo_.closed_components[i]], welded_.data())
+                                   : components_[i].skinned;
+  fill_row(time, max_sq, sum_sq, row);
+}
+
+void FrameEvaluator::set_targets_and_correct() {
+  for (size_t i = 0; i < topo_.closed_components.size(); ++i) {
+    const size_t ci = topo_.closed_components[i];
+    ComponentRow& r = components_[i];
+    r.skinned = component_volume(topo_, topo_.components[ci], welded_.data());
+    r.target = targets_->target(i, pose_, target_scratch_->ws);
+    r.skip = corrector_ ? corrector_->correct(ci, r.target, pose_, welded_.data(), *workspace_) : CorrectionSkip::None;
+    r.max_displacement = r.sum_sq_displacement = 0;
+  }
+}
+
+// Every copy of a corrected welded vertex takes the corrected position, so
+// seams stay shut; vertices of open components keep their skinned positions.
+void FrameEvaluator::apply_correction(double& max_sq, double& sum_sq) {
+  for (uint32_t v : delta_vertices_) deltas_[size_t(v) * 3] = deltas_[size_t(v) * 3 + 1] = deltas_[size_t(v) * 3 + 2] = 0;
+  delta_vertices_.clear();
+  damped_ = 0;
+  if (!corrector_) return;
+  const uint32_t nv = ch_.vertex_count();
+  for (uint32_t v = 0; v < nv; ++v) {
+    const uint32_t w = topo_.weld[v];
+    const uint32_t c = topo_.welded_component[w];
+    if (c == UINT32_MAX || closed_index_[c] == UINT32_MAX) continue;
+    double* p = positions_.data() + size_t(v) * 3;
+    const double* q = welded_.data() + size_t(w) * 3;
+    const double dx = q[0] - p[0], dy = q[1] - p[1], dz = q[2] - p[2];
+    const double d2 = dx * dx + dy * dy + dz * dz;
+    if (options_.bind_deltas && d2 > 0) {
+      const double u[3] = {dx, dy, dz};
+      if (!bind_space_delta(ch_, pose_, v, u, deltas_.data() + size_t(v) * 3)) ++damped_;
+      delta_vertices_.push_back(v);
+    }
+    p[0] = q[0], p[1] = q[1], p[2] = q[2];
+    ComponentRow& r = components_[closed_index_[c]];
+    r.sum_sq_displacement += d2;
+    r.max_displacement = std::max(r.max_displacement, d2);
+    sum_sq += d2;
+    max_sq = std::max(max_sq, d2);
+  }
+  for (ComponentRow& r : components_) r.max_displacement = std::sqrt(r.max_displacement);
+}
+
+void FrameEvaluator::fill_row(double time, double max_sq, double sum_sq, FrameRow& row) {
+  const size_t nc = topo_.closed_components.size();
+  row.time = time;
+  row.rest_volume = row.target_volume = row.skinned_volume = row.corrected_volume = 0;
+  for (size_t i = 0; i < nc; ++i) {
+    row.rest_volume += topo_.components[topo_.closed_components[i]].rest_volume;
+    row.target_volume += components_[i].target;
+    row.skinned_volume += components_[i].skinned;
+    row.corrected_volume += components_[i].corrected;
+  }
+  row.max_displacement = std::sqrt(max_sq);
+  row.rms_displacement = ch_.vertex_count() ? std::sqrt(sum_sq / ch_.vertex_count()) : 0;
+  const bool measurable = row.target_volume != 0 && nc > 0;
+  row.skinned_drift = measurable ? row.skinned_volume / row.target_volume - 1 : NAN;
+  row.corrected_drift = measurable ? row.corrected_volume / row.target_volume - 1 : NAN;
+  if (oracle_) {
+    // The written coordinates are these numbers exactly: shortest round-trip
+    // text for OBJ, float32 (rounded above) for glb.
+    row.exact_volume = oracle_->compute(welded_.data(), exact_.data());
+    row.exact_drift = measurable ? row.exact_volume / row.target_volume - 1 : NAN;
+    for (size_t i = 0; i < nc; ++i) components_[i].exact = exact_[i];
+  } else {
+    row.exact_volume = row.exact_drift = NAN;
+  }
+}
+
+}  // namespace volskin

@@ -1,0 +1,47 @@
+// Who moves: gamma per welded vertex, from the skin weights.
+#include <algorithm>
+#include <cmath>
+
+#include "correction/corrector_impl.h"
+
+namespace volskin {
+
+double joint_gamma(double w_max, double p, double q) {
+  const double base = 1 - std::pow(std::min(1.0, std::max(0.0, w_max)), q);
+  return base <= 0 ? 0.0 : std::pow(base, p);
+}
+
+std::vector<double> vertex_gamma(const Character& ch, const Topology& topo, const CorrectionOptions& options) {
+  const uint32_t nw = topo.welded_count();
+  const size_t width = size_t(ch.influences_per_vertex);
+  std::vector<double> gamma(nw, 1.0);
+  if (options.weighting == Weighting::Joint)
+    for (uint32_t w = 0; w < nw; ++w) {
+      const uint32_t v = topo.representative[w];
+      double wmax = 0;
+      for (size_t k = 0; k < width; ++k) wmax = std::max(wmax, ch.influence_weights[v * width + k]);
+      gamma[w] = joint_gamma(wmax, options.p, options.q);
+    }
+  if (options.smooth_iterations <= 0) return gamma;
+  // Jacobi iterations of the umbrella Laplacian on the welded rest mesh:
+  // gamma <- (gamma + mean of neighbours) / 2. Spreads the correction smoothly
+  // around joints instead of ending in a step where w_max reaches 1.
+  std::vector<double> next(nw), sum(nw);
+  std::vector<uint32_t> degree(nw);
+  const auto& t = topo.component_triangles;
+  for (int it = 0; it < options.smooth_iterations; ++it) {
+    std::fill(sum.begin(), sum.end(), 0.0);
+    std::fill(degree.begin(), degree.end(), 0u);
+    for (size_t i = 0; i + 2 < t.size(); i += 3)
+      for (int e = 0; e < 3; ++e) {
+        const uint32_t a = t[i + size_t(e)], b = t[i + size_t((e + 1) % 3)];
+        sum[a] += gamma[b], ++degree[a];
+        sum[b] += gamma[a], ++degree[b];
+      }
+    for (uint32_t w = 0; w < nw; ++w) next[w] = degree[w] ? 0.5 * (gamma[w] + sum[w] / degree[w]) : gamma[w];
+    gamma.swap(next);
+  }
+  return gamma;
+}
+
+}  // namespace volskin

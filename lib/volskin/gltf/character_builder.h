@@ -1,0 +1,65 @@
+// Building a Character from a parsed glTF model, with every range, count,
+// index, number and matrix checked first (tinygltf checks little). One step per
+// file: skeleton (nodes, skins), meshes (instances, attributes, influences,
+// triangles, morph targets), animations.
+#pragma once
+
+#include <tiny_gltf.h>
+
+#include <string>
+#include <vector>
+
+#include "gltf/accessor.h"
+#include "volskin/character.h"
+#include "volskin/errors.h"
+
+namespace volskin {
+
+/// A mesh instanced by many nodes multiplies its vertices: the total is bounded.
+constexpr size_t kMaxVertices = size_t(1) << 26;
+
+struct CharacterBuilder {
+  const tinygltf::Model& model;
+  const std::string& file;
+  Character ch;
+  std::vector<int> node_instance;  // node -> instance index or -1
+
+  struct Influence {
+    uint32_t joint;
+    double weight;
+  };
+
+  [[noreturn]] void fail(const std::string& field, const std::string& problem) const {
+    throw InputError(file, field, problem);
+  }
+
+  // build_skeleton.cpp
+  void read_nodes();
+  void read_node_transform(size_t i);
+  void link_children();
+  void read_skins();
+  void read_inverse_bind_matrices(size_t s, Skin& skin);
+  std::vector<char> nodes_in_scene() const;
+
+  // build_meshes.cpp
+  void read_instances();
+  AccessorData attribute(const tinygltf::Primitive& prim, const std::string& name, const std::string& pf,
+                         size_t expected_count);
+  void read_mesh(Instance& inst, std::vector<std::vector<Influence>>& influences, size_t& unnormalized);
+  void read_vertex_attributes(const tinygltf::Primitive& prim, const std::string& pf, const AccessorData& pos,
+                              PrimitiveRange& range);
+  void read_morph_targets(const tinygltf::Primitive& prim, const std::string& pf, size_t n, size_t first_vertex,
+                          std::vector<std::vector<double>>& deltas);
+  void read_influences(const tinygltf::Primitive& prim, const std::string& pf, size_t n, const Skin& skin,
+                       std::vector<std::vector<Influence>>& influences, size_t& unnormalized);
+  void read_triangles(const tinygltf::Primitive& prim, const std::string& pf, int mode, size_t n, uint32_t base);
+
+  // build_animations.cpp
+  void read_animations();
+  bool read_channel(size_t a, size_t c, Channel& out);
+};
+
+/// True when all numbers are finite.
+bool all_finite(const std::vector<double>& v);
+
+}  // namespace volskin

@@ -1,0 +1,54 @@
+// The encoded bytes behind a glTF image, for embedding in a self-contained
+// .glb. volskin's loader never decodes images, and tinygltf keeps neither the
+// bytes nor the uri of a data: URI image it hands to a decoder, so they are
+// read here from where the input put them.
+#pragma once
+
+#include <memory>
+#include <string>
+
+namespace tinygltf {
+class Model;
+}
+
+namespace volskin {
+
+struct ImageBytes {
+  std::string bytes;      // the encoded file (PNG, JPEG, ...), not pixels
+  std::string mime_type;  // from the bytes' signature, else as declared, else from the file name
+};
+
+/// Reads the images of one model. Parses the input's JSON again only when an
+/// image's data: URI was lost in loading, and then once.
+class ImageReader {
+public:
+  /// `model` was loaded from `input_path` (read_gltf_model); both must outlive the reader.
+  ImageReader(const tinygltf::Model& model, const std::string& input_path);
+  ~ImageReader();
+
+  /// Image `index` from its bufferView, its data: URI or the file its uri names
+  /// (percent-decoded, relative to the input's folder). Returns false with
+  /// `problem` set (e.g. "cannot read tex.png") when it cannot.
+  bool read(size_t index, ImageBytes& out, std::string& problem);
+
+  /// read(), and a known format (PNG, JPEG, WebP, KTX2 by signature or as
+  /// declared): what a .glb can embed. `problem` says why not.
+  bool read_for_embedding(size_t index, ImageBytes& out, std::string& problem);
+
+  /// The image's uri as the input file spells it: model.images[index].uri, or
+  /// for a data: URI image, the data: URI from the input's JSON. Empty when the
+  /// image lives in a bufferView.
+  std::string source_uri(size_t index);
+
+private:
+  const tinygltf::Model& model_;
+  std::string input_path_;
+  struct Json;
+  std::unique_ptr<Json> json_;  // the input's images[], parsed on first need
+};
+
+/// "image/png", "image/jpeg", "image/webp" or "image/ktx2" from the file's
+/// signature; empty when it is none of those.
+std::string sniff_image_mime_type(const std::string& bytes);
+
+}  // namespace volskin

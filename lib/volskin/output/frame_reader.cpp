@@ -1,0 +1,67 @@
+#include "output/frame_reader.h"
+
+#include <tiny_gltf.h>
+
+#include <cmath>
+
+#include "core/strings.h"
+#include "gltf/accessor.h"
+#include "gltf/reader.h"
+#include "volskin/errors.h"
+#include "volskin/topology.h"
+
+namespace volskin {
+namespace {
+
+ObjMesh read_gltf_frame(const std::string& path) {
+  tinygltf::Model model;
+  read_gltf_model(path, model);
+  ObjMesh out;
+  for (size_t n = 0; n < model.nodes.size(); ++n) {
+    const int mesh = model.nodes[n].mesh;
+    if (mesh < 0 || size_t(mesh) >= model.meshes.size()) continue;
+    for (size_t p = 0; p < model.meshes[size_t(mesh)].primitives.size(); ++p) {
+      const auto& prim = model.meshes[size_t(mesh)].primitives[p];
+      const std::string field = "meshes[" + std::to_string(mesh) + "].primitives[" + std::to_string(p) + "]";
+      const auto it = prim.attributes.find("POSITION");
+      if (it == prim.attributes.end()) throw InputError(path, field + ".attributes", "has no POSITION");
+      const AccessorData pos = read_accessor(model, it->second, path, field + ".attributes.POSITION");
+      const uint32_t base = uint32_t(out.positions.size() / 3);
+      out.positions.insert(out.positions.end(), pos.values.begin(), pos.values.end());
+      if (prim.indices >= 0) {
+        const AccessorData ind = read_accessor(model, prim.indices, path, field + ".indices");
+        for (double i : ind.values) {
+          if (i >= double(pos.count)) throw InputError(path, field + ".indices", "index out of range");
+          out.triangles.push_back(base + uint32_t(i));
+        }
+      } else {
+        for (uint32_t i = 0; i < pos.count; ++i) out.triangles.push_back(base + i);
+      }
+      if (out.triangles.size() % 3) throw InputError(path, field, "not a triangle list");
+    }
+  }
+  return out;
+}
+
+}  // namespace
+
+ObjMesh read_frame(const std::string& path) {
+  if (ends_with(path, ".obj")) return read_obj(path);
+  if (ends_with(path, ".glb") || ends_with(path, ".gltf")) return read_gltf_frame(path);
+  throw InputError(path, "", "not a frame file (.obj, .glb or .gltf)");
+}
+
+double frame_volume(const ObjMesh& mesh) {
+  MeshArrays arrays;
+  arrays.positions = mesh.positions.data();
+  arrays.vertex_count = uint32_t(mesh.positions.size() / 3);
+  arrays.triangles = mesh.triangles.data();
+  arrays.triangle_count = uint32_t(mesh.triangles.size() / 3);
+  const Topology topo = build_topology(arrays);
+  if (topo.closed_components.empty()) return NAN;
+  double v = 0;
+  for (uint32_t c : topo.closed_components) v += topo.components[c].rest_volume;
+  return v;
+}
+
+}  // namespace volskin

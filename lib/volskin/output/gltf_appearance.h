@@ -1,0 +1,37 @@
+// The input's appearance carried into glb frames: the materials the written
+// primitives use, with their textures, samplers and images (embedded),
+// renumbered from 0 in first-use order.
+#pragma once
+
+#include <nlohmann/json.hpp>
+
+#include <map>
+#include <set>
+#include <string>
+#include <vector>
+
+namespace tinygltf {
+class Model;
+}
+
+namespace volskin {
+
+class GlbBuilder;
+
+struct Appearance {
+  std::map<int, int> material_index;  // input material -> written material
+  nlohmann::json materials = nlohmann::json::array(), textures = nlohmann::json::array(),
+                 samplers = nlohmann::json::array(), images = nlohmann::json::array();
+};
+
+/// The `used_materials` of `input` (loaded from `input_path`, which locates
+/// external images), as glTF JSON arrays, their images appended to `bin`. A
+/// texture whose image cannot be read, or that uses TEXCOORD_1 and up (only
+/// TEXCOORD_0 is written), is left out of its material with a warning.
+Appearance carry_appearance(const tinygltf::Model& input, const std::set<int>& used_materials,
+                            const std::string& input_path, GlbBuilder& bin, std::vector<std::string>& warnings);
+
+/// Names of the extensions used anywhere under `j` (extras excluded).
+void collect_extensions(const nlohmann::json& j, std::set<std::string>& names);
+
+}  // namespace volskin

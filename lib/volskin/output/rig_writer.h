@@ -1,0 +1,100 @@
+// The rig output: the input glTF as it was -- skeleton, skins, every
+// animation, materials, textures -- plus the volume correction as morph
+// targets, one self-contained .glb that any glTF viewer plays corrected.
+//
+// glTF applies morph targets before skinning, in bind space, so frame k's
+// correction is stored as bind-space deltas d_i (bind_space_delta() of the
+// world displacements u_i: skinning bind + d_i moves vertex i by u_i). Each
+// skinned mesh node gets one morph target per sampled frame, after its own
+// targets, and a LINEAR `weights` channel in the baked clip with keys at the
+// frame times t_k: target k has weight 1 at t_k and crossfades linearly into
+// target k+1 by t_k+1. Between samples a viewer so shows the skinned pose of
+// that instant with the blend (1-a) d_k + a d_k+1 -- not the correction that
+// instant would get, but continuous and exact at every t_k.
+//
+// What changes in the file besides the new targets:
+// - every buffer is merged into the one BIN chunk and every image is embedded
+//   (an image that cannot be read keeps its uri, see warnings());
+// - a mesh used by another node as well is copied, one per skinned node, as
+//   corrections differ per node (e.g. one mesh skinned twice);
+// - an existing weights channel of a node in the baked clip is merged into
+//   the new one: resampled at the union of its keys and the t_k. LINEAR keeps
+//   its values exactly; STEP becomes LINEAR with an extra key one float32 ulp
+//   before each of its keys, a ramp one ulp long; CUBICSPLINE becomes LINEAR
+//   through its values at its keys and at the t_k, an approximation between;
+// - weights channels of that node in other animations are widened with
+//   zeros for the new targets (those animations play uncorrected), and
+//   mesh.weights / node.weights defaults get zeros appended;
+// - mesh.extras.targetNames, where the names can be kept consistent, gets
+//   "volskin_<k>" for the new targets;
+// - asset.generator names volskin.
+// With no animation (clip -1) a single frame is stored with node.weights
+// giving it weight 1; several frames get a new animation "volskin".
+//
+// Sizes: the sparse targets cost 16 bytes per non-zero delta (index and
+// value; one 1-element block for a frame without any), the weights channels
+// 4 * keys * targets bytes per node (keys about K + 1: quadratic in K).
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "output/rig_edit.h"
+#include "volskin/character.h"
+#include "volskin/frame_sink.h"
+
+namespace tinygltf {
+class Model;
+}
+
+namespace volskin {
+
+class RigWriter {
+public:
+  /// `ch` must carry its input document (load_character); both must outlive
+  /// the writer. `clip`: the baked animation's index in the input's
+  /// animations, -1 when the file has none.
+  /// `times`: the frame times t_0 < ... < t_K (frame_times()); frame k becomes
+  /// morph target k. Reads the images to embed. Throws InputError when two
+  /// frame times round to the same float32 (key times are float32).
+  RigWriter(const Character& ch, int clip, std::vector<double> times);
+
+  /// Frame k's bind-space deltas: 3 doubles per Character vertex, Character
+  /// order. Stored as float32; only vertices with a non-zero float32 delta
+  /// are kept. Different k may be set from different threads at once (each k
+  /// has its own slot); the same k must not be. A frame never set has no
+  /// correction.
+  void set_frame(size_t k, const double* deltas);
+
+  /// The .glb. Not concurrently with set_frame; may be called more than once
+  /// (e.g. Sparse and Dense to compare sizes).
+  std::string finish(MorphStorage storage = MorphStorage::Sparse) const;
+
+  size_t frame_count() const { return times_.size(); }
+  /// Vertices with a non-zero delta, summed over the frames.
+  size_t nonzero_deltas() const;
+  /// Images that could not be embedded. Filled by the constructor.
+  const std::vector<std::string>& warnings() const { return warnings_; }
+
+private:
+  struct Frame {
+    std::vector<uint32_t> vertex;  // Character vertex, increasing
+    std::vector<float> delta;      // 3 per entry of `vertex`
+  };
+  void add_morph_targets(MorphStorage storage, RigEdit& e) const;
+  void extend_defaults(RigEdit& e) const;
+
+  const tinygltf::Model& input_;
+  const Character& ch_;
+  std::string input_path_;
+  int clip_ = -1;
+  std::vector<double> times_;
+  std::vector<float> key_times_;  // float32(times_)
+  std::vector<Frame> frames_;
+  std::vector<EmbeddedImage> images_;  // per input image; only those not in a bufferView are filled
+  std::vector<std::string> warnings_;
+};
+
+}  // namespace volskin

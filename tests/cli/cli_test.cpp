@@ -1,0 +1,127 @@
+// End-to-end: run the built CLI, read its OBJ frames and CSV back, check them
+// against the library and against CGAL on the coordinates as read back.
+#include <doctest/doctest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+
+#include "test_support.h"
+#include "mesh/exact_volume.h"
+#include "volskin/gltf.h"
+#include "output/obj_reader.h"
+#include "volskin/report.h"
+#include "volskin/topology.h"
+
+namespace fs = std::filesystem;
+using namespace volskin;
+
+namespace {
+std::string frame_path(const std::string& dir, size_t k) {
+  char name[32];
+  std::snprintf(name, sizeof name, "/frame_%04zu.obj", k);
+  return dir + name;
+}
+
+// Bakes `input` with the CLI and checks every written frame against the report
+// and CGAL. Returns the report rows.
+std::vector<FrameRow> bake_and_check(const std::string& input, const std::string& dir, const std::string& extra = "") {
+  std::string out;
+  const int code = test::run_cli("bake \"" + input + "\" -o \"" + dir + "\" -q " + extra, &out);
+  INFO(out);
+  REQUIRE(code == 0);
+  const Character ch = load_character(input);
+  const Topology topo = build_topology(ch);
+  const std::vector<FrameRow> rows = read_report(dir + "/volume.csv");
+  REQUIRE(!rows.empty());
+  ExactVolume oracle(topo);
+  std::vector<double> welded(size_t(topo.welded_count()) * 3), per(topo.closed_components.size());
+  for (const FrameRow& r : rows) {
+    const ObjMesh obj = read_obj(frame_path(dir, r.frame));
+    REQUIRE(obj.positions.size() == size_t(ch.vertex_count()) * 3);
+    REQUIRE(obj.normals.size() == obj.positions.size());
+    CHECK(obj.triangles == ch.triangles);
+    gather_welded(topo, obj.positions.data(), welded.data());
+    if (topo.closed_components.empty()) continue;
+    // CGAL on the coordinates read back from the file: the same doubles.
+    const double exact = oracle.compute(welded.data(), per.data());
+    CHECK(exact == r.exact_volume);
+    CHECK(std::abs(r.corrected_volume / exact - 1) < 1e-9);
+    CHECK(r.exact_drift == doctest::Approx(exact / r.target_volume - 1).epsilon(1e-12));
+  }
+  return rows;
+}
+}  // namespace
+
+TEST_CASE("CLI bake of the bundled elbow: frames and report read back and agree with CGAL") {
+  const std::string dir = test::scratch_dir("cli_elbow");
+  const auto rows = bake_and_check(test::testdata("elbow.gltf"), dir, "--correction none");
+  CHECK(rows.size() == 31);  // 1 s at 30 fps
+  CHECK(std::abs(rows.front().skinned_drift) < 1e-12);
+  // The collapsing elbow: bent to 120 deg, LBS loses 4.1 % (testdata/README.md).
+  CHECK(rows.back().exact_drift == doctest::Approx(0.372177151 / 0.388228568 - 1).epsilon(1e-5));
+  for (const auto& r : rows) CHECK(r.corrected_volume == r.skinned_volume);
+  // UVs are written for every vertex of the elbow.
+  const ObjMesh obj = read_obj(frame_path(dir, 0));
+  CHECK(obj.uvs.size() / 2 == obj.positions.size() / 3);
+}
+
+TEST_CASE("CLI bake of the Khronos characters reads back exactly") {
+  if (!test::shared_assets_available("CLI bake of Khronos characters")) return;
+  bake_and_check(test::asset("RiggedSimple/glTF/RiggedSimple.gltf"), test::scratch_dir("cli_rs"));
+  bake_and_check(test::asset("Fox/glTF-Binary/Fox.glb"), test::scratch_dir("cli_fox"), "--animation Walk");
+  bake_and_check(test::asset("SimpleSkin/glTF/SimpleSkin.gltf"), test::scratch_dir("cli_ss"), "--fps 5");
+}
+
+TEST_CASE("CLI: --oracle off leaves the exact columns empty; --format none writes no frames") {
+  const std::string dir = test::scratch_dir("cli_fast");
+  REQUIRE(test::run_cli("bake \"" + test::testdata("elbow.gltf") + "\" -o \"" + dir + "\" -q --oracle off --format none") == 0);
+  const auto rows = read_report(dir + "/volume.csv");
+  REQUIRE(rows.size() == 31);
+  for (const auto& r : rows) CHECK(std::isnan(r.exact_volume));
+  CHECK_FALSE(fs::exists(frame_path(dir, 0)));
+  std::ifstream csv(dir + "/volume.csv");
+  std::string header;
+  std::getline(csv, header);
+  CHECK(header == report_header());
+}
+
+TEST_CASE("CLI: refuses a non-empty output folder unless --force") {
+  const std::string dir = test::scratch_dir("cli_force");
+  std::ofstream(dir + "/keep.txt") << "user file\n";
+  std::string out;
+  CHECK(test::run_cli("bake \"" + test::testdata("elbow.gltf") + "\" -o \"" + dir + "\" -q", &out) == 2);
+  CHECK(out.find("not empty") != std::string::npos);
+  CHECK_FALSE(fs::exists(frame_path(dir, 0)));
+  CHECK(test::run_cli("bake \"" + test::testdata("elbow.gltf") + "\" -o \"" + dir + "\" -q --force") == 0);
+  CHECK(fs::exists(frame_path(dir, 30)));
+  CHECK(fs::exists(dir + "/keep.txt"));
+  // A re-bake at a lower rate leaves no stale frames behind.
+  CHECK(test::run_cli("bake \"" + test::testdata("elbow.gltf") + "\" -o \"" + dir + "\" -q --force --fps 10") == 0);
+  CHECK(fs::exists(frame_path(dir, 10)));
+  CHECK_FALSE(fs::exists(frame_path(dir, 11)));
+}
+
+TEST_CASE("CLI: usage and input errors exit 2 with a message naming the problem") {
+  std::string out;
+  CHECK(test::run_cli("bake /nonexistent/char.gltf -o /tmp/x", &out) == 2);
+  CHECK(out.find("/nonexistent/char.gltf") != std::string::npos);
+  CHECK(test::run_cli("bake \"" + test::testdata("elbow.gltf") + "\" -o \"" + test::scratch_dir("cli_anim") +
+                          "\" --animation nosuch",
+                      &out) == 2);
+  CHECK(out.find("nosuch") != std::string::npos);
+  CHECK(out.find("bend") != std::string::npos);  // lists what exists
+  CHECK(test::run_cli("bake \"" + test::testdata("elbow.gltf") + "\" -o \"" + test::scratch_dir("cli_fps") + "\" --fps -3", &out) == 2);
+  CHECK(out.find("--fps") != std::string::npos);
+  CHECK(test::run_cli("frobnicate", &out) == 2);
+  CHECK(test::run_cli("--help", &out) == 0);
+  CHECK(out.find("bake") != std::string::npos);
+}
+
+TEST_CASE("CLI info describes components and exact rest volume") {
+  std::string out;
+  REQUIRE(test::run_cli("info \"" + test::testdata("elbow.gltf") + "\"", &out) == 0);
+  CHECK(out.find("closed, rest volume") != std::string::npos);
+  CHECK(out.find("(exact)") != std::string::npos);
+  CHECK(out.find("animation 0 'bend'") != std::string::npos);
+}
