@@ -26,3 +26,12 @@ target_compile_definitions(volskin_tests PRIVATE
   VOLSKIN_SCRIPTS="${PROJECT_SOURCE_DIR}/scripts")
 add_dependencies(volskin_tests volskin_cli)
 doctest_discover_tests(volskin_tests)
+
+# The committed testdata/ must be exactly what scripts/make_testdata.py writes, and the
+# check must be able to fail (flipped byte, removed file, added file). No spaces in the
+# names: with cmake_minimum_required 3.18 (CMP0110 OLD) ctest splits them into words.
+find_package(Python3 COMPONENTS Interpreter REQUIRED)
+add_test(NAME testdata_is_what_make_testdata_generates
+         COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/scripts/make_testdata.py --check)
+add_test(NAME make_testdata_check_names_changed_missing_extra_files
+         COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/scripts/testdata_gen/test_check.py)
