@@ -26,3 +26,7 @@ target_compile_definitions(volskin_tests PRIVATE
   VOLSKIN_SCRIPTS="${PROJECT_SOURCE_DIR}/scripts")
 add_dependencies(volskin_tests volskin_cli)
 doctest_discover_tests(volskin_tests)
+
+# Picture script (scripts/render_compare.py): skipped where matplotlib is missing.
+add_test(NAME render_compare COMMAND "${PROJECT_SOURCE_DIR}/scripts/test_render_compare.sh")
+set_tests_properties(render_compare PROPERTIES SKIP_REGULAR_EXPRESSION "SKIPPED:")
