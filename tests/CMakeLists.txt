@@ -41,3 +41,7 @@ add_test(NAME testdata_is_what_make_testdata_generates
          COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/scripts/make_testdata.py --check)
 add_test(NAME make_testdata_check_names_changed_missing_extra_files
          COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/scripts/testdata_gen/test_check.py)
+
+# Picture script (scripts/render_compare.py): skipped where matplotlib is missing.
+add_test(NAME render_compare COMMAND "${PROJECT_SOURCE_DIR}/scripts/test_render_compare.sh")
+set_tests_properties(render_compare PROPERTIES SKIP_REGULAR_EXPRESSION "SKIPPED:")
