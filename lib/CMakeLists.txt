@@ -28,8 +28,17 @@ add_library(volskin STATIC
   volskin/gltf_images.cpp
   volskin/glb_sequence.cpp
   volskin/rig_writer.cpp
+  volskin/output/exr_read.cpp
+  volskin/output/exr_stream.cpp
+  volskin/output/vat_layout.cpp
+  volskin/output/vat_writer.cpp
   $<TARGET_OBJECTS:volskin_exact>
 )
 target_include_directories(volskin PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(volskin PUBLIC TinyGLTF::TinyGLTF CGAL::CGAL Threads::Threads)
+# OpenEXR 3.1 (Debian 12 libopenexr-dev) ships a CMake package config;
+# OpenEXR::OpenEXR brings Imath, Iex, IlmThread and zlib. Its headers stay
+# inside lib/volskin/output/*.cpp, hence PRIVATE.
+find_package(OpenEXR 3 CONFIG REQUIRED)
+target_link_libraries(volskin PRIVATE OpenEXR::OpenEXR)
 target_compile_options(volskin PRIVATE -Wall -Wextra)

@@ -1,0 +1,189 @@
+// Vertex animation textures (VAT): the layout maths, the encoding of a frame
+// into texel rows, what an engine decodes from them, and vat.json. No I/O
+// here: vat_writer.h streams the rows into OpenEXR files.
+//
+// Layout (docs/VAT.md). N vertices (glTF vertex order, seam copies
+// included), frames k = 0..K (K + 1 of them), W = min(N, max width) texels a
+// row, R = ceil(N / W) rows a frame. Vertex i of frame k is the texel at
+// column c = i mod W, row r = k * R + floor(i / W), row 0 being the first
+// scanline in the file (the top, where glTF's v = 0 is). Frame k is the band
+// of rows k*R .. k*R + R - 1 ("frame-major bands"). The mesh's TEXCOORD_1 of
+// vertex i is ((c + 0.5) / W, (floor(i / W) + 0.5) / H): the texel centre in
+// frame 0; frame k is read at v + k * R / H. The power-of-two option pads W
+// and H; the pad texels are unused.
+//
+// Texels: RGB = the frame's position minus the rest position (offset
+// encoding) or the position itself (absolute), A = 1. Unused texels (the
+// end of each band's last row when N is not a multiple of W, the columns
+// beyond N when padding widens a one-row band, and the padding rows after
+// the last band) are (0, 0, 0, 0): A = 0 marks "no vertex here", and RGB = 0
+// moves nothing.
+#pragma once
+
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "volskin/output/exr_stream.h"
+
+namespace volskin {
+
+enum class VatEncoding {
+  Offset,    // RGB = position - rest (rest as mesh.glb stores it: float32)
+  Absolute,  // RGB = position
+};
+
+const char* to_string(VatEncoding e);  // "offset" / "absolute"
+
+struct VatLayoutOptions {
+  uint32_t max_width = 4096;  // texels per row at most
+  bool power_of_two = false;  // pad W and H to powers of two
+};
+
+struct VatTexel {
+  uint32_t column = 0, row = 0;
+};
+
+struct VatLayout {
+  uint32_t vertices = 0;        // N
+  uint32_t frames = 0;          // K + 1: frames k = 0..K
+  uint32_t width = 0;           // W (padded when power_of_two)
+  uint32_t rows_per_frame = 0;  // R = ceil(N / W)
+  uint32_t used_height = 0;     // frames * R: rows that hold frames
+  uint32_t height = 0;          // H: used_height, or the next power of two
+
+  /// Texel of `vertex` (< N) in `frame` (< frames).
+  VatTexel texel(uint32_t vertex, uint32_t frame) const {
+    return {vertex % width, frame * rows_per_frame + vertex / width};
+  }
+  /// TEXCOORD_1 of `vertex`: u = (c + 0.5) / W, v = (floor(i / W) + 0.5) / H,
+  /// computed in double and rounded once to float (glTF stores float32).
+  void uv(uint32_t vertex, float& u, float& v) const;
+  /// What a shader adds to TEXCOORD_1.v to read frame k: k * R / H.
+  double frame_v_offset(uint32_t frame) const { return double(frame) * rows_per_frame / height; }
+  /// Texels in one frame's band: W * R (multiply by 4 for floats).
+  size_t band_texels() const { return size_t(width) * rows_per_frame; }
+};
+
+/// Layout of `vertices` vertices over `frames` frames. W = min(N, max_width);
+/// with power_of_two, W = the next power of two of that, or the largest power
+/// of two <= max_width when that is smaller, and H = the next power of two of
+/// frames * R. Throws InputError (field "--vat-max-width") when max_width is
+/// 0, InputError when there are no vertices or the texture would be over
+/// 2^30 rows (OpenEXR's limit); std::invalid_argument when frames is 0.
+VatLayout make_vat_layout(uint32_t vertices, uint32_t frames, const VatLayoutOptions& options = {});
+
+/// The texture height that every current GPU and engine accepts.
+constexpr uint32_t kVatPortableHeight = 8192;
+
+/// How many frames fit in `max_height` rows: floor(max_height / R) (the same
+/// with power_of_two, as frames * R <= max_height pads to <= max_height when
+/// max_height is a power of two).
+uint32_t vat_frames_fitting(const VatLayout& layout, uint32_t max_height = kVatPortableHeight);
+
+/// Empty when H <= 8192. Otherwise a warning naming H, the limit, and how
+/// many frames (and seconds at `fps`) fit.
+std::string vat_height_warning(const VatLayout& layout, double fps);
+
+/// Per-axis range of the values stored in used texels (after rounding to the
+/// stored precision). min > max while nothing was stored.
+struct VatRange {
+  double min[3] = {INFINITY, INFINITY, INFINITY};
+  double max[3] = {-INFINITY, -INFINITY, -INFINITY};
+  void add(const double v[3]) {
+    for (int a = 0; a < 3; ++a) {
+      if (v[a] < min[a]) min[a] = v[a];
+      if (v[a] > max[a]) max[a] = v[a];
+    }
+  }
+};
+
+/// x rounded to the nearest value of `precision` (ties to even), correctly
+/// from the double (no double rounding through float). Half overflows to
+/// +-infinity for |x| >= 65520.
+double round_to_precision(double x, ExrPrecision precision);
+
+/// The bound on |round_to_precision(x) - x| stated in vat.json and VAT.md:
+/// half: max(2^-11 |x|, 2^-25) (2^-25 = half the spacing of half's
+/// subnormals, below 2^-14); float: max(2^-24 |x|, 2^-150).
+double vat_texel_error_bound(double x, ExrPrecision precision);
+
+/// Encodes frames into texel bands and keeps what vat.json reports. Reuse
+/// one per texture; frames may come in any order, but the writer needs them
+/// in order 0..K.
+class VatEncoder {
+public:
+  /// `rest_positions`: 3 * N doubles, glTF order. They are rounded to
+  /// float32 here, as mesh.glb stores them, and offsets are taken from the
+  /// rounded values: what an engine adds the texel to. The rest mesh's
+  /// bounding-box diagonal sets the precision warnings (see encode_positions).
+  VatEncoder(const VatLayout& layout, const double* rest_positions, VatEncoding encoding, ExrPrecision precision);
+
+  /// Fills `band` (layout.band_texels() * 4 floats) with frame `frame`'s
+  /// positions (3 * N doubles, glTF order): RGB rounded to the stored
+  /// precision (so the writer's conversion is exact), A = 1; unused texels 0.
+  /// Throws OutputError, naming vertex, frame and axis, when a position is
+  /// not finite, when a value rounds to infinity in half (|v| >= 65520), or
+  /// when the texel error bound at the largest stored magnitude exceeds the
+  /// rest mesh's bounding-box diagonal (the texture would be noise: e.g. a
+  /// character 10 km from the origin, absolute, in half). Adds one warning
+  /// when that bound exceeds 0.1 % of the diagonal.
+  void encode_positions(uint32_t frame, const double* positions, float* band);
+
+  /// The same for unit normals (3 * N doubles): RGB = the normal as given,
+  /// rounded, A = 1. Throws OutputError when a component is not finite.
+  void encode_normals(uint32_t frame, const double* normals, float* band);
+
+  const VatLayout& layout() const { return layout_; }
+  VatEncoding encoding() const { return encoding_; }
+  ExrPrecision precision() const { return precision_; }
+  /// The rest positions as mesh.glb stores them (3 * N floats).
+  const std::vector<float>& rest_float32() const { return rest_; }
+  const VatRange& position_range() const { return positions_; }
+  const VatRange& normal_range() const { return normals_; }
+  /// Over all encoded frames: the largest |stored - exact| of a position
+  /// texel component (exact = the double offset or position), its stated
+  /// bound at the largest stored magnitude, and the largest |decoded -
+  /// position| a float32 shader gets (rest + texel, rounded to float).
+  double max_texel_error() const { return max_texel_error_; }
+  double texel_error_bound() const { return texel_error_bound_; }
+  double max_decoded_error() const { return max_decoded_error_; }
+  double rest_diagonal() const { return diagonal_; }
+  const std::vector<std::string>& warnings() const { return warnings_; }
+
+private:
+  VatLayout layout_;
+  VatEncoding encoding_;
+  ExrPrecision precision_;
+  std::vector<float> rest_;
+  double diagonal_ = 0;
+  VatRange positions_, normals_;
+  double max_texel_error_ = 0, texel_error_bound_ = 0, max_decoded_error_ = 0;
+  bool warned_ = false;
+  std::vector<std::string> warnings_;
+};
+
+/// What an engine's vertex shader computes for frame `frame` from the image
+/// (width * height * 4 floats, row 0 = first scanline, as read_exr_rgba
+/// gives it): out = rest + texel.rgb in float32 for Offset (`rest_float32`:
+/// 3 * N floats, mesh.glb's positions), texel.rgb for Absolute. `out`: 3 * N.
+void vat_decode_frame(const VatLayout& layout, const float* image_rgba, uint32_t frame, VatEncoding encoding,
+                      const float* rest_float32, float* out);
+
+/// What vat.json says beyond the layout and the encoder's statistics.
+struct VatClipInfo {
+  std::string clip_name;       // empty: the bind pose or an unnamed clip
+  double fps = 30;
+  double start_time = 0;       // seconds: the time of frame 0
+  bool normals = false;        // normals.exr written
+  std::string positions_file = "positions.exr", normals_file = "normals.exr", mesh_file = "mesh.glb";
+};
+
+/// vat.json (docs/VAT.md lists every key): volskin's own description, then
+/// the keys Houdini's Labs VAT 3.0 soft-body material and Unreal's
+/// AnimToTexture (vertex mode) read, where they map. Ends with a newline.
+std::string vat_json(const VatEncoder& encoder, const VatClipInfo& clip);
+
+}  // namespace volskin

@@ -1,0 +1,55 @@
+#include "volskin/output/vat_writer.h"
+
+#include <algorithm>
+#include <filesystem>
+#include <stdexcept>
+
+namespace volskin {
+
+namespace fs = std::filesystem;
+
+VatTextureWriter::VatTextureWriter(const std::string& dir, const VatLayout& layout, const double* rest_positions,
+                                   VatEncoding encoding, ExrPrecision precision, bool normals)
+    : layout_(layout),
+      encoder_(layout, rest_positions, encoding, precision),
+      band_(layout.band_texels() * 4) {
+  positions_ = std::make_unique<ExrStreamWriter>((fs::path(dir) / "positions.exr").string(), int(layout.width),
+                                                 int(layout.height), precision);
+  if (normals)
+    normals_ = std::make_unique<ExrStreamWriter>((fs::path(dir) / "normals.exr").string(), int(layout.width),
+                                                 int(layout.height), precision);
+}
+
+void VatTextureWriter::write_frame(const double* positions, const double* normals) {
+  if (frames_ >= layout_.frames)
+    throw std::logic_error("VatTextureWriter::write_frame: all " + std::to_string(layout_.frames) +
+                           " frames are written");
+  const int rows = int(layout_.rows_per_frame);
+  encoder_.encode_positions(frames_, positions, band_.data());
+  positions_->write_rows(band_.data(), rows);
+  if (normals_) {
+    if (!normals) throw std::logic_error("VatTextureWriter::write_frame: normals.exr needs normals");
+    encoder_.encode_normals(frames_, normals, band_.data());
+    normals_->write_rows(band_.data(), rows);
+  }
+  ++frames_;
+}
+
+void VatTextureWriter::finish() {
+  if (frames_ != layout_.frames)
+    throw std::logic_error("VatTextureWriter::finish: " + std::to_string(frames_) + " of " +
+                           std::to_string(layout_.frames) + " frames written");
+  std::fill(band_.begin(), band_.end(), 0.0f);
+  for (ExrStreamWriter* w : {positions_.get(), normals_.get()}) {
+    if (!w) continue;
+    for (int left = w->height() - w->rows_written(); left > 0;) {
+      const int rows = std::min(left, int(layout_.rows_per_frame));
+      w->write_rows(band_.data(), rows);
+      left -= rows;
+    }
+  }
+  positions_->finish();
+  if (normals_) normals_->finish();
+}
+
+}  // namespace volskin
