@@ -2,3 +2,7 @@
 add_executable(volskin_bench bench_correction.cpp)
 target_link_libraries(volskin_bench PRIVATE volskin)
 target_compile_options(volskin_bench PRIVATE -Wall -Wextra)
+
+add_executable(volskin_bench_exr bench_exr_stream.cpp)
+target_link_libraries(volskin_bench_exr PRIVATE volskin)
+target_compile_options(volskin_bench_exr PRIVATE -Wall -Wextra)
