@@ -320,7 +320,7 @@ TEST_CASE("vat: half's range edges -- subnormal offsets, 65504, and overflow ref
   VatEncoder enc(l, rest.data(), VatEncoding::Offset, ExrPrecision::Half);
   std::vector<float> band(l.band_texels() * 4);
   std::vector<double> p = rest;
-  const double offsets[12] = {65504, -65519.9, 3e-8, 1e5 * 0 + 1e-7, -2.9802322387695312e-08, 0,
+  const double offsets[12] = {65504, -65519.9, 3e-8, 1e-7, -2.9802322387695312e-08, 0,
                               -0.0, 6.0e-5, 1, 0.1, 100, 12345.678};
   for (int c = 0; c < 12; ++c) p[c] = double(float(rest[c])) + offsets[c];
   enc.encode_positions(0, p.data(), band.data());
@@ -387,7 +387,7 @@ TEST_CASE("vat: a character 10 km from the origin -- absolute half is refused, o
   hundred.encode_positions(0, frame_positions(near_rest, 1).data(), band.data());
   REQUIRE(hundred.warnings().size() == 1);
   CHECK(hundred.warnings()[0].find("consider float precision or the offset encoding") != std::string::npos);
-  hundred.encode_positions(1 - 1, frame_positions(near_rest, 2).data(), band.data());
+  hundred.encode_positions(1, frame_positions(near_rest, 2).data(), band.data());
   CHECK(hundred.warnings().size() == 1);  // once
 }
 
