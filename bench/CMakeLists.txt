@@ -3,3 +3,8 @@ add_executable(volskin_bench bench_correction.cpp)
 target_link_libraries(volskin_bench PRIVATE volskin)
 target_include_directories(volskin_bench PRIVATE ${PROJECT_SOURCE_DIR}/lib/volskin)
 target_compile_options(volskin_bench PRIVATE -Wall -Wextra)
+
+add_executable(volskin_bench_exr bench_exr_stream.cpp)
+target_link_libraries(volskin_bench_exr PRIVATE volskin)
+target_include_directories(volskin_bench_exr PRIVATE ${PROJECT_SOURCE_DIR}/lib/volskin)
+target_compile_options(volskin_bench_exr PRIVATE -Wall -Wextra)

@@ -39,6 +39,8 @@ add_library(volskin STATIC
   volskin/correction/target_volume.cpp
 
   volskin/output/bake_folder.cpp
+  volskin/output/exr_read.cpp
+  volskin/output/exr_stream.cpp
   volskin/output/frame_reader.cpp
   volskin/output/frame_sinks.cpp
   volskin/output/glb_builder.cpp
@@ -50,6 +52,8 @@ add_library(volskin STATIC
   volskin/output/rig_edit.cpp
   volskin/output/rig_weights.cpp
   volskin/output/rig_writer.cpp
+  volskin/output/vat_layout.cpp
+  volskin/output/vat_writer.cpp
 
   volskin/bake/bake.cpp
   volskin/bake/bake_warnings.cpp
@@ -62,4 +66,9 @@ add_library(volskin STATIC
 target_include_directories(volskin PUBLIC include PRIVATE volskin)
 # Static library: its private dependencies still reach the final link.
 target_link_libraries(volskin PRIVATE TinyGLTF::TinyGLTF CGAL::CGAL Threads::Threads)
+# OpenEXR 3.1 (Debian 12 libopenexr-dev) ships a CMake package config;
+# OpenEXR::OpenEXR brings Imath, Iex, IlmThread and zlib. Its headers stay
+# inside lib/volskin/output/*.cpp.
+find_package(OpenEXR 3 CONFIG REQUIRED)
+target_link_libraries(volskin PRIVATE OpenEXR::OpenEXR)
 target_compile_options(volskin PRIVATE -Wall -Wextra)

@@ -7,8 +7,8 @@ root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 build="${1:-$root/build}"
 shift || true
 
-packages=(build-essential cmake pkg-config libcgal-dev libgmp-dev libmpfr-dev libtinygltf-dev
-          libcli11-dev libopenexr-dev doctest-dev nlohmann-json3-dev)
+packages=(build-essential cmake pkg-config python3 libcgal-dev libgmp-dev libmpfr-dev libtinygltf-dev
+          libcli11-dev libopenexr-dev doctest-dev nlohmann-json3-dev libeigen3-dev ${VOLSKIN_EXTRA_PACKAGES:-})
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

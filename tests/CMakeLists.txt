@@ -14,6 +14,8 @@ add_executable(volskin_tests
   output/glb_sequence_test.cpp
   output/rig_writer_test.cpp
   output/validator_test.cpp
+  output/exr_stream_test.cpp
+  output/vat_layout_test.cpp
   bake/bake_test.cpp
   bake/diff_test.cpp
   cli/cli_test.cpp
