@@ -23,6 +23,7 @@ add_library(volskin STATIC
   volskin/report.cpp
   volskin/skeleton.cpp
   volskin/skinning.cpp
+  volskin/rig/skinner.cpp
   volskin/topology.cpp
   volskin/volume.cpp
   volskin/gltf_images.cpp

@@ -14,6 +14,7 @@ add_executable(volskin_tests
   diff_test.cpp
   cli_gltf_test.cpp
   gltf_out_test.cpp
+  rig/skinner_test.cpp
 )
 target_link_libraries(volskin_tests PRIVATE volskin doctest::doctest)
 target_compile_definitions(volskin_tests PRIVATE

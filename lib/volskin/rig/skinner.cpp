@@ -1,0 +1,550 @@
+#include "volskin/rig/skinner.h"
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <numeric>
+#include <thread>
+#include <unordered_map>
+
+#include "volskin/errors.h"
+#include "volskin/skinning.h"
+
+namespace volskin {
+
+// ---------------------------------------------------------------------------
+// Polar decomposition
+
+bool polar_decomposition(const double* a, double* r, double* s) {
+  for (int i = 0; i < 9; ++i)
+    if (!std::isfinite(a[i])) {
+      for (int k = 0; k < 9; ++k) r[k] = (k % 4 == 0) ? 1 : 0, s[k] = 0;
+      return false;
+    }
+  // One-sided Jacobi (Hestenes): rotate the columns of b = a v until they are
+  // mutually orthogonal; then b = U diag(sigma), a = U diag(sigma) V^T. It
+  // needs no inverse, so singular and reflected matrices go through unchanged.
+  double b[3][3], v[3][3];
+  for (int c = 0; c < 3; ++c)
+    for (int k = 0; k < 3; ++k) b[c][k] = a[c * 3 + k], v[c][k] = (c == k) ? 1 : 0;
+  const double eps = std::numeric_limits<double>::epsilon();
+  static const int pairs[3][2] = {{0, 1}, {0, 2}, {1, 2}};
+  for (int sweep = 0; sweep < 32; ++sweep) {
+    bool rotated = false;
+    for (const auto& pq : pairs) {
+      double* bp = b[pq[0]];
+      double* bq = b[pq[1]];
+      const double alpha = bp[0] * bp[0] + bp[1] * bp[1] + bp[2] * bp[2];
+      const double beta = bq[0] * bq[0] + bq[1] * bq[1] + bq[2] * bq[2];
+      const double gamma = bp[0] * bq[0] + bp[1] * bq[1] + bp[2] * bq[2];
+      if (!(std::abs(gamma) > eps * std::sqrt(alpha * beta))) continue;
+      rotated = true;
+      const double zeta = (beta - alpha) / (2 * gamma);
+      const double t = std::copysign(1.0, zeta) / (std::abs(zeta) + std::hypot(1.0, zeta));
+      const double cs = 1 / std::sqrt(1 + t * t), sn = cs * t;
+      for (int k = 0; k < 3; ++k) {
+        const double x = bp[k], y = bq[k];
+        bp[k] = cs * x - sn * y;
+        bq[k] = sn * x + cs * y;
+        const double vx = v[pq[0]][k], vy = v[pq[1]][k];
+        v[pq[0]][k] = cs * vx - sn * vy;
+        v[pq[1]][k] = sn * vx + cs * vy;
+      }
+    }
+    if (!rotated) break;
+  }
+  // Singular values in decreasing order, columns of v following.
+  double sigma[3];
+  int order[3] = {0, 1, 2};
+  for (int c = 0; c < 3; ++c) sigma[c] = std::sqrt(b[c][0] * b[c][0] + b[c][1] * b[c][1] + b[c][2] * b[c][2]);
+  std::sort(order, order + 3, [&](int x, int y) { return sigma[x] > sigma[y]; });
+  double bs[3][3], vs[3][3], sg[3];
+  for (int c = 0; c < 3; ++c) {
+    sg[c] = sigma[order[c]];
+    for (int k = 0; k < 3; ++k) bs[c][k] = b[order[c]][k], vs[c][k] = v[order[c]][k];
+  }
+  // det V = +1, so that det U = +1 below carries the sign of det a into sigma3.
+  const Vec3 v0{vs[0][0], vs[0][1], vs[0][2]}, v1{vs[1][0], vs[1][1], vs[1][2]}, v2{vs[2][0], vs[2][1], vs[2][2]};
+  if (dot(cross(v0, v1), v2) < 0)
+    for (int k = 0; k < 3; ++k) vs[2][k] = -vs[2][k], bs[2][k] = -bs[2][k];
+  if (!(sg[0] > 0)) {  // a = 0
+    for (int k = 0; k < 9; ++k) r[k] = (k % 4 == 0) ? 1 : 0, s[k] = 0;
+    return true;
+  }
+  Vec3 u0 = (1 / sg[0]) * Vec3{bs[0][0], bs[0][1], bs[0][2]};
+  Vec3 u1;
+  if (sg[1] > 0) {
+    u1 = (1 / sg[1]) * Vec3{bs[1][0], bs[1][1], bs[1][2]};
+  } else {  // rank 1: any direction orthogonal to u0
+    const Vec3 axis = std::abs(u0.x) < 0.6 ? Vec3{1, 0, 0} : Vec3{0, 1, 0};
+    u1 = cross(u0, axis);
+  }
+  // Re-orthogonalise (changes u1 by rounding only) so that U is orthonormal.
+  u1 = u1 - dot(u0, u1) * u0;
+  u1 = (1 / std::sqrt(dot(u1, u1))) * u1;
+  const Vec3 u2 = cross(u0, u1);
+  // Signed: negative exactly when det a < 0 (the reflection goes into s along
+  // the smallest singular direction, which makes r the rotation closest to a).
+  sg[2] = dot(u2, Vec3{bs[2][0], bs[2][1], bs[2][2]});
+  const Vec3 u[3] = {u0, u1, u2};
+  // r = U V^T, s = V diag(sg) V^T (upper triangle computed, then mirrored).
+  for (int row = 0; row < 3; ++row)
+    for (int col = 0; col < 3; ++col) {
+      double rr = 0;
+      for (int i = 0; i < 3; ++i) rr += (row == 0 ? u[i].x : row == 1 ? u[i].y : u[i].z) * vs[i][col];
+      r[col * 3 + row] = rr;
+    }
+  for (int row = 0; row < 3; ++row)
+    for (int col = row; col < 3; ++col) {
+      double ss = 0;
+      for (int i = 0; i < 3; ++i) ss += sg[i] * vs[i][row] * vs[i][col];
+      s[col * 3 + row] = ss;
+      s[row * 3 + col] = ss;
+    }
+  return true;
+}
+
+namespace {
+
+// Unit quaternion (x, y, z, w), w >= 0, of a rotation matrix (column-major),
+// by Shepperd's method: the largest of 4w^2, 4x^2, 4y^2, 4z^2 is the pivot.
+void rotation_to_quat(const double* m, double* q) {
+  const double r00 = m[0], r10 = m[1], r20 = m[2], r01 = m[3], r11 = m[4], r21 = m[5], r02 = m[6], r12 = m[7],
+               r22 = m[8];
+  const double tr = r00 + r11 + r22;
+  double x, y, z, w;
+  if (tr >= r00 && tr >= r11 && tr >= r22) {
+    const double t = std::sqrt(std::max(0.0, 1 + tr)) * 2;  // 4w
+    w = 0.25 * t, x = (r21 - r12) / t, y = (r02 - r20) / t, z = (r10 - r01) / t;
+  } else if (r00 >= r11 && r00 >= r22) {
+    const double t = std::sqrt(std::max(0.0, 1 + r00 - r11 - r22)) * 2;  // 4x
+    x = 0.25 * t, w = (r21 - r12) / t, y = (r01 + r10) / t, z = (r02 + r20) / t;
+  } else if (r11 >= r22) {
+    const double t = std::sqrt(std::max(0.0, 1 + r11 - r00 - r22)) * 2;  // 4y
+    y = 0.25 * t, w = (r02 - r20) / t, x = (r01 + r10) / t, z = (r12 + r21) / t;
+  } else {
+    const double t = std::sqrt(std::max(0.0, 1 + r22 - r00 - r11)) * 2;  // 4z
+    z = 0.25 * t, w = (r10 - r01) / t, x = (r02 + r20) / t, y = (r12 + r21) / t;
+  }
+  const double n = std::sqrt(x * x + y * y + z * z + w * w);
+  const double sign = w < 0 ? -1 : 1;
+  q[0] = sign * x / n, q[1] = sign * y / n, q[2] = sign * z / n, q[3] = sign * w / n;
+}
+
+// Rotation matrix (row-major r[row][col]) of the non-zero quaternion q / |q|.
+inline void quat_matrix(const double* q, double r[3][3]) {
+  const double x = q[0], y = q[1], z = q[2], w = q[3];
+  const double s = 2 / (x * x + y * y + z * z + w * w);
+  const double xx = s * x * x, yy = s * y * y, zz = s * z * z;
+  const double xy = s * x * y, xz = s * x * z, yz = s * y * z, xw = s * x * w, yw = s * y * w, zw = s * z * w;
+  r[0][0] = 1 - (yy + zz), r[0][1] = xy - zw, r[0][2] = xz + yw;
+  r[1][0] = xy + zw, r[1][1] = 1 - (xx + zz), r[1][2] = yz - xw;
+  r[2][0] = xz - yw, r[2][1] = yz + xw, r[2][2] = 1 - (xx + yy);
+}
+
+// Bind position of local vertex `lv` of `inst` with its morph targets applied.
+inline void morphed_position(const Instance& inst, const double* mw, uint32_t lv, const double* rest, double* p) {
+  p[0] = rest[0], p[1] = rest[1], p[2] = rest[2];
+  for (int t = 0; t < inst.morph_target_count; ++t) {
+    if (mw[t] == 0) continue;
+    const double* d = inst.morph_deltas.data() + (size_t(t) * inst.vertex_count + lv) * 3;
+    p[0] += mw[t] * d[0];
+    p[1] += mw[t] * d[1];
+    p[2] += mw[t] * d[2];
+  }
+}
+
+// Influence slot of the largest weight (the first on ties): its quaternion is
+// the hemisphere every other joint's is flipped to.
+inline size_t main_slot(const double* weights, size_t width) {
+  size_t best = 0;
+  for (size_t k = 1; k < width; ++k)
+    if (weights[k] > weights[best]) best = k;
+  return best;
+}
+
+inline void apply_sym(const double* s, const double* p, double* o) {
+  o[0] = s[0] * p[0] + s[3] * p[1] + s[4] * p[2];
+  o[1] = s[3] * p[0] + s[1] * p[1] + s[5] * p[2];
+  o[2] = s[4] * p[0] + s[5] * p[1] + s[2] * p[2];
+}
+
+}  // namespace
+
+// ---------------------------------------------------------------------------
+// Skinner
+
+Skinner::Skinner(const Character& ch, const SkinningOptions& options) : ch_(ch), options_(options) {
+  if (options_.method != SkinningMethod::Cor) return;
+  if (!(options_.cor_sigma > 0) || !std::isfinite(options_.cor_sigma))
+    throw InputError("", "cor_sigma", "must be a positive number");
+  if (!(options_.cor_subdivision > 0) || !std::isfinite(options_.cor_subdivision))
+    throw InputError("", "cor_subdivision", "must be a positive number");
+  const auto start = std::chrono::steady_clock::now();
+  compute_centers();
+  precompute_seconds_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+Skinner::Workspace Skinner::make_workspace() const {
+  Workspace ws;
+  const size_t n = size_t(ch_.joint_count);
+  ws.real.assign(n * 4, 0.0);
+  ws.dual.assign(n * 4, 0.0);
+  ws.stretch.assign(n * 6, 0.0);
+  return ws;
+}
+
+void Skinner::skin(const Pose& pose, Workspace& ws, double* out) const {
+  if (options_.method == SkinningMethod::Lbs) {
+    skin_positions(ch_, pose, out);
+    return;
+  }
+  decompose(pose, ws);
+  skin_decomposed(pose, ws, out);
+}
+
+void Skinner::decompose(const Pose& pose, Workspace& ws) const {
+  for (int j = 0; j < ch_.joint_count; ++j) {
+    const double* m = pose.joint_matrices.data() + size_t(j) * 12;
+    double r[9], s[9];
+    polar_decomposition(m, r, s);
+    double* q = ws.real.data() + size_t(j) * 4;
+    rotation_to_quat(r, q);
+    // Dual part 0.5 * (t, 0) * q: the rigid motion p -> R p + t.
+    const double tx = m[9], ty = m[10], tz = m[11];
+    double* d = ws.dual.data() + size_t(j) * 4;
+    d[0] = 0.5 * (q[3] * tx + ty * q[2] - tz * q[1]);
+    d[1] = 0.5 * (q[3] * ty + tz * q[0] - tx * q[2]);
+    d[2] = 0.5 * (q[3] * tz + tx * q[1] - ty * q[0]);
+    d[3] = -0.5 * (tx * q[0] + ty * q[1] + tz * q[2]);
+    double* st = ws.stretch.data() + size_t(j) * 6;
+    st[0] = s[0], st[1] = s[4], st[2] = s[8], st[3] = s[3], st[4] = s[6], st[5] = s[7];
+  }
+}
+
+namespace {
+
+// The per-vertex loop of DQS (Cor = false) or CoR (Cor = true); one
+// instantiation each keeps the method test out of the inner loop.
+template <bool Cor>
+void skin_vertices(const Character& ch, const Pose& pose, const Skinner::Workspace& ws, const double* centers,
+                   double* out) {
+  const size_t width = size_t(ch.influences_per_vertex);
+  const double* real = ws.real.data();
+  const double* dual = ws.dual.data();
+  const double* stretch = ws.stretch.data();
+  const double* jm = pose.joint_matrices.data();
+  for (size_t i = 0; i < ch.instances.size(); ++i) {
+    const Instance& inst = ch.instances[i];
+    const double* mw = pose.morph_weights.data() + pose.morph_offset[i];
+    for (uint32_t lv = 0; lv < inst.vertex_count; ++lv) {
+      const uint32_t v = inst.first_vertex + lv;
+      const uint32_t* joints = ch.influence_joints.data() + size_t(v) * width;
+      const double* weights = ch.influence_weights.data() + size_t(v) * width;
+      double p[3];
+      morphed_position(inst, mw, lv, ch.rest_positions.data() + size_t(v) * 3, p);
+      const double* qm = real + size_t(joints[main_slot(weights, width)]) * 4;
+      // b0: blended rotation quaternion; be: blended dual part (DQS) or m:
+      // blended skinning matrix (CoR); s: blended stretch.
+      double b0[4] = {0, 0, 0, 0}, be[4] = {0, 0, 0, 0}, s[6] = {0, 0, 0, 0, 0, 0};
+      double m[12] = {0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0};
+      for (size_t k = 0; k < width; ++k) {
+        const double w = weights[k];
+        if (w == 0) continue;
+        const size_t j = joints[k];
+        const double* q = real + j * 4;
+        // Antipodality: blend every rotation in the main joint's hemisphere.
+        const double sw = (q[0] * qm[0] + q[1] * qm[1] + q[2] * qm[2] + q[3] * qm[3]) < 0 ? -w : w;
+        for (int c = 0; c < 4; ++c) b0[c] += sw * q[c];
+        const double* st = stretch + j * 6;
+        for (int c = 0; c < 6; ++c) s[c] += w * st[c];
+        if (Cor) {
+          const double* mj = jm + j * 12;
+          for (int c = 0; c < 12; ++c) m[c] += w * mj[c];
+        } else {
+          const double* d = dual + j * 4;
+          for (int c = 0; c < 4; ++c) be[c] += sw * d[c];
+        }
+      }
+      // b0 . qm >= w_main > 0, so b0 is never zero.
+      double r[3][3];
+      quat_matrix(b0, r);
+      double* o = out + size_t(v) * 3;
+      if (Cor) {
+        // v' = R_q S (v - p*) + LBS(p*).
+        const double* c = centers + size_t(v) * 3;
+        const double rel[3] = {p[0] - c[0], p[1] - c[1], p[2] - c[2]};
+        double sp[3];
+        apply_sym(s, rel, sp);
+        for (int row = 0; row < 3; ++row)
+          o[row] = r[row][0] * sp[0] + r[row][1] * sp[1] + r[row][2] * sp[2] +
+                   (m[row] * c[0] + m[3 + row] * c[1] + m[6 + row] * c[2] + m[9 + row]);
+      } else {
+        // v' = R (S v) + t, t = 2 vec(be conj(b0)) / |b0|^2 (Kavan et al.'s form,
+        // which also drops the part of be not orthogonal to b0).
+        double sp[3];
+        apply_sym(s, p, sp);
+        const double f = 2 / (b0[0] * b0[0] + b0[1] * b0[1] + b0[2] * b0[2] + b0[3] * b0[3]);
+        const double t[3] = {f * (b0[3] * be[0] - be[3] * b0[0] + (b0[1] * be[2] - b0[2] * be[1])),
+                             f * (b0[3] * be[1] - be[3] * b0[1] + (b0[2] * be[0] - b0[0] * be[2])),
+                             f * (b0[3] * be[2] - be[3] * b0[2] + (b0[0] * be[1] - b0[1] * be[0]))};
+        for (int row = 0; row < 3; ++row)
+          o[row] = r[row][0] * sp[0] + r[row][1] * sp[1] + r[row][2] * sp[2] + t[row];
+      }
+    }
+  }
+}
+
+}  // namespace
+
+void Skinner::skin_decomposed(const Pose& pose, const Workspace& ws, double* out) const {
+  switch (options_.method) {
+    case SkinningMethod::Lbs: skin_positions(ch_, pose, out); return;
+    case SkinningMethod::Dqs: skin_vertices<false>(ch_, pose, ws, nullptr, out); return;
+    case SkinningMethod::Cor: skin_vertices<true>(ch_, pose, ws, centers_.data(), out); return;
+  }
+}
+
+// ---------------------------------------------------------------------------
+// CoR precompute
+//
+// p*_i = sum_t s(w_i, w_t) a_t c_t / sum_t s(w_i, w_t) a_t over the subdivided
+// triangles t, with s(w_p, w_v) = sum_{j != k} w_pj w_pk w_vj w_vk
+// exp(-(w_pj w_vk - w_pk w_vj)^2 / sigma^2). The ordered-pair sum is twice the
+// unordered one; the factor cancels in the ratio and is left out.
+//  - p* depends only on the weight vector: one centre per distinct vector.
+//  - A term is non-zero only for pairs (j, k) in both supports: the sub-triangles
+//    are bucketed by unordered joint pair, with w_tj w_tk a_t and w_tj w_tk a_t c_t
+//    stored, and a vertex visits only the buckets of its own pairs.
+//  - Groups are spread over threads; each group is summed by one thread in a
+//    fixed order, so the result does not depend on the thread count.
+
+namespace {
+
+struct Entry {
+  double wj, wk;  // the sub-triangle's weights of the pair's two joints
+  double f;       // wj * wk * area
+  double fc[3];   // f * centroid
+};
+
+// Midpoint subdivision of a triangle with linearly interpolated weights halves
+// every corner difference, for all four children alike: the recursion "until
+// corner weights differ by less than eps" is a uniform split into 4^L.
+int subdivision_level(double dmax, double eps) {
+  int level = 0;
+  double d = dmax;
+  // At most 8 levels (65536 sub-triangles per triangle): bounds the cost of a
+  // tiny eps; with eps = 0.1 and weights in [0, 1] the level is at most 4.
+  while (!(d < eps) && level < 8) d *= 0.5, ++level;
+  return level;
+}
+
+}  // namespace
+
+void Skinner::compute_centers() {
+  const Character& ch = ch_;
+  const uint32_t nv = ch.vertex_count();
+  const size_t width = size_t(ch.influences_per_vertex);
+  centers_ = ch.rest_positions;
+  center_groups_ = 0;
+  center_entries_ = 0;
+
+  // Compact supports: the non-zero influences of each vertex, sorted by joint.
+  std::vector<uint32_t> sup_begin(size_t(nv) + 1, 0);
+  std::vector<uint32_t> sup_joint;
+  std::vector<double> sup_weight;
+  sup_joint.reserve(size_t(nv) * width);
+  sup_weight.reserve(size_t(nv) * width);
+  for (uint32_t v = 0; v < nv; ++v) {
+    for (size_t k = 0; k < width; ++k) {
+      const double w = ch.influence_weights[size_t(v) * width + k];
+      if (w > 0) sup_joint.push_back(ch.influence_joints[size_t(v) * width + k]), sup_weight.push_back(w);
+    }
+    sup_begin[size_t(v) + 1] = uint32_t(sup_joint.size());
+  }
+  auto support_size = [&](uint32_t v) { return sup_begin[size_t(v) + 1] - sup_begin[v]; };
+
+  // Joint pairs met in some triangle's support, numbered in triangle order.
+  std::unordered_map<uint64_t, uint32_t> pair_id;
+  auto key = [](uint32_t j, uint32_t k) { return (uint64_t(j) << 32) | k; };
+  std::vector<size_t> pair_count;
+
+  // Per triangle: the union of its corners' supports with each corner's weights.
+  struct Union {
+    std::vector<uint32_t> joints;
+    std::vector<double> w[3];
+  } un;
+  auto build_union = [&](uint32_t t) {
+    un.joints.clear();
+    const uint32_t* tri = ch.triangles.data() + size_t(t) * 3;
+    for (int c = 0; c < 3; ++c)
+      for (uint32_t i = sup_begin[tri[c]]; i < sup_begin[size_t(tri[c]) + 1]; ++i) un.joints.push_back(sup_joint[i]);
+    std::sort(un.joints.begin(), un.joints.end());
+    un.joints.erase(std::unique(un.joints.begin(), un.joints.end()), un.joints.end());
+    for (int c = 0; c < 3; ++c) {
+      un.w[c].assign(un.joints.size(), 0.0);
+      for (uint32_t i = sup_begin[tri[c]]; i < sup_begin[size_t(tri[c]) + 1]; ++i) {
+        const size_t at = size_t(std::lower_bound(un.joints.begin(), un.joints.end(), sup_joint[i]) - un.joints.begin());
+        un.w[c][at] = sup_weight[i];
+      }
+    }
+  };
+  auto level_of = [&]() {
+    double dmax = 0;
+    for (size_t u = 0; u < un.joints.size(); ++u)
+      dmax = std::max({dmax, std::abs(un.w[0][u] - un.w[1][u]), std::abs(un.w[1][u] - un.w[2][u]),
+                       std::abs(un.w[0][u] - un.w[2][u])});
+    return subdivision_level(dmax, options_.cor_subdivision);
+  };
+  auto area_of = [&](uint32_t t) {
+    const uint32_t* tri = ch.triangles.data() + size_t(t) * 3;
+    const double* a = ch.rest_positions.data() + size_t(tri[0]) * 3;
+    const double* b = ch.rest_positions.data() + size_t(tri[1]) * 3;
+    const double* c = ch.rest_positions.data() + size_t(tri[2]) * 3;
+    const Vec3 n = cross(Vec3{b[0] - a[0], b[1] - a[1], b[2] - a[2]}, Vec3{c[0] - a[0], c[1] - a[1], c[2] - a[2]});
+    return 0.5 * std::sqrt(dot(n, n));
+  };
+
+  // Pass 1: count the entries of every pair.
+  const uint32_t nt = ch.triangle_count();
+  std::vector<int> tri_level(nt, -1);  // -1: contributes to no pair
+  for (uint32_t t = 0; t < nt; ++t) {
+    build_union(t);
+    if (un.joints.size() < 2 || !(area_of(t) > 0)) continue;
+    const int level = level_of();
+    tri_level[t] = level;
+    const size_t sub = size_t(1) << (2 * level);
+    for (size_t a = 0; a < un.joints.size(); ++a)
+      for (size_t b = a + 1; b < un.joints.size(); ++b) {
+        auto it = pair_id.emplace(key(un.joints[a], un.joints[b]), uint32_t(pair_count.size())).first;
+        if (it->second == pair_count.size()) pair_count.push_back(0);
+        pair_count[it->second] += sub;
+      }
+  }
+  std::vector<size_t> pair_begin(pair_count.size() + 1, 0);
+  for (size_t p = 0; p < pair_count.size(); ++p) pair_begin[p + 1] = pair_begin[p] + pair_count[p];
+  std::vector<Entry> entries(pair_begin.back());
+  center_entries_ = entries.size();
+
+  // Pass 2: fill the buckets, in triangle order within each.
+  std::vector<size_t> fill(pair_begin.begin(), pair_begin.end() - 1);
+  std::vector<uint32_t> tri_pairs;
+  std::vector<double> wt;
+  for (uint32_t t = 0; t < nt; ++t) {
+    if (tri_level[t] < 0) continue;
+    build_union(t);
+    const size_t m = un.joints.size();
+    tri_pairs.clear();
+    for (size_t a = 0; a < m; ++a)
+      for (size_t b = a + 1; b < m; ++b) tri_pairs.push_back(pair_id.at(key(un.joints[a], un.joints[b])));
+    const uint32_t* tri = ch.triangles.data() + size_t(t) * 3;
+    const double* pa = ch.rest_positions.data() + size_t(tri[0]) * 3;
+    const double* pb = ch.rest_positions.data() + size_t(tri[1]) * 3;
+    const double* pc = ch.rest_positions.data() + size_t(tri[2]) * 3;
+    const int n = 1 << tri_level[t];
+    const double sub_area = area_of(t) / double(n) / double(n);
+    wt.resize(m);
+    // Sub-triangle centroids on the barycentric grid of step 1/n: upright ones
+    // at ((3i+1), (3j+1)) / 3n, inverted ones at ((3i+2), (3j+2)) / 3n.
+    for (int i = 0; i < n; ++i)
+      for (int j = 0; i + j < n; ++j)
+        for (int inverted = 0; inverted < 2; ++inverted) {
+          if (inverted && i + j + 1 >= n) continue;
+          const double beta = double(3 * i + 1 + inverted) / (3.0 * n);
+          const double gamma = double(3 * j + 1 + inverted) / (3.0 * n);
+          const double alpha = 1 - beta - gamma;
+          for (size_t u = 0; u < m; ++u) wt[u] = alpha * un.w[0][u] + beta * un.w[1][u] + gamma * un.w[2][u];
+          const double c[3] = {alpha * pa[0] + beta * pb[0] + gamma * pc[0], alpha * pa[1] + beta * pb[1] + gamma * pc[1],
+                               alpha * pa[2] + beta * pb[2] + gamma * pc[2]};
+          size_t pi = 0;
+          for (size_t a = 0; a < m; ++a)
+            for (size_t b = a + 1; b < m; ++b, ++pi) {
+              Entry& e = entries[fill[tri_pairs[pi]]++];
+              e.wj = wt[a], e.wk = wt[b];
+              e.f = wt[a] * wt[b] * sub_area;
+              e.fc[0] = e.f * c[0], e.fc[1] = e.f * c[1], e.fc[2] = e.f * c[2];
+            }
+        }
+  }
+
+  // Groups: vertices with two or more joints and identical (joint, weight) lists.
+  std::vector<uint32_t> order;
+  for (uint32_t v = 0; v < nv; ++v)
+    if (support_size(v) >= 2) order.push_back(v);
+  auto same_weights = [&](uint32_t a, uint32_t b) {
+    if (support_size(a) != support_size(b)) return false;
+    for (uint32_t i = 0; i < support_size(a); ++i)
+      if (sup_joint[sup_begin[a] + i] != sup_joint[sup_begin[b] + i] ||
+          sup_weight[sup_begin[a] + i] != sup_weight[sup_begin[b] + i])
+        return false;
+    return true;
+  };
+  // Lexicographic on (size, joints, weights), then vertex index: a total order,
+  // so the grouping (and hence every sum) is the same on every run.
+  std::sort(order.begin(), order.end(), [&](uint32_t a, uint32_t b) {
+    const uint32_t na = support_size(a), nb = support_size(b);
+    if (na != nb) return na < nb;
+    for (uint32_t i = 0; i < na; ++i) {
+      const uint32_t ja = sup_joint[sup_begin[a] + i], jb = sup_joint[sup_begin[b] + i];
+      if (ja != jb) return ja < jb;
+    }
+    for (uint32_t i = 0; i < na; ++i) {
+      const double wa = sup_weight[sup_begin[a] + i], wb = sup_weight[sup_begin[b] + i];
+      if (wa != wb) return wa < wb;
+    }
+    return a < b;
+  });
+  std::vector<size_t> group_begin;  // into order
+  for (size_t i = 0; i < order.size(); ++i)
+    if (i == 0 || !same_weights(order[i - 1], order[i])) group_begin.push_back(i);
+  const size_t groups = group_begin.size();
+  group_begin.push_back(order.size());
+  center_groups_ = groups;
+
+  const double inv_s2 = 1 / (options_.cor_sigma * options_.cor_sigma);
+  auto center_of = [&](size_t g) {
+    const uint32_t v = order[group_begin[g]];
+    const uint32_t b = sup_begin[v], n = support_size(v);
+    double num[3] = {0, 0, 0}, den = 0;
+    for (uint32_t a = 0; a < n; ++a)
+      for (uint32_t c = a + 1; c < n; ++c) {
+        const auto it = pair_id.find(key(sup_joint[b + a], sup_joint[b + c]));
+        if (it == pair_id.end()) continue;
+        const double wj = sup_weight[b + a], wk = sup_weight[b + c];
+        double pn[3] = {0, 0, 0}, pd = 0;
+        for (size_t e = pair_begin[it->second]; e < pair_begin[size_t(it->second) + 1]; ++e) {
+          const Entry& en = entries[e];
+          const double d = wj * en.wk - wk * en.wj;
+          const double x = std::exp(-d * d * inv_s2);
+          pd += x * en.f;
+          pn[0] += x * en.fc[0], pn[1] += x * en.fc[1], pn[2] += x * en.fc[2];
+        }
+        const double f = wj * wk;
+        den += f * pd;
+        for (int k = 0; k < 3; ++k) num[k] += f * pn[k];
+      }
+    if (!(den > 0)) return;  // no triangle shares a pair: keep the rest positions
+    for (size_t i = group_begin[g]; i < group_begin[g + 1]; ++i)
+      for (int k = 0; k < 3; ++k) centers_[size_t(order[i]) * 3 + size_t(k)] = num[k] / den;
+  };
+
+  unsigned threads = options_.threads ? options_.threads : std::max(1u, std::thread::hardware_concurrency());
+  const size_t chunk = 16;
+  threads = unsigned(std::max<size_t>(1, std::min<size_t>(threads, (groups + chunk - 1) / chunk)));
+  std::atomic<size_t> next{0};
+  auto work = [&] {
+    for (;;) {
+      const size_t first = next.fetch_add(chunk);
+      if (first >= groups) return;
+      for (size_t g = first; g < std::min(groups, first + chunk); ++g) center_of(g);
+    }
+  };
+  std::vector<std::thread> pool;
+  for (unsigned i = 1; i < threads; ++i) pool.emplace_back(work);
+  work();
+  for (auto& th : pool) th.join();
+}
+
+}  // namespace volskin

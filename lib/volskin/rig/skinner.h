@@ -1,0 +1,94 @@
+// Base skinning methods beside linear blend skinning (LBS):
+//  - Dqs: dual quaternion skinning (Kavan, Collins, Zara, O'Sullivan, "Geometric
+//    skinning with approximate dual quaternion blending", TOG 2008), with the
+//    joints' stretch blended linearly and applied first, in bind space;
+//  - Cor: skinning with optimized centres of rotation (Le & Hodgins, "Real-time
+//    skeletal skinning with optimized centers of rotation", SIGGRAPH 2016), with
+//    the same stretch extension.
+// Every method reproduces M_j v exactly (up to rounding) for a vertex bound to a
+// single joint j, scale and shear included; they differ only where weights blend.
+// Morph targets are applied first, in bind space, as glTF does for LBS.
+#pragma once
+
+#include <vector>
+
+#include "volskin/character.h"
+#include "volskin/pose.h"
+
+namespace volskin {
+
+enum class SkinningMethod { Lbs, Dqs, Cor };
+
+struct SkinningOptions {
+  SkinningMethod method = SkinningMethod::Lbs;
+  double cor_sigma = 0.1;        // width of the weight similarity kernel (Le & Hodgins: 0.1)
+  double cor_subdivision = 0.1;  // subdivide triangles until corner weights differ by less than this
+  unsigned threads = 0;          // for the CoR precompute; 0 = hardware concurrency
+};
+
+/// Precomputes what depends only on the rest mesh (the CoR centres), then skins
+/// any pose. Holds a reference to `ch`, which must outlive it. Thread-safe:
+/// skin() is const; each worker thread uses its own Workspace.
+class Skinner {
+public:
+  /// Throws InputError when cor_sigma or cor_subdivision is not a positive
+  /// finite number (only checked for Cor).
+  Skinner(const Character& ch, const SkinningOptions& options);
+
+  /// Per-frame, per-joint decompositions of the skinning matrices M_j = [A_j | t_j]:
+  /// A_j = R_j S_j (R_j a rotation, S_j symmetric), R_j as a unit quaternion.
+  /// Sized once by make_workspace(); skin() then allocates nothing.
+  struct Workspace {
+    std::vector<double> real;     // 4 per joint: rotation quaternion (x, y, z, w), w >= 0
+    std::vector<double> dual;     // 4 per joint: dual part 0.5 * (t_j, 0) * real
+    std::vector<double> stretch;  // 6 per joint: S_j as s00, s11, s22, s01, s02, s12
+  };
+  Workspace make_workspace() const;
+
+  /// Skins every vertex of the character with `pose` (after evaluate_skeleton).
+  /// `out`: 3 * vertex_count doubles, glTF vertex order. Lbs gives exactly
+  /// skin_positions(). Equivalent to decompose() then skin_decomposed().
+  void skin(const Pose& pose, Workspace& ws, double* out) const;
+
+  /// The per-frame, per-joint part of skin(): fills `ws` from pose.joint_matrices.
+  void decompose(const Pose& pose, Workspace& ws) const;
+  /// The per-vertex part of skin(), from a workspace filled by decompose()
+  /// (exposed so that tests can alter the decomposition, e.g. negate a quaternion).
+  void skin_decomposed(const Pose& pose, const Workspace& ws, double* out) const;
+
+  /// Cor: the centre of rotation of every vertex, 3 per vertex, in bind space
+  /// (a vertex bound to one joint, or sharing no joint pair with any triangle,
+  /// gets its own rest position). Empty for the other methods.
+  const std::vector<double>& centers() const { return centers_; }
+  /// Wall-clock seconds the constructor spent on the CoR precompute (0 otherwise).
+  double precompute_seconds() const { return precompute_seconds_; }
+  /// Cor: how many distinct weight vectors (with two or more joints) had a centre computed.
+  size_t center_groups() const { return center_groups_; }
+  /// Cor: how many (sub)triangle-joint-pair entries the precompute summed over.
+  size_t center_entries() const { return center_entries_; }
+  const SkinningOptions& options() const { return options_; }
+
+private:
+  void compute_centers();
+
+  const Character& ch_;
+  SkinningOptions options_;
+  std::vector<uint32_t> main_slot_;  // per vertex: influence slot with the largest weight
+  std::vector<double> centers_;
+  double precompute_seconds_ = 0;
+  size_t center_groups_ = 0, center_entries_ = 0;
+};
+
+/// Polar decomposition of a 3x3 matrix `a` (column-major): a = r * s with `r` a
+/// proper rotation (det +1) and `s` symmetric (both column-major 3x3), computed
+/// from a one-sided Jacobi SVD a = U diag(sigma) V^T.
+///  - det a > 0: s is positive definite (the usual polar decomposition);
+///  - det a < 0 (a reflection): r is the rotation closest to a and s carries the
+///    reflection as a negative eigenvalue along its smallest singular direction;
+///  - a singular or near-singular: r is still a rotation (completed by cross
+///    products where singular vectors vanish) and s is positive semidefinite.
+/// In every case r * s = a up to rounding. Returns false when a is not finite
+/// (then r = I, s = 0).
+bool polar_decomposition(const double* a, double* r, double* s);
+
+}  // namespace volskin
