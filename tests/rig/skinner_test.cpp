@@ -239,7 +239,8 @@ TEST_CASE("DQS and CoR: a joint's quaternion q and -q give the same result") {
     for (int j = 0; j < 2; ++j) {
       CAPTURE(j);
       Skinner::Workspace w2 = ws;
-      for (int c = 0; c < 4; ++c) w2.real[size_t(j * 4 + c)] *= -1, w2.dual[size_t(j * 4 + c)] *= -1;
+      double* rec = w2.joint(size_t(j));
+      for (size_t c = 0; c < 4; ++c) rec[Skinner::Workspace::kReal + c] *= -1, rec[Skinner::Workspace::kDual + c] *= -1;
       skinner.skin_decomposed(pose, w2, flipped.data());
       CHECK(max_abs_diff(flipped, ref) <= 1e-14);
     }

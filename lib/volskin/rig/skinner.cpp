@@ -17,12 +17,63 @@ namespace volskin {
 // ---------------------------------------------------------------------------
 // Polar decomposition
 
+namespace {
+
+// Higham's scaled Newton iteration X <- (g X + X^-T / g) / 2 (Frobenius
+// scaling g), for det a > 0 and a well conditioned: a few iterations of about
+// 80 flops, several times faster than the Jacobi SVD on the near-rotations
+// skinning meets every frame. Returns false (leaving r, s alone) where it does
+// not apply or does not converge; the SVD handles those.
+bool polar_newton(const double* a, double* r, double* s) {
+  double x[9], norm2 = 0;
+  for (int k = 0; k < 9; ++k) x[k] = a[k], norm2 += a[k] * a[k];
+  // Condition guard: det / (rms singular value)^3 is 1 for a scaled rotation.
+  const double rms = std::sqrt(norm2 / 3);
+  if (!(det3(a) > 1e-4 * rms * rms * rms)) return false;
+  for (int it = 0; it < 40; ++it) {
+    // Cofactors: x^-T = cof / det.
+    double c[9];
+    c[0] = x[4] * x[8] - x[5] * x[7], c[1] = x[5] * x[6] - x[3] * x[8], c[2] = x[3] * x[7] - x[4] * x[6];
+    c[3] = x[2] * x[7] - x[1] * x[8], c[4] = x[0] * x[8] - x[2] * x[6], c[5] = x[1] * x[6] - x[0] * x[7];
+    c[6] = x[1] * x[5] - x[2] * x[4], c[7] = x[2] * x[3] - x[0] * x[5], c[8] = x[0] * x[4] - x[1] * x[3];
+    const double det = x[0] * c[0] + x[1] * c[1] + x[2] * c[2];
+    if (!(det > 0)) return false;
+    double nx = 0, nc = 0;
+    for (int k = 0; k < 9; ++k) nx += x[k] * x[k], nc += c[k] * c[k];
+    // g = sqrt(|x^-1|_F / |x|_F); unscaled once close, where g ~ 1 only adds rounding.
+    double g = std::sqrt(std::sqrt(nc) / (det * std::sqrt(nx)));
+    if (std::abs(g - 1) < 1e-3) g = 1;
+    const double f0 = 0.5 * g, f1 = 0.5 / (g * det);
+    double delta = 0;
+    for (int k = 0; k < 9; ++k) {
+      const double next = f0 * x[k] + f1 * c[k];
+      delta += (next - x[k]) * (next - x[k]);
+      x[k] = next;
+    }
+    if (delta <= 1e-30 * nx) {
+      for (int k = 0; k < 9; ++k) r[k] = x[k];
+      // s = r^T a, symmetrised (its skew part is rounding once r has converged).
+      double t[9];
+      for (int col = 0; col < 3; ++col)
+        for (int row = 0; row < 3; ++row)
+          t[col * 3 + row] = x[row * 3] * a[col * 3] + x[row * 3 + 1] * a[col * 3 + 1] + x[row * 3 + 2] * a[col * 3 + 2];
+      for (int row = 0; row < 3; ++row)
+        for (int col = row; col < 3; ++col) s[col * 3 + row] = s[row * 3 + col] = 0.5 * (t[col * 3 + row] + t[row * 3 + col]);
+      return true;
+    }
+  }
+  return false;
+}
+
+}  // namespace
+
 bool polar_decomposition(const double* a, double* r, double* s) {
   for (int i = 0; i < 9; ++i)
     if (!std::isfinite(a[i])) {
       for (int k = 0; k < 9; ++k) r[k] = (k % 4 == 0) ? 1 : 0, s[k] = 0;
       return false;
     }
+  if (polar_newton(a, r, s)) return true;
   // One-sided Jacobi (Hestenes): rotate the columns of b = a v until they are
   // mutually orthogonal; then b = U diag(sigma), a = U diag(sigma) V^T. It
   // needs no inverse, so singular and reflected matrices go through unchanged.
@@ -42,7 +93,7 @@ bool polar_decomposition(const double* a, double* r, double* s) {
       if (!(std::abs(gamma) > eps * std::sqrt(alpha * beta))) continue;
       rotated = true;
       const double zeta = (beta - alpha) / (2 * gamma);
-      const double t = std::copysign(1.0, zeta) / (std::abs(zeta) + std::hypot(1.0, zeta));
+      const double t = std::copysign(1.0, zeta) / (std::abs(zeta) + (std::abs(zeta) < 1e150 ? std::sqrt(1 + zeta * zeta) : std::abs(zeta)));
       const double cs = 1 / std::sqrt(1 + t * t), sn = cs * t;
       for (int k = 0; k < 3; ++k) {
         const double x = bp[k], y = bq[k];
@@ -133,17 +184,6 @@ void rotation_to_quat(const double* m, double* q) {
   q[0] = sign * x / n, q[1] = sign * y / n, q[2] = sign * z / n, q[3] = sign * w / n;
 }
 
-// Rotation matrix (row-major r[row][col]) of the non-zero quaternion q / |q|.
-inline void quat_matrix(const double* q, double r[3][3]) {
-  const double x = q[0], y = q[1], z = q[2], w = q[3];
-  const double s = 2 / (x * x + y * y + z * z + w * w);
-  const double xx = s * x * x, yy = s * y * y, zz = s * z * z;
-  const double xy = s * x * y, xz = s * x * z, yz = s * y * z, xw = s * x * w, yw = s * y * w, zw = s * z * w;
-  r[0][0] = 1 - (yy + zz), r[0][1] = xy - zw, r[0][2] = xz + yw;
-  r[1][0] = xy + zw, r[1][1] = 1 - (xx + zz), r[1][2] = yz - xw;
-  r[2][0] = xz - yw, r[2][1] = yz + xw, r[2][2] = 1 - (xx + yy);
-}
-
 // Bind position of local vertex `lv` of `inst` with its morph targets applied.
 inline void morphed_position(const Instance& inst, const double* mw, uint32_t lv, const double* rest, double* p) {
   p[0] = rest[0], p[1] = rest[1], p[2] = rest[2];
@@ -154,15 +194,6 @@ inline void morphed_position(const Instance& inst, const double* mw, uint32_t lv
     p[1] += mw[t] * d[1];
     p[2] += mw[t] * d[2];
   }
-}
-
-// Influence slot of the largest weight (the first on ties): its quaternion is
-// the hemisphere every other joint's is flipped to.
-inline size_t main_slot(const double* weights, size_t width) {
-  size_t best = 0;
-  for (size_t k = 1; k < width; ++k)
-    if (weights[k] > weights[best]) best = k;
-  return best;
 }
 
 inline void apply_sym(const double* s, const double* p, double* o) {
@@ -177,11 +208,25 @@ inline void apply_sym(const double* s, const double* p, double* o) {
 // Skinner
 
 Skinner::Skinner(const Character& ch, const SkinningOptions& options) : ch_(ch), options_(options) {
+  if (options_.method == SkinningMethod::Lbs) return;
+  if (options_.method == SkinningMethod::Cor) {
+    if (!(options_.cor_sigma > 0) || !std::isfinite(options_.cor_sigma))
+      throw InputError("", "cor_sigma", "must be a positive number");
+    if (!(options_.cor_subdivision > 0) || !std::isfinite(options_.cor_subdivision))
+      throw InputError("", "cor_subdivision", "must be a positive number");
+  }
+  const size_t width = size_t(ch.influences_per_vertex);
+  main_.resize(ch.vertex_count());
+  for (uint32_t v = 0; v < ch.vertex_count(); ++v) {
+    const double* w = ch.influence_weights.data() + size_t(v) * width;
+    uint32_t best = 0, used = 0;
+    for (uint32_t k = 0; k < width; ++k) {
+      used += w[k] != 0;
+      if (w[k] > w[best]) best = k;
+    }
+    main_[v] = best | (used == 1 && w[best] == 1 ? kSingle : 0);
+  }
   if (options_.method != SkinningMethod::Cor) return;
-  if (!(options_.cor_sigma > 0) || !std::isfinite(options_.cor_sigma))
-    throw InputError("", "cor_sigma", "must be a positive number");
-  if (!(options_.cor_subdivision > 0) || !std::isfinite(options_.cor_subdivision))
-    throw InputError("", "cor_subdivision", "must be a positive number");
   const auto start = std::chrono::steady_clock::now();
   compute_centers();
   precompute_seconds_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -189,10 +234,7 @@ Skinner::Skinner(const Character& ch, const SkinningOptions& options) : ch_(ch),
 
 Skinner::Workspace Skinner::make_workspace() const {
   Workspace ws;
-  const size_t n = size_t(ch_.joint_count);
-  ws.real.assign(n * 4, 0.0);
-  ws.dual.assign(n * 4, 0.0);
-  ws.stretch.assign(n * 6, 0.0);
+  ws.joints.assign(size_t(ch_.joint_count) * Workspace::kStride, 0.0);
   return ws;
 }
 
@@ -208,19 +250,21 @@ void Skinner::skin(const Pose& pose, Workspace& ws, double* out) const {
 void Skinner::decompose(const Pose& pose, Workspace& ws) const {
   for (int j = 0; j < ch_.joint_count; ++j) {
     const double* m = pose.joint_matrices.data() + size_t(j) * 12;
+    double* rec = ws.joint(size_t(j));
     double r[9], s[9];
     polar_decomposition(m, r, s);
-    double* q = ws.real.data() + size_t(j) * 4;
+    double* q = rec + Workspace::kReal;
     rotation_to_quat(r, q);
     // Dual part 0.5 * (t, 0) * q: the rigid motion p -> R p + t.
     const double tx = m[9], ty = m[10], tz = m[11];
-    double* d = ws.dual.data() + size_t(j) * 4;
+    double* d = rec + Workspace::kDual;
     d[0] = 0.5 * (q[3] * tx + ty * q[2] - tz * q[1]);
     d[1] = 0.5 * (q[3] * ty + tz * q[0] - tx * q[2]);
     d[2] = 0.5 * (q[3] * tz + tx * q[1] - ty * q[0]);
     d[3] = -0.5 * (tx * q[0] + ty * q[1] + tz * q[2]);
-    double* st = ws.stretch.data() + size_t(j) * 6;
-    st[0] = s[0], st[1] = s[4], st[2] = s[8], st[3] = s[3], st[4] = s[6], st[5] = s[7];
+    double* st = rec + Workspace::kStretch;
+    st[0] = s[0], st[1] = s[4], st[2] = s[8], st[3] = s[3], st[4] = s[6], st[5] = s[7], st[6] = 0, st[7] = 0;
+    std::copy(m, m + 12, rec + Workspace::kMatrix);
   }
 }
 
@@ -229,13 +273,15 @@ namespace {
 // The per-vertex loop of DQS (Cor = false) or CoR (Cor = true); one
 // instantiation each keeps the method test out of the inner loop.
 template <bool Cor>
-void skin_vertices(const Character& ch, const Pose& pose, const Skinner::Workspace& ws, const double* centers,
-                   double* out) {
+void skin_vertices(const Character& ch, const Pose& pose, const Skinner::Workspace& ws, const uint32_t* main_info,
+                   uint32_t single_flag, const double* centers, double* out) {
+  using W = Skinner::Workspace;
+  // The parts a vertex blends with the signed weight (quaternions) and with the
+  // weight (stretch): contiguous in each joint record.
+  constexpr size_t kSignedBegin = Cor ? W::kReal : W::kDual, kSignedEnd = W::kReal + 4;
+  constexpr size_t kPlainBegin = W::kStretch, kPlainEnd = W::kStretch + 6;
   const size_t width = size_t(ch.influences_per_vertex);
-  const double* real = ws.real.data();
-  const double* dual = ws.dual.data();
-  const double* stretch = ws.stretch.data();
-  const double* jm = pose.joint_matrices.data();
+  const double* records = ws.joints.data();
   for (size_t i = 0; i < ch.instances.size(); ++i) {
     const Instance& inst = ch.instances[i];
     const double* mw = pose.morph_weights.data() + pose.morph_offset[i];
@@ -245,53 +291,73 @@ void skin_vertices(const Character& ch, const Pose& pose, const Skinner::Workspa
       const double* weights = ch.influence_weights.data() + size_t(v) * width;
       double p[3];
       morphed_position(inst, mw, lv, ch.rest_positions.data() + size_t(v) * 3, p);
-      const double* qm = real + size_t(joints[main_slot(weights, width)]) * 4;
-      // b0: blended rotation quaternion; be: blended dual part (DQS) or m:
-      // blended skinning matrix (CoR); s: blended stretch.
-      double b0[4] = {0, 0, 0, 0}, be[4] = {0, 0, 0, 0}, s[6] = {0, 0, 0, 0, 0, 0};
-      double m[12] = {0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0};
+      double* o = out + size_t(v) * 3;
+      const uint32_t info = main_info[v];
+      const size_t main = info & ~single_flag;
+      if (info & single_flag) {
+        // One joint: every method is M_j p (the same arithmetic as LBS).
+        const double* m = pose.joint_matrices.data() + size_t(joints[main]) * 12;
+        o[0] = m[0] * p[0] + m[3] * p[1] + m[6] * p[2] + m[9];
+        o[1] = m[1] * p[0] + m[4] * p[1] + m[7] * p[2] + m[10];
+        o[2] = m[2] * p[0] + m[5] * p[1] + m[8] * p[2] + m[11];
+        continue;
+      }
+      const double* c = Cor ? centers + size_t(v) * 3 : nullptr;
+      // The main joint first (its sign is +), then the others.
+      const double* rm = records + size_t(joints[main]) * W::kStride;
+      const double* qm = rm + W::kReal;
+      const double wm = weights[main];
+      double acc[W::kStretch + 6];
+      for (size_t e = kSignedBegin; e < kSignedEnd; ++e) acc[e] = wm * rm[e];
+      for (size_t e = kPlainBegin; e < kPlainEnd; ++e) acc[e] = wm * rm[e];
+      double lc[3];  // CoR: LBS(p*) = sum_j w_j (M_j p*), cheaper than blending M_j first
+      if (Cor) {
+        const double* m = rm + W::kMatrix;
+        for (int r = 0; r < 3; ++r) lc[r] = wm * (m[r] * c[0] + m[3 + r] * c[1] + m[6 + r] * c[2] + m[9 + r]);
+      }
       for (size_t k = 0; k < width; ++k) {
         const double w = weights[k];
-        if (w == 0) continue;
-        const size_t j = joints[k];
-        const double* q = real + j * 4;
+        if (w == 0 || k == main) continue;
+        const double* rec = records + size_t(joints[k]) * W::kStride;
+        const double* q = rec + W::kReal;
         // Antipodality: blend every rotation in the main joint's hemisphere.
-        const double sw = (q[0] * qm[0] + q[1] * qm[1] + q[2] * qm[2] + q[3] * qm[3]) < 0 ? -w : w;
-        for (int c = 0; c < 4; ++c) b0[c] += sw * q[c];
-        const double* st = stretch + j * 6;
-        for (int c = 0; c < 6; ++c) s[c] += w * st[c];
+        const double sw = ((q[0] * qm[0] + q[1] * qm[1]) + (q[2] * qm[2] + q[3] * qm[3])) < 0 ? -w : w;
+        for (size_t e = kSignedBegin; e < kSignedEnd; ++e) acc[e] += sw * rec[e];
+        for (size_t e = kPlainBegin; e < kPlainEnd; ++e) acc[e] += w * rec[e];
         if (Cor) {
-          const double* mj = jm + j * 12;
-          for (int c = 0; c < 12; ++c) m[c] += w * mj[c];
-        } else {
-          const double* d = dual + j * 4;
-          for (int c = 0; c < 4; ++c) be[c] += sw * d[c];
+          const double* m = rec + W::kMatrix;
+          for (int r = 0; r < 3; ++r) lc[r] += w * (m[r] * c[0] + m[3 + r] * c[1] + m[6 + r] * c[2] + m[9 + r]);
         }
       }
-      // b0 . qm >= w_main > 0, so b0 is never zero.
-      double r[3][3];
-      quat_matrix(b0, r);
-      double* o = out + size_t(v) * 3;
+      const double* b0 = acc + W::kReal;
+      const double* s = acc + W::kStretch;
+      // b0 . qm >= w_main > 0, so b0 is never zero. With b0 = (u, w0) unnormalised
+      // and f = 2 / |b0|^2, the rotation is R y = y + f (w0 u x y + u x (u x y)).
+      const double f = 2 / (b0[0] * b0[0] + b0[1] * b0[1] + b0[2] * b0[2] + b0[3] * b0[3]);
+      const Vec3 u{b0[0], b0[1], b0[2]};
+      const double w0 = b0[3];
       if (Cor) {
         // v' = R_q S (v - p*) + LBS(p*).
-        const double* c = centers + size_t(v) * 3;
         const double rel[3] = {p[0] - c[0], p[1] - c[1], p[2] - c[2]};
         double sp[3];
         apply_sym(s, rel, sp);
-        for (int row = 0; row < 3; ++row)
-          o[row] = r[row][0] * sp[0] + r[row][1] * sp[1] + r[row][2] * sp[2] +
-                   (m[row] * c[0] + m[3 + row] * c[1] + m[6 + row] * c[2] + m[9 + row]);
+        const Vec3 y{sp[0], sp[1], sp[2]};
+        const Vec3 uy = cross(u, y);
+        const Vec3 ry = y + f * (w0 * uy + cross(u, uy));
+        o[0] = ry.x + lc[0];
+        o[1] = ry.y + lc[1];
+        o[2] = ry.z + lc[2];
       } else {
-        // v' = R (S v) + t, t = 2 vec(be conj(b0)) / |b0|^2 (Kavan et al.'s form,
-        // which also drops the part of be not orthogonal to b0).
+        // v' = R (S v) + t with t = f (w0 ve - we u + u x ve) (Kavan et al.'s
+        // form, which also drops the part of be not orthogonal to b0).
+        const double* be = acc + W::kDual;
         double sp[3];
         apply_sym(s, p, sp);
-        const double f = 2 / (b0[0] * b0[0] + b0[1] * b0[1] + b0[2] * b0[2] + b0[3] * b0[3]);
-        const double t[3] = {f * (b0[3] * be[0] - be[3] * b0[0] + (b0[1] * be[2] - b0[2] * be[1])),
-                             f * (b0[3] * be[1] - be[3] * b0[1] + (b0[2] * be[0] - b0[0] * be[2])),
-                             f * (b0[3] * be[2] - be[3] * b0[2] + (b0[0] * be[1] - b0[1] * be[0]))};
-        for (int row = 0; row < 3; ++row)
-          o[row] = r[row][0] * sp[0] + r[row][1] * sp[1] + r[row][2] * sp[2] + t[row];
+        const Vec3 y{sp[0], sp[1], sp[2]}, ve{be[0], be[1], be[2]};
+        const double we = be[3];
+        const Vec3 e = cross(u, y) + ve;  // R y + t = y + f (w0 e + u x e - we u)
+        const Vec3 r = y + f * (w0 * e + cross(u, e) - we * u);
+        o[0] = r.x, o[1] = r.y, o[2] = r.z;
       }
     }
   }
@@ -302,8 +368,8 @@ void skin_vertices(const Character& ch, const Pose& pose, const Skinner::Workspa
 void Skinner::skin_decomposed(const Pose& pose, const Workspace& ws, double* out) const {
   switch (options_.method) {
     case SkinningMethod::Lbs: skin_positions(ch_, pose, out); return;
-    case SkinningMethod::Dqs: skin_vertices<false>(ch_, pose, ws, nullptr, out); return;
-    case SkinningMethod::Cor: skin_vertices<true>(ch_, pose, ws, centers_.data(), out); return;
+    case SkinningMethod::Dqs: skin_vertices<false>(ch_, pose, ws, main_.data(), kSingle, nullptr, out); return;
+    case SkinningMethod::Cor: skin_vertices<true>(ch_, pose, ws, main_.data(), kSingle, centers_.data(), out); return;
   }
 }
 

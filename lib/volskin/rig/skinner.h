@@ -36,12 +36,18 @@ public:
   Skinner(const Character& ch, const SkinningOptions& options);
 
   /// Per-frame, per-joint decompositions of the skinning matrices M_j = [A_j | t_j]:
-  /// A_j = R_j S_j (R_j a rotation, S_j symmetric), R_j as a unit quaternion.
+  /// A_j = R_j S_j (R_j a rotation, S_j symmetric). One record of kStride doubles
+  /// per joint, laid out so that a vertex blends each part with one short loop:
+  ///   [kDual, +4)    dual part of the unit dual quaternion, 0.5 * (t_j, 0) * real
+  ///   [kReal, +4)    rotation R_j as a unit quaternion (x, y, z, w), w >= 0
+  ///   [kStretch, +8) S_j as s00, s11, s22, s01, s02, s12, then two zeros
+  ///   [kMatrix, +12) M_j itself, 3x4 column-major (for CoR's LBS(p*))
   /// Sized once by make_workspace(); skin() then allocates nothing.
   struct Workspace {
-    std::vector<double> real;     // 4 per joint: rotation quaternion (x, y, z, w), w >= 0
-    std::vector<double> dual;     // 4 per joint: dual part 0.5 * (t_j, 0) * real
-    std::vector<double> stretch;  // 6 per joint: S_j as s00, s11, s22, s01, s02, s12
+    static constexpr size_t kDual = 0, kReal = 4, kStretch = 8, kMatrix = 16, kStride = 28;
+    std::vector<double> joints;
+    double* joint(size_t j) { return joints.data() + j * kStride; }
+    const double* joint(size_t j) const { return joints.data() + j * kStride; }
   };
   Workspace make_workspace() const;
 
@@ -73,7 +79,10 @@ private:
 
   const Character& ch_;
   SkinningOptions options_;
-  std::vector<uint32_t> main_slot_;  // per vertex: influence slot with the largest weight
+  // Per vertex: the influence slot with the largest weight (the first on ties),
+  // or kSingle + slot where that weight is 1 and the only one.
+  static constexpr uint32_t kSingle = 0x80000000u;
+  std::vector<uint32_t> main_;
   std::vector<double> centers_;
   double precompute_seconds_ = 0;
   size_t center_groups_ = 0, center_entries_ = 0;
