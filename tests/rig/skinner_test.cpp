@@ -528,3 +528,17 @@ TEST_CASE("Skinner refuses bad CoR options") {
   o.cor_subdivision = NAN;
   CHECK_THROWS_AS(Skinner(ch, o), InputError);
 }
+
+TEST_CASE("A vertex without weights skins to the origin in every method, as in LBS") {
+  // Only hand-built characters have one (the loader refuses it).
+  const Character ch = make_character({1, 2, 3, 4, 5, 6, 7, 8, 9}, {0, 1, 2}, 2, 2, {0, 1, 0, 1, 0, 0},
+                                      {0.5, 0.5, 0.3, 0.7, 0, 0});
+  const Pose pose = make_joint_pose(ch, {compose_trs({1, 2, 3}, axis_angle({0, 0, 1}, 0.5), {1, 1, 1}),
+                                         compose_trs({0, 1, 0}, axis_angle({1, 0, 0}, 0.5), {1, 1, 1})});
+  const auto lbs = skin_with(ch, pose, SkinningMethod::Lbs);
+  for (SkinningMethod method : {SkinningMethod::Dqs, SkinningMethod::Cor}) {
+    CAPTURE(int(method));
+    const auto out = skin_with(ch, pose, method);
+    for (int k = 6; k < 9; ++k) CHECK(out[size_t(k)] == lbs[size_t(k)]);
+  }
+}

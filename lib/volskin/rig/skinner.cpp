@@ -184,6 +184,10 @@ void rotation_to_quat(const double* m, double* q) {
   q[0] = sign * x / n, q[1] = sign * y / n, q[2] = sign * z / n, q[3] = sign * w / n;
 }
 
+// Flags in Skinner::main_ beside the main influence slot.
+constexpr uint32_t kSingle = 0x80000000u;  // one joint, weight 1: M_j p
+constexpr uint32_t kEmpty = 0x40000000u;   // no weight (with kSingle): the zero matrix, as LBS
+
 // Bind position of local vertex `lv` of `inst` with its morph targets applied.
 inline void morphed_position(const Instance& inst, const double* mw, uint32_t lv, const double* rest, double* p) {
   p[0] = rest[0], p[1] = rest[1], p[2] = rest[2];
@@ -224,7 +228,8 @@ Skinner::Skinner(const Character& ch, const SkinningOptions& options) : ch_(ch),
       used += w[k] != 0;
       if (w[k] > w[best]) best = k;
     }
-    main_[v] = best | (used == 1 && w[best] == 1 ? kSingle : 0);
+    // No weight at all: only in hand-built characters (the loader refuses it).
+    main_[v] = used == 0 ? kSingle | kEmpty : best | (used == 1 && w[best] == 1 ? kSingle : 0);
   }
   if (options_.method != SkinningMethod::Cor) return;
   const auto start = std::chrono::steady_clock::now();
@@ -274,7 +279,7 @@ namespace {
 // instantiation each keeps the method test out of the inner loop.
 template <bool Cor>
 void skin_vertices(const Character& ch, const Pose& pose, const Skinner::Workspace& ws, const uint32_t* main_info,
-                   uint32_t single_flag, const double* centers, double* out) {
+                   const double* centers, double* out) {
   using W = Skinner::Workspace;
   // The parts a vertex blends with the signed weight (quaternions) and with the
   // weight (stretch): contiguous in each joint record.
@@ -293,8 +298,12 @@ void skin_vertices(const Character& ch, const Pose& pose, const Skinner::Workspa
       morphed_position(inst, mw, lv, ch.rest_positions.data() + size_t(v) * 3, p);
       double* o = out + size_t(v) * 3;
       const uint32_t info = main_info[v];
-      const size_t main = info & ~single_flag;
-      if (info & single_flag) {
+      const size_t main = info & ~(kSingle | kEmpty);
+      if (info & kSingle) {
+        if (info & kEmpty) {
+          o[0] = o[1] = o[2] = 0;
+          continue;
+        }
         // One joint: every method is M_j p (the same arithmetic as LBS).
         const double* m = pose.joint_matrices.data() + size_t(joints[main]) * 12;
         o[0] = m[0] * p[0] + m[3] * p[1] + m[6] * p[2] + m[9];
@@ -368,8 +377,8 @@ void skin_vertices(const Character& ch, const Pose& pose, const Skinner::Workspa
 void Skinner::skin_decomposed(const Pose& pose, const Workspace& ws, double* out) const {
   switch (options_.method) {
     case SkinningMethod::Lbs: skin_positions(ch_, pose, out); return;
-    case SkinningMethod::Dqs: skin_vertices<false>(ch_, pose, ws, main_.data(), kSingle, nullptr, out); return;
-    case SkinningMethod::Cor: skin_vertices<true>(ch_, pose, ws, main_.data(), kSingle, centers_.data(), out); return;
+    case SkinningMethod::Dqs: skin_vertices<false>(ch_, pose, ws, main_.data(), nullptr, out); return;
+    case SkinningMethod::Cor: skin_vertices<true>(ch_, pose, ws, main_.data(), centers_.data(), out); return;
   }
 }
 

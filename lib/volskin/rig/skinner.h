@@ -80,8 +80,7 @@ private:
   const Character& ch_;
   SkinningOptions options_;
   // Per vertex: the influence slot with the largest weight (the first on ties),
-  // or kSingle + slot where that weight is 1 and the only one.
-  static constexpr uint32_t kSingle = 0x80000000u;
+  // with flags for a single joint of weight 1 and for no weight (skinner.cpp).
   std::vector<uint32_t> main_;
   std::vector<double> centers_;
   double precompute_seconds_ = 0;
