@@ -178,7 +178,7 @@ int main(int argc, char** argv) {
   const std::string assets = argc > 3 ? argv[3] : "../shared/assets";
   std::printf("hardware threads: %u\n", std::thread::hardware_concurrency());
   const Character generated = limb(rings, segments, 0);
-  measure(generated, limb_frames(30), 7);
+  measure(generated, limb_frames(30), 15);
   std::printf("\nCoR precompute alone:\n");
   precompute_only(generated);
   precompute_only(limb(rings, segments, 0.01));
@@ -189,7 +189,7 @@ int main(int argc, char** argv) {
       continue;
     }
     const Character ch = load_character(path);
-    measure(ch, clip_frames(ch), 7);
+    measure(ch, clip_frames(ch), 15);
   }
   return 0;
 }

@@ -427,12 +427,15 @@ TEST_CASE("CoR centres match the definition evaluated directly") {
   }
   const Character creature = load_character(test::testdata("creature.gltf"));
   for (const Character* ch : std::initializer_list<const Character*>{&perturbed, &creature})
-    for (double eps : {0.1, 0.03}) {
+    for (const auto& [eps, sigma] : {std::pair{0.1, 0.1}, std::pair{0.03, 0.1}, std::pair{0.1, 0.03}}) {
+      // (sigma 0.03 takes the std::exp path of the precompute, 0.1 its own exp.)
       CAPTURE(ch->source);
       CAPTURE(eps);
+      CAPTURE(sigma);
       SkinningOptions o;
       o.method = SkinningMethod::Cor;
       o.cor_subdivision = eps;
+      o.cor_sigma = sigma;
       const Skinner skinner(*ch, o);
       std::vector<double> ref;
       naive_centers(*ch, o.cor_sigma, eps, ref);

@@ -398,11 +398,37 @@ void Skinner::skin_decomposed(const Pose& pose, const Workspace& ws, double* out
 
 namespace {
 
-struct Entry {
-  double wj, wk;  // the sub-triangle's weights of the pair's two joints
-  double f;       // wj * wk * area
-  double fc[3];   // f * centroid
+// The entries of all pair buckets, as a structure of arrays: the similarity
+// loop reads them in order and the compiler vectorises it.
+struct Entries {
+  std::vector<double> wj, wk;      // the sub-triangle's weights of the pair's two joints
+  std::vector<double> f;           // wj * wk * area
+  std::vector<double> fx, fy, fz;  // f * centroid
+  void resize(size_t n) {
+    for (auto* v : {&wj, &wk, &f, &fx, &fy, &fz}) v->assign(n, 0.0);
+  }
 };
+
+// e^-x for 0 <= x <= 708, within 3 ulp: Cody-Waite reduction x = n ln2 - r, a
+// degree 12 Taylor polynomial on |r| <= ln2 / 2 (evaluated in a few
+// independent parts), the exponent set directly. Branch-free, so that the loop
+// over a bucket vectorises (a call to std::exp does not), and the same bits on
+// every platform. Here x = d^2 / sigma^2 with |d| <= 1, so sigma >= 0.038
+// keeps x in range (the default 0.1 gives x <= 100); smaller sigmas use std::exp.
+inline double exp_neg(double x) {
+  const double kRound = 6755399441055744.0;  // 1.5 * 2^52: adding it rounds to an integer
+  const double t = -x * 1.4426950408889634 + kRound;
+  const double n = t - kRound;
+  const double r = (-x - n * 6.93147180369123816490e-01) - n * 1.90821492927058770002e-10;
+  const double r2 = r * r, r4 = r2 * r2, r8 = r4 * r4;
+  const double c0 = 1 + r, c1 = 0.5 + r * (1.0 / 6), c2 = 1.0 / 24 + r * (1.0 / 120);
+  const double c3 = 1.0 / 720 + r * (1.0 / 5040), c4 = 1.0 / 40320 + r * (1.0 / 362880);
+  const double c5 = 1.0 / 3628800 + r * (1.0 / 39916800), c6 = 1.0 / 479001600;
+  const double p = (c0 + r2 * c1 + r4 * (c2 + r2 * c3)) + r8 * (c4 + r2 * c5 + r4 * c6);
+  // 2^n from the low bits of t, which hold n as a two's-complement integer.
+  const int64_t bits = __builtin_bit_cast(int64_t, t);
+  return p * __builtin_bit_cast(double, (bits + 1023) << 52);
+}
 
 // Midpoint subdivision of a triangle with linearly interpolated weights halves
 // every corner difference, for all four children alike: the recursion "until
@@ -500,8 +526,9 @@ void Skinner::compute_centers() {
   }
   std::vector<size_t> pair_begin(pair_count.size() + 1, 0);
   for (size_t p = 0; p < pair_count.size(); ++p) pair_begin[p + 1] = pair_begin[p] + pair_count[p];
-  std::vector<Entry> entries(pair_begin.back());
-  center_entries_ = entries.size();
+  Entries entries;
+  entries.resize(pair_begin.back());
+  center_entries_ = pair_begin.back();
 
   // Pass 2: fill the buckets, in triangle order within each.
   std::vector<size_t> fill(pair_begin.begin(), pair_begin.end() - 1);
@@ -536,10 +563,10 @@ void Skinner::compute_centers() {
           size_t pi = 0;
           for (size_t a = 0; a < m; ++a)
             for (size_t b = a + 1; b < m; ++b, ++pi) {
-              Entry& e = entries[fill[tri_pairs[pi]]++];
-              e.wj = wt[a], e.wk = wt[b];
-              e.f = wt[a] * wt[b] * sub_area;
-              e.fc[0] = e.f * c[0], e.fc[1] = e.f * c[1], e.fc[2] = e.f * c[2];
+              const size_t e = fill[tri_pairs[pi]]++;
+              const double f = wt[a] * wt[b] * sub_area;
+              entries.wj[e] = wt[a], entries.wk[e] = wt[b], entries.f[e] = f;
+              entries.fx[e] = f * c[0], entries.fy[e] = f * c[1], entries.fz[e] = f * c[2];
             }
         }
   }
@@ -579,6 +606,7 @@ void Skinner::compute_centers() {
   center_groups_ = groups;
 
   const double inv_s2 = 1 / (options_.cor_sigma * options_.cor_sigma);
+  const bool fast_exp = inv_s2 <= 708;  // |d| <= 1, so exp_neg's argument stays in range
   auto center_of = [&](size_t g) {
     const uint32_t v = order[group_begin[g]];
     const uint32_t b = sup_begin[v], n = support_size(v);
@@ -589,12 +617,32 @@ void Skinner::compute_centers() {
         if (it == pair_id.end()) continue;
         const double wj = sup_weight[b + a], wk = sup_weight[b + c];
         double pn[3] = {0, 0, 0}, pd = 0;
-        for (size_t e = pair_begin[it->second]; e < pair_begin[size_t(it->second) + 1]; ++e) {
-          const Entry& en = entries[e];
-          const double d = wj * en.wk - wk * en.wj;
-          const double x = std::exp(-d * d * inv_s2);
-          pd += x * en.f;
-          pn[0] += x * en.fc[0], pn[1] += x * en.fc[1], pn[2] += x * en.fc[2];
+        // By chunks: the kernel values first (vectorised), then the sums in entry order.
+        double x[64];
+        const size_t end = pair_begin[size_t(it->second) + 1];
+        for (size_t e0 = pair_begin[it->second]; e0 < end; e0 += 64) {
+          const size_t m = std::min<size_t>(64, end - e0);
+          const double* ej = entries.wj.data() + e0;
+          const double* ek = entries.wk.data() + e0;
+          if (fast_exp) {
+            for (size_t e = 0; e < m; ++e) {
+              const double d = wj * ek[e] - wk * ej[e];
+              x[e] = exp_neg(d * d * inv_s2);
+            }
+          } else {
+            for (size_t e = 0; e < m; ++e) {
+              const double d = wj * ek[e] - wk * ej[e];
+              x[e] = std::exp(-d * d * inv_s2);
+            }
+          }
+          const double* f = entries.f.data() + e0;
+          const double* fx = entries.fx.data() + e0;
+          const double* fy = entries.fy.data() + e0;
+          const double* fz = entries.fz.data() + e0;
+          for (size_t e = 0; e < m; ++e) {
+            pd += x[e] * f[e];
+            pn[0] += x[e] * fx[e], pn[1] += x[e] * fy[e], pn[2] += x[e] * fz[e];
+          }
         }
         const double f = wj * wk;
         den += f * pd;
