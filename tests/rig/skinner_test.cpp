@@ -530,6 +530,10 @@ TEST_CASE("Skinner refuses bad CoR options") {
   o.cor_sigma = 0.1;
   o.cor_subdivision = NAN;
   CHECK_THROWS_AS(Skinner(ch, o), InputError);
+  // A threshold that would split every blended triangle 4^8 ways: refused
+  // after counting, before anything is allocated.
+  o.cor_subdivision = 1e-9;
+  CHECK_THROWS_AS(Skinner(tube(101, 64), o), InputError);
 }
 
 TEST_CASE("A vertex without weights skins to the origin in every method, as in LBS") {

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <limits>
 #include <numeric>
+#include <string>
 #include <thread>
 #include <unordered_map>
 
@@ -526,6 +527,12 @@ void Skinner::compute_centers() {
   }
   std::vector<size_t> pair_begin(pair_count.size() + 1, 0);
   for (size_t p = 0; p < pair_count.size(); ++p) pair_begin[p + 1] = pair_begin[p] + pair_count[p];
+  // 48 bytes an entry: refuse what would not fit in memory (a tiny subdivision
+  // threshold splits every blended triangle into up to 4^8 pieces).
+  if (pair_begin.back() > (size_t(1) << 27))
+    throw InputError(ch.source, "cor_subdivision",
+                     std::to_string(options_.cor_subdivision) + " would make " + std::to_string(pair_begin.back()) +
+                         " sub-triangle entries (at most 134217728); use a larger threshold");
   Entries entries;
   entries.resize(pair_begin.back());
   center_entries_ = pair_begin.back();

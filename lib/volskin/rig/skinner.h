@@ -31,8 +31,10 @@ struct SkinningOptions {
 /// skin() is const; each worker thread uses its own Workspace.
 class Skinner {
 public:
-  /// Throws InputError when cor_sigma or cor_subdivision is not a positive
-  /// finite number (only checked for Cor).
+  /// Cor: computes the centres (options.threads workers). Throws InputError when
+  /// cor_sigma or cor_subdivision is not a positive finite number, or when
+  /// cor_subdivision is so small that the subdivided triangles would not fit in
+  /// memory (more than 2^27 sub-triangle-pair entries, 6 GiB).
   Skinner(const Character& ch, const SkinningOptions& options);
 
   /// Per-frame, per-joint decompositions of the skinning matrices M_j = [A_j | t_j]:
