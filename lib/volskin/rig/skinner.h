@@ -92,8 +92,8 @@ private:
 /// Polar decomposition of a 3x3 matrix `a` (column-major): a = r * s with `r` a
 /// proper rotation (det +1) and `s` symmetric (both column-major 3x3): by
 /// Higham's scaled Newton iteration where det a > 0 and a is well conditioned
-/// (the usual case, about 80 ns), else from a one-sided Jacobi SVD
-/// a = U diag(sigma) V^T (about 0.5 us).
+/// (the usual case, several times faster), else from a one-sided Jacobi SVD
+/// a = U diag(sigma) V^T.
 ///  - det a > 0: s is positive definite (the usual polar decomposition);
 ///  - det a < 0 (a reflection): r is the rotation closest to a and s carries the
 ///    reflection as a negative eigenvalue along its smallest singular direction;
