@@ -4,6 +4,7 @@
 #include <atomic>
 #include <chrono>
 #include <cmath>
+#include <cstring>
 #include <limits>
 #include <numeric>
 #include <string>
@@ -185,6 +186,17 @@ void rotation_to_quat(const double* m, double* q) {
   q[0] = sign * x / n, q[1] = sign * y / n, q[2] = sign * z / n, q[3] = sign * w / n;
 }
 
+// Two doubles in one register (a GCC/Clang vector extension: SSE2 on x86-64,
+// NEON on arm64), for the per-joint blending; the compiler does not pair these
+// accumulations by itself.
+typedef double V2 __attribute__((vector_size(16)));
+inline V2 load2(const double* p) {
+  V2 v;
+  std::memcpy(&v, p, sizeof v);
+  return v;
+}
+inline void store2(double* p, V2 v) { std::memcpy(p, &v, sizeof v); }
+
 // Flags in Skinner::main_ beside the main influence slot.
 constexpr uint32_t kSingle = 0x80000000u;  // one joint, weight 1: M_j p
 constexpr uint32_t kEmpty = 0x40000000u;   // no weight (with kSingle): the zero matrix, as LBS
@@ -284,8 +296,7 @@ void skin_vertices(const Character& ch, const Pose& pose, const Skinner::Workspa
   using W = Skinner::Workspace;
   // The parts a vertex blends with the signed weight (quaternions) and with the
   // weight (stretch): contiguous in each joint record.
-  constexpr size_t kSignedBegin = Cor ? W::kReal : W::kDual, kSignedEnd = W::kReal + 4;
-  constexpr size_t kPlainBegin = W::kStretch, kPlainEnd = W::kStretch + 6;
+  constexpr size_t kSignedBegin = Cor ? W::kReal : W::kDual, kSigned = (W::kReal + 4 - kSignedBegin) / 2;
   const size_t width = size_t(ch.influences_per_vertex);
   const double* records = ws.joints.data();
   for (size_t i = 0; i < ch.instances.size(); ++i) {
@@ -313,32 +324,36 @@ void skin_vertices(const Character& ch, const Pose& pose, const Skinner::Workspa
         continue;
       }
       const double* c = Cor ? centers + size_t(v) * 3 : nullptr;
-      // The main joint first (its sign is +), then the others.
+      // The main joint first (its sign is +), then the others; two doubles at a time.
       const double* rm = records + size_t(joints[main]) * W::kStride;
-      const double* qm = rm + W::kReal;
+      const V2 qm0 = load2(rm + W::kReal), qm1 = load2(rm + W::kReal + 2);
       const double wm = weights[main];
-      double acc[W::kStretch + 6];
-      for (size_t e = kSignedBegin; e < kSignedEnd; ++e) acc[e] = wm * rm[e];
-      for (size_t e = kPlainBegin; e < kPlainEnd; ++e) acc[e] = wm * rm[e];
-      double lc[3];  // CoR: LBS(p*) = sum_j w_j (M_j p*), cheaper than blending M_j first
-      if (Cor) {
-        const double* m = rm + W::kMatrix;
-        for (int r = 0; r < 3; ++r) lc[r] = wm * (m[r] * c[0] + m[3 + r] * c[1] + m[6 + r] * c[2] + m[9 + r]);
-      }
+      V2 as[kSigned], ap[3];
+      for (size_t e = 0; e < kSigned; ++e) as[e] = wm * load2(rm + kSignedBegin + 2 * e);
+      for (size_t e = 0; e < 3; ++e) ap[e] = wm * load2(rm + W::kStretch + 2 * e);
+      // CoR: LBS(p*) = sum_j w_j (M_j p*), cheaper than blending M_j first; x
+      // and y of each column in one register, z apart.
+      V2 lxy = {0, 0};
+      double lz = 0;
+      auto add_lbs = [&](const double* m, double w) {
+        lxy += w * (load2(m) * c[0] + load2(m + 3) * c[1] + load2(m + 6) * c[2] + load2(m + 9));
+        lz += w * (m[2] * c[0] + m[5] * c[1] + m[8] * c[2] + m[11]);
+      };
+      if (Cor) add_lbs(rm + W::kMatrix, wm);
       for (size_t k = 0; k < width; ++k) {
         const double w = weights[k];
         if (w == 0 || k == main) continue;
         const double* rec = records + size_t(joints[k]) * W::kStride;
-        const double* q = rec + W::kReal;
         // Antipodality: blend every rotation in the main joint's hemisphere.
-        const double sw = ((q[0] * qm[0] + q[1] * qm[1]) + (q[2] * qm[2] + q[3] * qm[3])) < 0 ? -w : w;
-        for (size_t e = kSignedBegin; e < kSignedEnd; ++e) acc[e] += sw * rec[e];
-        for (size_t e = kPlainBegin; e < kPlainEnd; ++e) acc[e] += w * rec[e];
-        if (Cor) {
-          const double* m = rec + W::kMatrix;
-          for (int r = 0; r < 3; ++r) lc[r] += w * (m[r] * c[0] + m[3 + r] * c[1] + m[6 + r] * c[2] + m[9 + r]);
-        }
+        const V2 dq = load2(rec + W::kReal) * qm0 + load2(rec + W::kReal + 2) * qm1;
+        const double sw = dq[0] + dq[1] < 0 ? -w : w;
+        for (size_t e = 0; e < kSigned; ++e) as[e] += sw * load2(rec + kSignedBegin + 2 * e);
+        for (size_t e = 0; e < 3; ++e) ap[e] += w * load2(rec + W::kStretch + 2 * e);
+        if (Cor) add_lbs(rec + W::kMatrix, w);
       }
+      double acc[W::kStretch + 6];
+      for (size_t e = 0; e < kSigned; ++e) store2(acc + kSignedBegin + 2 * e, as[e]);
+      for (size_t e = 0; e < 3; ++e) store2(acc + W::kStretch + 2 * e, ap[e]);
       const double* b0 = acc + W::kReal;
       const double* s = acc + W::kStretch;
       // b0 . qm >= w_main > 0, so b0 is never zero. With b0 = (u, w0) unnormalised
@@ -354,9 +369,9 @@ void skin_vertices(const Character& ch, const Pose& pose, const Skinner::Workspa
         const Vec3 y{sp[0], sp[1], sp[2]};
         const Vec3 uy = cross(u, y);
         const Vec3 ry = y + f * (w0 * uy + cross(u, uy));
-        o[0] = ry.x + lc[0];
-        o[1] = ry.y + lc[1];
-        o[2] = ry.z + lc[2];
+        o[0] = ry.x + lxy[0];
+        o[1] = ry.y + lxy[1];
+        o[2] = ry.z + lz;
       } else {
         // v' = R (S v) + t with t = f (w0 ve - we u + u x ve) (Kavan et al.'s
         // form, which also drops the part of be not orthogonal to b0).
