@@ -8,3 +8,8 @@ add_executable(volskin_bench_exr bench_exr_stream.cpp)
 target_link_libraries(volskin_bench_exr PRIVATE volskin)
 target_include_directories(volskin_bench_exr PRIVATE ${PROJECT_SOURCE_DIR}/lib/volskin)
 target_compile_options(volskin_bench_exr PRIVATE -Wall -Wextra)
+
+add_executable(volskin_bench_skinning bench_skinning.cpp)
+target_link_libraries(volskin_bench_skinning PRIVATE volskin)
+target_include_directories(volskin_bench_skinning PRIVATE ${PROJECT_SOURCE_DIR}/lib/volskin)
+target_compile_options(volskin_bench_skinning PRIVATE -Wall -Wextra)

@@ -22,6 +22,7 @@ add_library(volskin STATIC
   volskin/rig/animation.cpp
   volskin/rig/character_topology.cpp
   volskin/rig/skeleton.cpp
+  volskin/rig/skinner.cpp
   volskin/rig/skinning.cpp
 
   volskin/gltf/accessor.cpp

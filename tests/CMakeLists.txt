@@ -7,6 +7,7 @@ add_executable(volskin_tests
   mesh/topology_test.cpp
   mesh/volume_test.cpp
   rig/animation_test.cpp
+  rig/skinner_test.cpp
   gltf/errors_test.cpp
   gltf/loader_test.cpp
   correction/correction_test.cpp
