@@ -25,6 +25,9 @@ A case is a pure function of (--seed, case index), so `--seed S --case I` replay
 Failures are saved under OUT/failures/<class>/ with the command line and the reason.
 
   scripts/fuzz_mutate.py [--cases N] [--seconds S] [--seed S] [--jobs J] [--volskin PATH] [--out DIR]
+  scripts/fuzz_mutate.py --seed S --case I [--only KIND] --keep   # replay one case, keep its folder
+  scripts/fuzz_mutate.py --replay tests/fuzz_cases                # the committed reproducers
+CI (a few minutes on 2 cores): scripts/fuzz_mutate.py --cases 400 --seconds 240 --seed "$RUN_NUMBER"
 Exit code: 0 no failure, 1 failures found, 2 trouble (no volskin, no seeds, bad arguments).
 """
 import argparse
@@ -1648,12 +1651,14 @@ class Case:
     def execute(self):
         shutil.rmtree(self.dir, ignore_errors=True)
         os.makedirs(self.dir)
-        kinds = [("mutation", 70), ("signal", 8), ("concurrent", 2), ("write_failure", 4), ("resource", 3)]
-        if self.opts.diff_base:
-            kinds.append(("diff", 11))
+        # The same draw whatever the options, so that --case I replays case I of a full run.
+        kinds = [("mutation", 70), ("signal", 8), ("concurrent", 2), ("write_failure", 4), ("resource", 3),
+                 ("diff", 11)]
         if self.opts.only:
             kinds = [(k, w) for k, w in kinds if k == self.opts.only]
         self.kind = self.rng.choices([k for k, _ in kinds], [w for _, w in kinds])[0]
+        if self.kind == "diff" and not self.opts.diff_base:
+            self.kind = "mutation"
         try:
             getattr(self, self.kind + "_case")()
         except Exception as e:  # a bug of the fuzzer itself: report, do not hide
@@ -1792,6 +1797,8 @@ def replay(opts):
     """Runs the reproducers of a cases.json (tests/fuzz_cases/) with the same checks; 1 when any fails."""
     with open(os.path.join(opts.replay, "cases.json")) as f:
         cases = json.load(f)
+    if opts.match:
+        cases = [c for c in cases if re.search(opts.match, c["name"])]
     failed = 0
     for c in cases:
         case = Case(0, opts, [])
@@ -1861,6 +1868,7 @@ def main():
     ap.add_argument("--big-file-mb", type=int, default=1100, help="size of the (sparse) huge-file case")
     ap.add_argument("--no-diff", action="store_true", help="no volskin diff cases")
     ap.add_argument("--replay", metavar="DIR", help="run the reproducers listed in DIR/cases.json instead of fuzzing")
+    ap.add_argument("--match", metavar="REGEX", help="with --replay: only the reproducers whose name matches")
     ap.add_argument("--out", default=os.path.join(ROOT, "build", "fuzz_mutate"))
     ap.add_argument("--keep", action="store_true", help="keep every case folder (default: only failures are saved)")
     ap.add_argument("--keep-per-class", type=int, default=5, help="reproducers saved per failure class")

@@ -89,8 +89,8 @@ def make_files():
          "exit 1: volskin: internal error: basic_filebuf::underflow error reading the file: Is a directory",
          setup="dir")
     case("input_dev_zero", "x.glb", BAKE, "5: unbounded read of /dev/zero",
-         "no exit in 20 s (reads until memory runs out; with RLIMIT_AS 4 GiB: exit 1 'out of memory' after "
-         "~17 s and ~1.9 GB)", setup="symlink:/dev/zero")
+         "no exit in 20 s; with 300 s and RLIMIT_AS 4 GiB: exit 1 'internal error: out of memory' after 24 s, "
+         "peak RSS 1.9 GB", setup="symlink:/dev/zero")
     case("input_fifo", "x.gltf", BAKE, "5: unbounded read of a FIFO", "blocks forever on a FIFO with no writer",
          setup="fifo")
 
@@ -116,7 +116,7 @@ def make_files():
             acc["count"] = 2 ** 25
     case("count_2p25_no_bufferview", write("count_2p25_no_bufferview.gltf", "interp_linear.gltf", huge_count),
          BAKE + ["--format", "none"], "6: small file taking gigabytes / minutes (accessor count 2^25, no bufferView)",
-         "see the report (time and peak memory measured)")
+         "2.3 KB input: exit 1 'internal error: out of memory' after 24 s at peak RSS 3.4 GB (RLIMIT_AS 4 GiB)")
 
     def sparse_max(doc):
         acc = doc.json["accessors"][0]
@@ -129,7 +129,8 @@ def make_files():
                          "values": {"bufferView": len(bvs) - 1}}
     case("sparse_max_count", write("sparse_max_count.gltf", "interp_linear.gltf", sparse_max),
          BAKE + ["--format", "none"], "6: small file taking gigabytes (sparse accessor at the maximum count)",
-         "see the report")
+         "2.5 KB input: exit 2 (NORMAL has 8 elements but POSITION has 44739242) only after 10 s and 2.05 GB: "
+         "the count check comes after the accessor is expanded")
 
     def instances(doc):
         nodes = doc.json["nodes"]
@@ -138,7 +139,9 @@ def make_files():
         doc.json["scenes"][0]["nodes"].extend(range(start, start + 1535))
     case("instanced_1536", write("instanced_1536.gltf", "interp_linear.gltf", instances),
          BAKE + ["--format", "none"], "6: small file taking minutes (a skinned mesh instanced many times; "
-         "1,536 here to stay under 50 KB, the fuzzer makes 4,096)", "see the report")
+         "1,536 here to stay under 50 KB, the fuzzer makes up to 4,096)",
+         "exit 0 after 21 s for 12,288 vertices; linear in the instances (256: 4.2 s, 512: 8.0 s, 1024: 17.9 s) "
+         "and all of it the CGAL oracle, one exact volume per component per frame (1024 with --oracle off: 0.14 s)")
 
     def frames_1e6(doc):
         ai = doc.json["animations"][0]["samplers"][0]["input"]
@@ -147,7 +150,7 @@ def make_files():
         doc.json["accessors"][ai]["min"], doc.json["accessors"][ai]["max"] = [0.0], [33333.0]
     case("frames_1e6", write("frames_1e6.gltf", "interp_linear.gltf", frames_1e6), BAKE + ["--format", "none"],
          "6: small file taking minutes (a clip of 0..33333 s: 999,991 frames at 30 fps, under the 10^6 limit)",
-         "see the report")
+         "2.4 KB input: exit 0 after 160 s (--format none; a frame format would also write 10^6 files)")
 
     def data_uri_no_base64(doc):
         doc.json["buffers"][0]["uri"] = doc.json["buffers"][0]["uri"].replace(";base64", "")
@@ -187,23 +190,50 @@ def make_deep(name, depth):
     return name
 
 
+def edit_report(edit):
+    def on_folder(b):
+        with open(os.path.join(b, "volume.csv")) as f:
+            lines = f.read().split("\n")
+        with open(os.path.join(b, "volume.csv"), "w") as f:
+            f.write("\n".join(edit(lines)))
+    return on_folder
+
+
+def nan_field(lines):
+    fields = lines[2].split(",")
+    fields[8] = "nan"  # exact_volume, the volume diff compares
+    return lines[:2] + [",".join(fields)] + lines[3:]
+
+
+def nan_vertex(b):
+    path = os.path.join(b, "frame_0001.obj")
+    with open(path) as f:
+        lines = f.read().split("\n")
+    k = next(i for i, l in enumerate(lines) if l.startswith("v "))
+    lines[k] = "v nan " + " ".join(lines[k].split()[2:])
+    with open(path, "w") as f:
+        f.write("\n".join(lines))
+
+
 def make_diffs(volskin):
     """Two tiny bake folders per case (features/sparse.gltf at 2 fps), B edited."""
     src = os.path.join(FEATURES, "sparse.gltf")
-    for name, edit, finding in [
-            ("diff_missing_row", lambda lines: lines[:2] + lines[3:], "10: diff says 0 (a report row missing)"),
-            ("diff_empty_report", lambda lines: [], "10: diff says 0 with NaN volume differences (empty report)")]:
+    for name, edit, finding, expect in [
+            ("diff_missing_row", edit_report(lambda lines: lines[:2] + lines[3:]),
+             "10: diff says 0 (a report row missing)", [1, 2]),
+            ("diff_empty_report", edit_report(lambda lines: []),
+             "10: diff says 0 with NaN volume differences (an empty report)", [2]),
+            ("diff_nan_report", edit_report(nan_field),
+             "10: diff says 0 (exact_volume 'nan' in a report: read, then the row falls back to corrected_volume)", [2]),
+            ("diff_nan_vertex", nan_vertex,
+             "10: diff says 0 (a frame with a NaN vertex, compared as folders; as two files it says 1)", [2])]:
         d = os.path.join(HERE, name)
         shutil.rmtree(d, ignore_errors=True)
         a, b = os.path.join(d, "A"), os.path.join(d, "B")
         subprocess.run([volskin, "bake", src, "-o", a, "--fps", "2", "-q"], check=True)
         shutil.copytree(a, b)
-        with open(os.path.join(b, "volume.csv")) as f:
-            lines = f.read().split("\n")
-        with open(os.path.join(b, "volume.csv"), "w") as f:
-            f.write("\n".join(edit(lines)))
-        case(name, name, ["diff", "{input}/A", "{input}/B"], finding,
-             "exit 0 ('within tolerance')", expect=[1, 2])
+        edit(b)
+        case(name, name, ["diff", "{input}/A", "{input}/B"], finding, "exit 0 ('within tolerance')", expect=expect)
 
 
 def main():
