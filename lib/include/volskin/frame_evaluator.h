@@ -3,6 +3,7 @@
 // allocation. Frames are independent: any order gives the same numbers.
 #pragma once
 
+#include <functional>
 #include <memory>
 #include <vector>
 
@@ -21,7 +22,9 @@ struct EvaluatorOptions {
   bool oracle = false;  // CGAL exact volume of the positions as written
   ReferenceVolume reference = ReferenceVolume::Scaled;
   std::vector<double> first_frame_volumes;  // FirstFrame: one per closed component
-  bool float32_output = false;  // round the output positions to float32 (glb) before measuring them
+  // What the output file makes of the positions (e.g. float32 rounding for
+  // glb), applied before they are measured; empty: doubles as computed.
+  std::function<void(double* positions)> quantize;
   bool bind_deltas = false;     // also map the correction back to bind space (the rig's morph deltas)
 };
 

@@ -30,8 +30,9 @@ enum class MorphStorage {
 /// What a sink needs from each frame besides its positions.
 struct SinkNeeds {
   bool normals = false;            // recomputed vertex normals
-  bool float32_positions = false;  // the file stores float32: positions (and the
-                                   // volumes reported) are rounded to float first
+  bool quantized_positions = false;  // the file stores less than doubles (float32,
+                                     // half): positions are passed through quantize()
+                                     // first, so the volumes reported are the file's
   bool bind_deltas = false;        // the correction mapped back to bind space
 };
 
@@ -51,6 +52,10 @@ public:
   /// Called from worker threads, frames in any order, different frames at once.
   /// `scratch` belongs to the calling worker (reuse it to avoid allocation).
   virtual void write(const FrameView& frame, std::string& scratch) = 0;
+  /// With needs().quantized_positions: replaces each coordinate (3 per
+  /// vertex, glTF order) by what a reader of the file gets back. Called from
+  /// worker threads.
+  virtual void quantize(double* positions) const { (void)positions; }
   /// After every frame was written, from one thread: what needs all frames.
   virtual void finish() {}
   /// The file or folder written, for the summary ("" for none).

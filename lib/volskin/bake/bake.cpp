@@ -137,7 +137,7 @@ BakeSummary bake(const Character& ch, const BakeOptions& opt, const ProgressFn& 
   const std::unique_ptr<FrameSink> sink =
       make_frame_sink({opt.format, opt.output_dir, &ch, times, clip_index, opt.rig_storage});
   for (const std::string& w : sink->warnings()) summary.warnings.push_back(w);
-  eo.float32_output = sink->needs().float32_positions;
+  if (sink->needs().quantized_positions) eo.quantize = [&sink](double* p) { sink->quantize(p); };
   eo.bind_deltas = sink->needs().bind_deltas;
 
   FrameResults out;

@@ -5,7 +5,6 @@
 #include "correction/target_volume.h"
 #include "mesh/exact_volume.h"
 #include "mesh/normals.h"
-#include "output/glb_sequence.h"
 #include "rig/skinning.h"
 
 namespace volskin {
@@ -55,16 +54,16 @@ void FrameEvaluator::evaluate(const Clip* clip, double time, FrameRow& row) {
   set_targets_and_correct();
   double max_sq = 0, sum_sq = 0;
   apply_correction(max_sq, sum_sq);
-  if (options_.float32_output) {
-    // What a float32 file holds: measure that, not the doubles.
-    round_to_float32(positions_.data(), positions_.size(), positions_.data());
+  if (options_.quantize) {
+    // What the file holds (float32 for glb): measure that, not the doubles.
+    options_.quantize(positions_.data());
     gather_welded(topo_, positions_.data(), welded_.data());
   }
   // The written frame's volume, once: unchanged from the skinned one when
   // nothing moved and nothing was rounded.
   const size_t nc = topo_.closed_components.size();
   for (size_t i = 0; i < nc; ++i)
-    components_[i].corrected = corrector_ || options_.float32_output
+    components_[i].corrected = corrector_ || options_.quantize
                                    ? component_volume(topo_, topo_.components[topo_.closed_components[i]], welded_.data())
                                    : components_[i].skinned;
   fill_row(time, max_sq, sum_sq, row);

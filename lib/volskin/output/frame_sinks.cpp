@@ -39,8 +39,10 @@ private:
 
 class GlbSequenceSink : public FrameSink {
 public:
-  explicit GlbSequenceSink(const SinkSpec& spec) : dir_(spec.output_dir), writer_(*spec.character) {}
-  SinkNeeds needs() const override { return {.normals = true, .float32_positions = true}; }
+  explicit GlbSequenceSink(const SinkSpec& spec)
+      : dir_(spec.output_dir), vertices_(spec.character->vertex_count()), writer_(*spec.character) {}
+  SinkNeeds needs() const override { return {.normals = true, .quantized_positions = true}; }
+  void quantize(double* p) const override { round_to_float32(p, size_t(vertices_) * 3, p); }
   void write(const FrameView& f, std::string& buffer) override {
     writer_.format(f.positions, f.normals, buffer);
     write_file_atomic(in_folder(dir_, frame_file_name(f.index, "glb")), buffer);
@@ -50,6 +52,7 @@ public:
 
 private:
   std::string dir_;
+  uint32_t vertices_;
   GlbSequenceWriter writer_;
 };
 
