@@ -1,46 +1,62 @@
-// `volskin bake`: options -> BakeOptions, progress on a terminal, warnings and
+// `volskin bake`: options -> BakeOptions, one bake per input and clip (several
+// inputs and --animation all bake into subfolders), progress, warnings and
 // the one-line summary, and --check against a golden bake.
 #include <unistd.h>
 
-#include <chrono>
+#include <charconv>
 #include <cstdio>
+#include <filesystem>
 #include <iostream>
 #include <map>
 #include <memory>
+#include <set>
 
+#include "bake_output.h"
 #include "commands.h"
 #include "volskin/bake.h"
+#include "volskin/errors.h"
 #include "volskin/gltf.h"
+#include "volskin/pose.h"
+
+namespace fs = std::filesystem;
 
 namespace cli {
 namespace {
 
-struct Progress {
-  bool enabled = false;
-  std::chrono::steady_clock::time_point start = std::chrono::steady_clock::now(), last{};
-  void operator()(size_t done, size_t total) {
-    if (!enabled) return;
-    const auto now = std::chrono::steady_clock::now();
-    if (done != total && now - last < std::chrono::milliseconds(100)) return;
-    last = now;
-    const double secs = std::chrono::duration<double>(now - start).count();
-    std::fprintf(stderr, "\r  frame %zu/%zu  %.1f frames/s ", done, total, secs > 0 ? double(done) / secs : 0.0);
-    if (done == total) std::fputc('\n', stderr);
-    std::fflush(stderr);
-  }
-};
-
 struct BakeArgs {
   volskin::BakeOptions options;
-  std::string input, format = "obj", rig_storage = "sparse", oracle = "on";
+  std::vector<std::string> inputs;
+  std::string format = "obj", rig_storage = "sparse", oracle = "on", rig_clips = "all";
   std::string correction = "axis", weighting = "joint", reference = "scaled";
+  std::string frames;  // "A:B", "A:", ":B" or "A"
   std::string check_golden;
-  bool quiet = false;
+  volskin::DiffOptions check;
+  Verbosity verbosity;
 };
 
 template <class E>
 E pick(const std::string& name, const std::map<std::string, E>& names) {
   return names.at(name);  // CLI11 has checked the name
+}
+
+size_t frame_number(const std::string& text, const std::string& spec) {
+  size_t k = 0;
+  const auto r = std::from_chars(text.data(), text.data() + text.size(), k);
+  if (text.empty() || r.ec != std::errc() || r.ptr != text.data() + text.size())
+    throw volskin::OptionError("frames", "'" + spec + "' is not FIRST:LAST (frame indices, inclusive), FIRST:, :LAST or K");
+  return k;
+}
+
+// --frames FIRST:LAST (inclusive, grid indices), FIRST:, :LAST or K.
+void parse_frames(const std::string& spec, volskin::BakeOptions& o) {
+  if (spec.empty()) return;
+  const size_t colon = spec.find(':');
+  if (colon == std::string::npos) {
+    o.first_frame = o.last_frame = frame_number(spec, spec);
+    return;
+  }
+  if (colon > 0) o.first_frame = frame_number(spec.substr(0, colon), spec);
+  if (colon + 1 < spec.size()) o.last_frame = frame_number(spec.substr(colon + 1), spec);
 }
 
 void to_options(BakeArgs& a) {
@@ -60,20 +76,35 @@ void to_options(BakeArgs& a) {
                                                     {"morphed", ReferenceVolume::Morphed},
                                                     {"bind", ReferenceVolume::Bind},
                                                     {"first-frame", ReferenceVolume::FirstFrame}});
+  o.rig_baked_clip_only = a.rig_clips == "baked";
+  parse_frames(a.frames, o);
 }
 
 void add_options(CLI::App* bake, BakeArgs& a) {
   volskin::BakeOptions& o = a.options;
-  bake->add_option("INPUT", a.input, "Rigged glTF 2.0 character (.gltf or .glb)")->required();
-  bake->add_option("-o,--output", o.output_dir, "Output folder (created; must be empty unless --force)");
-  bake->add_option("--animation", o.animation, "Animation to bake, by name or index (default: the first)");
+  bake->add_option("INPUT", a.inputs,
+                   "Rigged glTF 2.0 characters (.gltf or .glb); with several, each bakes into OUTPUT/<file stem>/")
+      ->required();
+  bake->add_option("-o,--output", o.output_dir,
+                   "Output folder (REQUIRED; created; must be empty unless --force; may be left out only with "
+                   "--format none --report FILE)");
+  bake->add_option("--animation", o.animation,
+                   "Animation to bake, by name or index (default: the first); 'all': each into OUTPUT/<clip name>/");
   bake->add_option("--fps", o.fps, "Frames per second of the sampling (default 30)");
+  bake->add_option("--frames", a.frames,
+                   "Bake only frames FIRST:LAST of the grid k = 0..K (inclusive; FIRST:, :LAST or K); files and rows "
+                   "keep their grid index");
+  bake->add_option("--start", o.start_time, "Bake only the frames at or after this time, seconds");
+  bake->add_option("--end", o.end_time, "Bake only the frames at or before this time, seconds");
   bake->add_option("--format", a.format,
                    "Output: obj (frame_NNNN.obj, exact doubles), glb (frame_NNNN.glb, float32), rig (one .glb: the input "
                    "rig with the correction as morph targets) or none (report only); default obj")
       ->check(CLI::IsMember({"obj", "glb", "rig", "none"}));
   bake->add_option("--rig-targets", a.rig_storage, "Rig morph targets: sparse, dense or smallest (default sparse)")
       ->check(CLI::IsMember({"sparse", "dense", "smallest"}));
+  bake->add_option("--rig-clips", a.rig_clips,
+                   "Animations the rig keeps: all (default: the input's, only the baked one corrected) or baked")
+      ->check(CLI::IsMember({"all", "baked"}));
   bake->add_option("--report", o.report_path, "Volume report CSV (default OUTPUT/volume.csv)");
   bake->add_option("--oracle", a.oracle, "CGAL exact volume of every frame: on or off (default on)")
       ->check(CLI::IsMember({"on", "off"}));
@@ -97,37 +128,132 @@ void add_options(CLI::App* bake, BakeArgs& a) {
                  "Cap the boundary loops of nearly-closed parts with virtual triangles (CGAL hole filling) so their volume is kept");
   bake->add_flag("--strict", o.strict, "Fail when a component is open instead of leaving it uncorrected");
   bake->add_flag("--force", o.force, "Write into a non-empty output folder, replacing earlier frames");
-  bake->add_flag("-q,--quiet", a.quiet, "No progress or summary");
-  bake->add_option("--check", a.check_golden, "After baking, diff the output against this golden bake (exit 1 if it differs)");
+  bake->add_flag("-q,--quiet", a.verbosity.quiet, "No progress or summary (-qq: no warnings either)");
+  bake->add_flag("--quiet-warnings", a.verbosity.quiet_warnings, "No warnings");
+  bake->add_option("--check", a.check_golden,
+                   "Diff the output against this golden bake (checked before baking; exit 1 if it differs); "
+                   "the --tolerance-* options apply");
+  add_tolerance_options(bake, a.check);
 }
 
-void print_summary(const BakeArgs& a, const volskin::BakeSummary& s) {
-  for (const auto& w : s.warnings) std::cerr << "warning: " << w << "\n";
-  char exact[64] = "";
-  if (a.options.oracle) std::snprintf(exact, sizeof exact, " (CGAL exact: %.3g)", s.max_abs_exact_drift);
-  const std::string clip = s.clip_name.empty() ? "" : " of '" + s.clip_name + "'";
-  const bool rig = a.options.format == volskin::OutputFormat::Rig;
-  const bool frames = a.options.format != volskin::OutputFormat::None;
-  std::printf("baked %zu frames%s in %.2f s: max |drift| skinned %.3g, corrected %.3g%s; report %s%s%s\n", s.frames,
-              clip.c_str(), s.seconds, s.max_abs_skinned_drift, s.max_abs_drift, exact, s.report_path.c_str(),
-              rig ? ", rig " : frames ? ", frames in " : "", frames ? s.output.c_str() : "");
+// A folder name for a clip or file name: letters, digits, '.', '-', '_' kept,
+// anything else '_'; unique among `used` (a suffix _2, _3... otherwise).
+std::string folder_name(const std::string& name, const std::string& fallback, std::set<std::string>& used) {
+  std::string s;
+  for (char c : name) s += std::isalnum((unsigned char)c) || c == '.' || c == '-' || c == '_' ? c : '_';
+  if (s.empty() || s.find_first_not_of('.') == std::string::npos) s = fallback;
+  std::string unique = s;
+  for (int n = 2; used.count(unique); ++n) unique = s + "_" + std::to_string(n);
+  used.insert(unique);
+  return unique;
+}
+
+// One bake: a clip of one input into one folder.
+struct Job {
+  std::string clip;    // BakeOptions::animation
+  std::string subdir;  // under the output folder (and the golden), "" for the folder itself
+  std::string label;   // printed before its lines when there are several
+};
+
+// The clip spec that finds clip i exactly: its name, else its index.
+std::string clip_spec(const volskin::Character& ch, size_t i) {
+  const std::string& name = ch.clips[i].name;
+  if (!name.empty() && volskin::find_clip(ch, name) == &ch.clips[i]) return name;
+  return std::to_string(i);
+}
+
+std::vector<Job> plan_clips(const volskin::Character& ch, const std::string& animation, const std::string& input_label) {
+  if (animation != "all" || ch.clips.empty()) return {{animation == "all" ? "" : animation, "", input_label}};
+  std::vector<Job> jobs;
+  std::set<std::string> used;
+  for (size_t i = 0; i < ch.clips.size(); ++i)
+    jobs.push_back({clip_spec(ch, i), folder_name(ch.clips[i].name, "animation_" + std::to_string(i), used),
+                    input_label + "'" + ch.clips[i].name + "': "});
+  return jobs;
+}
+
+std::string under(const std::string& root, const std::string& a, const std::string& b) {
+  fs::path p(root);
+  if (!a.empty()) p /= a;
+  if (!b.empty()) p /= b;
+  return p.string();
+}
+
+int bake_job(const volskin::Character& ch, const BakeArgs& a, volskin::BakeOptions o, const std::string& golden,
+             const std::string& label) {
+  const Verbosity& v = a.verbosity;
+  Progress progress(v.progress() && ::isatty(STDERR_FILENO), label);
+  o.on_start = [&v](const volskin::BakeSummary& s) { print_start(s, v); };
+  const volskin::BakeSummary s = volskin::bake(ch, o, [&](size_t done, size_t total) { progress(done, total); });
+  print_end(o, s, v, label);
+  if (golden.empty()) return 0;
+  const volskin::DiffResult r = volskin::diff_bakes(golden, o.output_dir.empty() ? o.report_path : o.output_dir, a.check);
+  if (v.summary()) print_diff(r, a.check);
+  return r.within_tolerance ? 0 : 1;
+}
+
+// The bakes of one input: its clips, each golden checked before any bakes.
+int bake_input(const BakeArgs& a, size_t i, const std::string& subdir, const std::string& input_label,
+               const std::atomic<bool>& cancel) {
+  const volskin::Character ch = volskin::load_character(a.inputs[i]);
+  const std::vector<Job> jobs = plan_clips(ch, a.options.animation, input_label);
+  std::vector<std::string> goldens;
+  for (const Job& j : jobs) {
+    goldens.push_back(a.check_golden.empty() ? "" : under(a.check_golden, subdir, j.subdir));
+    if (!goldens.back().empty()) volskin::check_diff_input(goldens.back());
+  }
+  int worst = 0;
+  for (size_t j = 0; j < jobs.size(); ++j) {
+    volskin::BakeOptions o = a.options;
+    o.cancel = &cancel;
+    o.animation = jobs[j].clip;
+    if (!o.output_dir.empty()) o.output_dir = under(o.output_dir, subdir, jobs[j].subdir);
+    worst = std::max(worst, bake_job(ch, a, o, goldens[j], jobs[j].label));
+  }
+  return worst;
+}
+
+// Refused before anything is read: what cannot work whatever the inputs hold.
+void check_plan(const BakeArgs& a) {
+  const bool several = a.inputs.size() > 1 || a.options.animation == "all";
+  if (several && (!a.options.report_path.empty() || !a.options.component_report_path.empty()))
+    throw volskin::OptionError("report", "names one file, and several bakes each write their own: leave it out");
+  if (several && a.options.output_dir.empty()) throw volskin::OptionError("output_dir", "an output folder is required");
+  volskin::validate(a.check);
+  if (a.check_golden.empty()) return;
+  std::error_code ec;
+  if (!fs::exists(a.check_golden, ec)) throw volskin::InputError(a.check_golden, "", "does not exist (--check GOLDEN)");
+  if (!a.options.output_dir.empty() && fs::exists(a.options.output_dir, ec) &&
+      fs::equivalent(a.check_golden, a.options.output_dir, ec))
+    throw volskin::OptionError("check", "is the output folder: the bake would overwrite its own golden");
 }
 
 int run_bake(BakeArgs& a, const std::atomic<bool>& cancel) {
   to_options(a);
-  const volskin::Character ch = volskin::load_character(a.input);
-  a.options.cancel = &cancel;
-  Progress progress;
-  progress.enabled = !a.quiet && ::isatty(STDERR_FILENO);
-  const volskin::BakeSummary s =
-      volskin::bake(ch, a.options, [&](size_t done, size_t total) { progress(done, total); });
-  if (!a.quiet) print_summary(a, s);
-  if (a.check_golden.empty()) return 0;
-  volskin::DiffOptions opt;
-  const volskin::DiffResult r =
-      volskin::diff_bakes(a.check_golden, a.options.output_dir.empty() ? a.options.report_path : a.options.output_dir, opt);
-  if (!a.quiet) print_diff(r, opt);
-  return r.within_tolerance ? 0 : 1;
+  volskin::validate(a.options);
+  check_plan(a);
+  const bool several = a.inputs.size() > 1;
+  std::set<std::string> used;
+  int worst = 0;
+  for (size_t i = 0; i < a.inputs.size(); ++i) {
+    const std::string stem = fs::path(a.inputs[i]).stem().string();
+    const std::string subdir = several ? folder_name(stem, "input_" + std::to_string(i), used) : "";
+    const std::string label = several ? fs::path(a.inputs[i]).filename().string() + ": " : "";
+    try {
+      worst = std::max(worst, bake_input(a, i, subdir, label, cancel));
+    } catch (const volskin::OptionError&) {
+      throw;
+    } catch (const volskin::InputError& e) {
+      if (!several) throw;
+      std::cerr << "volskin: error: " << e.what() << "\n";
+      worst = 2;
+    } catch (const volskin::OutputError& e) {
+      if (!several) throw;
+      std::cerr << "volskin: error: " << e.what() << "\n";
+      worst = 2;
+    }
+  }
+  return worst;
 }
 
 }  // namespace
@@ -139,6 +265,12 @@ std::string flag_for_option(const std::string& option) {
       {"correction.p/q", "--p/--q"},
       {"correction.smooth_iterations", "--smooth"},
       {"correction.max_change", "--max-change"},
+      {"tolerance_position", "--tolerance-position"},
+      {"tolerance_position_relative", "--tolerance-position-relative"},
+      {"tolerance_volume", "--tolerance-volume"},
+      {"frames", "--frames/--start/--end"},
+      {"report", "--report"},
+      {"check", "--check"},
   };
   const auto it = flags.find(option);
   return it == flags.end() ? option : it->second;

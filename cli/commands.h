@@ -23,6 +23,9 @@ Command add_info(CLI::App& app);
 /// The diff summary lines (shared by `diff` and `bake --check`).
 void print_diff(const volskin::DiffResult& r, const volskin::DiffOptions& opt);
 
+/// --tolerance-position, --tolerance-position-relative, --tolerance-volume on `app`.
+void add_tolerance_options(CLI::App* app, volskin::DiffOptions& options);
+
 /// The CLI's spelling of a library option name in messages ("fps" -> "--fps").
 std::string flag_for_option(const std::string& option);
 

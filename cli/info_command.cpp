@@ -12,7 +12,7 @@ namespace {
 
 struct InfoArgs {
   std::string input;
-  bool no_exact = false, close_holes = false;
+  bool no_exact = false, close_holes = false, json = false, summary = false;
 };
 
 }  // namespace
@@ -23,10 +23,15 @@ Command add_info(CLI::App& app) {
   info->add_option("INPUT", args->input, "Rigged glTF 2.0 character (.gltf or .glb)")->required();
   info->add_flag("--no-exact", args->no_exact, "Skip CGAL's exact rest volumes");
   info->add_flag("--close-holes", args->close_holes, "Cap nearly-closed parts as bake --close-holes does");
+  auto* json = info->add_flag("--json", args->json, "The same content as one JSON object");
+  info->add_flag("--summary", args->summary, "A few lines: counts, animations, parts, extent")->excludes(json);
   return [args] {
     const volskin::Character ch = volskin::load_character(args->input);
     const volskin::Topology topo = volskin::build_topology(ch, {.close_holes = args->close_holes});
-    std::cout << volskin::describe(ch, topo, !args->no_exact);
+    const volskin::InfoFormat format = args->json      ? volskin::InfoFormat::Json
+                                       : args->summary ? volskin::InfoFormat::Summary
+                                                       : volskin::InfoFormat::Text;
+    std::cout << volskin::describe(ch, topo, !args->no_exact, format);
     return 0;
   };
 }

@@ -7,6 +7,7 @@
 #include <iostream>
 
 #include "commands.h"
+#include "usage_errors.h"
 #include "volskin/errors.h"
 
 namespace {
@@ -24,6 +25,13 @@ int run(int argc, char** argv) {
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
+    if (e.get_exit_code() != 0) {
+      const std::string why = cli::explain_usage_error(app, argc, argv);
+      if (!why.empty()) {
+        std::cerr << "volskin: error: " << why << "\n";
+        return 2;
+      }
+    }
     const int code = app.exit(e);
     return code == 0 ? 0 : 2;
   }

@@ -12,6 +12,7 @@ set_target_properties(volskin_cgal PROPERTIES POSITION_INDEPENDENT_CODE ON)
 add_library(volskin STATIC
   volskin/core/file_util.cpp
   volskin/core/float_format.cpp
+  volskin/core/frame_list.cpp
 
   volskin/mesh/components.cpp
   volskin/mesh/normals.cpp
@@ -47,10 +48,12 @@ add_library(volskin STATIC
   volskin/output/glb_builder.cpp
   volskin/output/glb_sequence.cpp
   volskin/output/gltf_appearance.cpp
+  volskin/output/obj_materials.cpp
   volskin/output/obj_reader.cpp
   volskin/output/obj_writer.cpp
   volskin/output/report.cpp
   volskin/output/rig_edit.cpp
+  volskin/output/rig_marker.cpp
   volskin/output/rig_weights.cpp
   volskin/output/rig_writer.cpp
   volskin/output/vat_layout.cpp
@@ -59,9 +62,12 @@ add_library(volskin STATIC
   volskin/bake/bake.cpp
   volskin/bake/bake_warnings.cpp
   volskin/bake/diff.cpp
+  volskin/bake/diff_side.cpp
   volskin/bake/frame_evaluator.cpp
+  volskin/bake/frame_selection.cpp
   volskin/bake/frame_pool.cpp
   volskin/bake/info.cpp
+  volskin/bake/rig_replay.cpp
   $<TARGET_OBJECTS:volskin_cgal>
 )
 target_include_directories(volskin PUBLIC include PRIVATE volskin)

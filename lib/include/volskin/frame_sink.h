@@ -3,6 +3,7 @@
 // finish() once. A new format is one new sink (see ARCHITECTURE.md).
 #pragma once
 
+#include <cmath>
 #include <cstddef>
 #include <memory>
 #include <string>
@@ -38,7 +39,7 @@ struct SinkNeeds {
 
 /// One finished frame. The pointers are valid for the duration of write().
 struct FrameView {
-  size_t index = 0;                     // k in the clip's frame grid
+  size_t index = 0;                     // k in the clip's frame grid (SinkSpec::first_frame + position in times)
   double time = 0;                      // t_k, seconds
   const double* positions = nullptr;    // 3 per Character vertex, glTF order, as written
   const double* normals = nullptr;      // 3 per vertex, when needs().normals
@@ -69,9 +70,15 @@ struct SinkSpec {
   OutputFormat format = OutputFormat::Obj;
   std::string output_dir;        // the bake folder (exists)
   const Character* character = nullptr;  // must outlive the sink; Glb and Rig need its document
-  std::vector<double> times;     // the frame times t_k
+  std::vector<double> times;     // the frame times t_k of the frames baked
   int clip = -1;                 // the baked clip's index, -1 when the file has none
   MorphStorage rig_storage = MorphStorage::Sparse;
+  // A frame selection: times[i] is frame first_frame + i of the clip's grid;
+  // time_before / time_after are the grid times just outside it (NaN at the
+  // clip's ends). Frame files keep their grid index.
+  size_t first_frame = 0;
+  double time_before = NAN, time_after = NAN;
+  bool rig_baked_clip_only = false;  // the rig keeps only the corrected animation
 };
 
 /// The sink for `spec.format`.

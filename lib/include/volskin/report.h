@@ -43,12 +43,17 @@ const char* report_header();
 std::string format_report(const std::vector<FrameRow>& rows);
 
 /// The per-component CSV (--report-components): one row per frame and closed
-/// component, `rows[k * closed + i]` for frame k at `times[k]`.
+/// component, `rows[k * closed + i]` for the k-th frame, at `times[k]`, whose
+/// grid index is first_frame + k.
 std::string format_component_report(const std::vector<double>& times, const Topology& topo,
-                                    const std::vector<ComponentRow>& rows);
+                                    const std::vector<ComponentRow>& rows, size_t first_frame = 0);
 
-/// Parses a report written by format_report. Throws InputError on a bad header
-/// or row, naming the file and line.
+/// Parses a report written by format_report (columns found by name; others
+/// are allowed and ignored). Throws InputError naming the file and line on an
+/// empty file, a header without the columns, a row with another field count,
+/// a number that is not finite ("nan", "inf" are never written: an undefined
+/// value is an empty field), an empty frame or time, or a frame listed twice.
+/// May return no rows (a header alone).
 std::vector<FrameRow> read_report(const std::string& path);
 
 }  // namespace volskin

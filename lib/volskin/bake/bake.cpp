@@ -8,6 +8,7 @@
 
 #include "bake/bake_warnings.h"
 #include "bake/frame_pool.h"
+#include "bake/frame_selection.h"
 #include "core/file_util.h"
 #include "output/bake_folder.h"
 #include "volskin/errors.h"
@@ -42,7 +43,8 @@ struct FrameSetup {
   const VolumeCorrector* corrector;
   const EvaluatorOptions& eo;
   const Clip* clip;
-  const std::vector<double>& times;
+  const std::vector<double>& times;  // of the frames baked
+  size_t first_frame;                // grid index of times[0]
   FrameSink& sink;
   const BakeOptions& opt;
 };
@@ -59,13 +61,13 @@ void run_all_frames(const FrameSetup& s, const ProgressFn& progress, FrameResult
     auto buffer = std::make_shared<std::string>();
     return [&, eval, buffer](size_t k) {
       FrameRow& row = out.rows[k];
-      row.frame = k;
+      row.frame = s.first_frame + k;
       eval->evaluate(s.clip, s.times[k], row);
       for (size_t i = 0; i < nc; ++i) {
         out.skips[k * nc + i] = eval->components()[i].skip;
         if (!out.components.empty()) out.components[k * nc + i] = eval->components()[i];
       }
-      FrameView view{k, s.times[k], eval->positions().data(), nullptr, nullptr};
+      FrameView view{s.first_frame + k, s.times[k], eval->positions().data(), nullptr, nullptr};
       if (needs.normals) view.normals = eval->normals().data();
       if (needs.bind_deltas) view.bind_deltas = eval->bind_deltas().data();
       s.sink.write(view, *buffer);
@@ -81,6 +83,7 @@ void run_all_frames(const FrameSetup& s, const ProgressFn& progress, FrameResult
 
 void summarise(const std::vector<FrameRow>& rows, BakeSummary& s) {
   for (const FrameRow& r : rows) {
+    s.measured_frames += !std::isnan(r.skinned_drift);
     if (!std::isnan(r.skinned_drift)) s.max_abs_skinned_drift = std::max(s.max_abs_skinned_drift, std::abs(r.skinned_drift));
     if (!std::isnan(r.corrected_drift)) s.max_abs_drift = std::max(s.max_abs_drift, std::abs(r.corrected_drift));
     if (!std::isnan(r.exact_drift)) s.max_abs_exact_drift = std::max(s.max_abs_exact_drift, std::abs(r.exact_drift));
@@ -95,6 +98,11 @@ void validate(const BakeOptions& opt) {
   validate(opt.correction);
   if (opt.output_dir.empty() && (opt.format != OutputFormat::None || opt.report_path.empty()))
     throw OptionError("output_dir", "an output folder is required");
+  if (opt.first_frame > opt.last_frame) throw OptionError("frames", "the first frame is after the last");
+  if (std::isinf(opt.start_time) || std::isinf(opt.end_time) || opt.start_time > opt.end_time)
+    throw OptionError("frames", "start and end times must be finite, the start not after the end");
+  if ((opt.first_frame || opt.last_frame != SIZE_MAX) && (!std::isnan(opt.start_time) || !std::isnan(opt.end_time)))
+    throw OptionError("frames", "give the frames by index or by time, not both");
 }
 
 BakeSummary bake(const Character& ch, const BakeOptions& opt, const ProgressFn& progress) {
@@ -112,45 +120,58 @@ BakeSummary bake(const Character& ch, const BakeOptions& opt, const ProgressFn& 
     throw InputError(ch.source, "animations", "'" + (clip ? clip->name : std::string()) + "' at " +
                                                   std::to_string(opt.fps) + " fps is " + std::to_string(frame_count) +
                                                   " frames, more than volskin bakes in one go (1000000)");
-  const std::vector<double> times = clip ? frame_times(clip->start, clip->end, opt.fps) : std::vector<double>{0.0};
+  const std::vector<double> grid = clip ? frame_times(clip->start, clip->end, opt.fps) : std::vector<double>{0.0};
+  const FrameRange range = select_frames(opt, grid);
+  const std::vector<double> times(grid.begin() + long(range.first), grid.begin() + long(range.last) + 1);
   summary.frames = times.size();
+  summary.first_frame = range.first;
   if (!clip) summary.warnings.push_back("the file has no animation: baking the rest pose (one frame)");
 
   const Topology topo = build_topology(ch, {.close_holes = opt.close_holes});
   const bool correcting = opt.correction.method != CorrectionMethod::None;
-  add_topology_warnings(ch, topo, correcting, opt.strict, summary.warnings);
+  add_topology_warnings(ch, topo, {correcting, opt.strict, opt.close_holes}, summary.warnings);
+  // Rigid parts keep their volume only where the target scales with the joint.
+  const bool scaled = opt.reference == ReferenceVolume::Scaled || opt.reference == ReferenceVolume::Morphed;
+  const std::vector<uint32_t> rigid = scaled ? rigid_parts(ch, topo) : std::vector<uint32_t>{};
   std::unique_ptr<VolumeCorrector> corrector;
   if (correcting) {
     corrector = std::make_unique<VolumeCorrector>(ch, topo, opt.correction);
-    for (const std::string& w : corrector->warnings()) summary.warnings.push_back(w);
+    add_correction_warnings(topo, rigid, corrector->warnings(), summary.warnings);
   }
+  summary.verdict = bake_verdict(topo, rigid.size(), correcting);
   EvaluatorOptions eo;
   eo.oracle = opt.oracle;
   eo.reference = opt.reference;
-  if (opt.reference == ReferenceVolume::FirstFrame) eo.first_frame_volumes = probe_first_frame(ch, topo, clip, times.front());
+  if (opt.reference == ReferenceVolume::FirstFrame) eo.first_frame_volumes = probe_first_frame(ch, topo, clip, grid.front());
 
   if (!opt.output_dir.empty()) prepare_output_dir(opt.output_dir, opt.force);
   summary.report_path = opt.report_path.empty()
                             ? (std::filesystem::path(opt.output_dir) / kReportFileName).string()
                             : opt.report_path;
   const int clip_index = clip ? int(clip - ch.clips.data()) : -1;
-  const std::unique_ptr<FrameSink> sink =
-      make_frame_sink({opt.format, opt.output_dir, &ch, times, clip_index, opt.rig_storage});
+  SinkSpec spec{opt.format, opt.output_dir, &ch, times, clip_index, opt.rig_storage};
+  spec.first_frame = range.first;
+  spec.time_before = range.first > 0 ? grid[range.first - 1] : NAN;
+  spec.time_after = range.last + 1 < grid.size() ? grid[range.last + 1] : NAN;
+  spec.rig_baked_clip_only = opt.rig_baked_clip_only;
+  const std::unique_ptr<FrameSink> sink = make_frame_sink(spec);
   for (const std::string& w : sink->warnings()) summary.warnings.push_back(w);
   if (sink->needs().quantized_positions) eo.quantize = [&sink](double* p) { sink->quantize(p); };
   eo.bind_deltas = sink->needs().bind_deltas;
+  summary.early_warnings = summary.warnings.size();
+  if (opt.on_start) opt.on_start(summary);
 
   FrameResults out;
-  run_all_frames({ch, topo, corrector.get(), eo, clip, times, *sink, opt}, progress, out);
+  run_all_frames({ch, topo, corrector.get(), eo, clip, times, range.first, *sink, opt}, progress, out);
   if (out.damped) summary.warnings.push_back(damped_warning(out.damped));
   sink->finish();
   summary.output = sink->output();
 
-  add_skip_warnings(topo, out.skips, times.size(), summary.warnings);
+  add_skip_warnings(topo, out.skips, times.size(), range.first, summary.warnings);
   summarise(out.rows, summary);
   write_file_atomic(summary.report_path, format_report(out.rows));
   if (!opt.component_report_path.empty())
-    write_file_atomic(opt.component_report_path, format_component_report(times, topo, out.components));
+    write_file_atomic(opt.component_report_path, format_component_report(times, topo, out.components, range.first));
   summary.rows = std::move(out.rows);
   summary.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return summary;

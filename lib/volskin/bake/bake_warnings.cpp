@@ -1,7 +1,10 @@
 #include "bake/bake_warnings.h"
 
+#include <algorithm>
+#include <cmath>
 #include <map>
 
+#include "core/frame_list.h"
 #include "volskin/errors.h"
 
 namespace volskin {
@@ -16,47 +19,180 @@ const char* skip_reason(CorrectionSkip s) {
   }
 }
 
+std::string num(double x) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.6g", x);
+  return buf;
+}
+
+// The part that matters most in a group: the largest (by |volume| when
+// closed, by triangles when open).
+const Component* largest(const std::vector<const Component*>& parts) {
+  return *std::max_element(parts.begin(), parts.end(), [](const Component* a, const Component* b) {
+    return a->closed ? std::abs(a->rest_volume) < std::abs(b->rest_volume) : a->triangle_count < b->triangle_count;
+  });
+}
+
+bool nearly_closed(const Component& c) { return c.boundary_edges && !c.nonmanifold_edges && !c.misoriented_edges; }
+
+void open_warning(const std::vector<const Component*>& open, bool correcting, bool close_holes,
+                  std::vector<std::string>& out) {
+  if (open.empty()) return;
+  const char* fate = correcting ? "left uncorrected and not in the volumes" : "not in the volumes";
+  const size_t holes = size_t(std::count_if(open.begin(), open.end(), [](const Component* c) { return nearly_closed(*c); }));
+  const std::string hint = holes && !close_holes ? (open.size() == 1 || holes == open.size()
+                                                       ? std::string("; try --close-holes")
+                                                       : "; " + std::to_string(holes) + " have only holes: try --close-holes")
+                                                 : "";
+  if (open.size() == 1) {
+    out.push_back("open component " + open[0]->label + ": " + open[0]->open_reason + "; " + fate + hint);
+    return;
+  }
+  const Component* big = largest(open);
+  out.push_back(std::to_string(open.size()) + " open parts " + fate + " (largest: " + big->label + ", " +
+                std::to_string(big->triangle_count) + " triangles, " + big->open_reason + ")" + hint);
+}
+
+// Identical lines once, with a count.
+void add_counted(const std::vector<std::string>& lines, std::vector<std::string>& out) {
+  std::vector<std::pair<std::string, size_t>> counted;
+  for (const std::string& l : lines) {
+    auto it = std::find_if(counted.begin(), counted.end(), [&](const auto& c) { return c.first == l; });
+    if (it == counted.end()) counted.push_back({l, 1});
+    else ++it->second;
+  }
+  for (const auto& [l, n] : counted) out.push_back(n == 1 ? l : l + " (" + std::to_string(n) + " times)");
+}
+
 }  // namespace
 
-void add_topology_warnings(const Character& ch, const Topology& topo, bool correcting, bool strict,
+void add_topology_warnings(const Character& ch, const Topology& topo, const WarningContext& ctx,
                            std::vector<std::string>& out) {
+  std::vector<const Component*> capped, inside_out, open;
+  size_t caps = 0;
   for (const Component& c : topo.components) {
-    if (c.cap_triangles)
-      out.push_back("component " + c.label + ": holes capped with " + std::to_string(c.cap_triangles) +
-                    " virtual triangles for its volume (--close-holes; not written out)");
+    if (c.cap_triangles) capped.push_back(&c), caps += c.cap_triangles;
     if (c.closed) {
-      if (c.rest_volume < 0)
-        out.push_back("component " + c.label + " is inside out (negative volume " + std::to_string(c.rest_volume) +
-                      "); its signed volume is kept");
+      if (c.rest_volume < 0) inside_out.push_back(&c);
       continue;
     }
-    if (strict)
+    if (ctx.strict)
       throw InputError(ch.source, "meshes", "open component " + c.label + ": " + c.open_reason +
                                                 " (strict mode, --strict in the CLI: every component must be closed)");
-    out.push_back("open component " + c.label + ": " + c.open_reason +
-                  (correcting ? "; left uncorrected and not in the volumes" : "; not in the volumes"));
+    open.push_back(&c);
   }
+  if (capped.size() == 1)
+    out.push_back("component " + capped[0]->label + ": holes capped with " + std::to_string(caps) +
+                  " virtual triangles for its volume (--close-holes; not written out)");
+  else if (!capped.empty())
+    out.push_back(std::to_string(capped.size()) + " parts: holes capped with " + std::to_string(caps) +
+                  " virtual triangles in all for their volumes (--close-holes; not written out; largest: " +
+                  largest(capped)->label + ")");
+  if (inside_out.size() == 1)
+    out.push_back("component " + inside_out[0]->label + " is inside out (negative volume " +
+                  num(inside_out[0]->rest_volume) + "); its signed volume is kept");
+  else if (!inside_out.empty())
+    out.push_back(std::to_string(inside_out.size()) + " closed parts are inside out (negative volume; largest: " +
+                  largest(inside_out)->label + "); their signed volumes are kept");
+  open_warning(open, ctx.correcting, ctx.close_holes, out);
   if (topo.closed_components.empty()) out.push_back("no closed component: volumes and drifts are left empty");
   if (topo.degenerate_triangles)
     out.push_back(std::to_string(topo.degenerate_triangles) +
                   " degenerate triangles (a repeated vertex after welding) carry no volume");
-  for (const std::string& w : ch.warnings) out.push_back(w);
+  add_counted(ch.warnings, out);
 }
 
-void add_skip_warnings(const Topology& topo, const std::vector<CorrectionSkip>& skips, size_t frames,
+std::vector<uint32_t> rigid_parts(const Character& ch, const Topology& topo) {
+  const size_t width = size_t(ch.influences_per_vertex);
+  std::vector<uint32_t> parts;
+  for (uint32_t ci : topo.closed_components) {
+    const Component& c = topo.components[ci];
+    if (c.instance < 0 || ch.instances[size_t(c.instance)].morph_target_count) continue;
+    int64_t joint = -1;
+    bool rigid = c.vertex_count > 0;
+    for (uint32_t k = 0; k < c.vertex_count && rigid; ++k) {
+      const uint32_t v = topo.representative[topo.component_vertices[c.first_vertex + k]];
+      int64_t sole = -1;
+      for (size_t i = 0; i < width; ++i)
+        if (ch.influence_weights[v * width + i] == 1.0) sole = ch.influence_joints[v * width + i];
+      rigid = sole >= 0 && (joint < 0 || sole == joint);
+      joint = sole;
+    }
+    if (rigid) parts.push_back(ci);
+  }
+  return parts;
+}
+
+void add_correction_warnings(const Topology& topo, const std::vector<uint32_t>& rigid,
+                             const std::vector<std::string>& corrector_notes, std::vector<std::string>& out) {
+  std::vector<const Component*> rigid_list;
+  for (uint32_t ci : rigid) rigid_list.push_back(&topo.components[ci]);
+  // The corrector's notes name one part each ("component <label>: <note>"):
+  // grouped by note, and left out for the rigid parts named above.
+  std::vector<std::pair<std::string, std::vector<const Component*>>> notes;
+  std::vector<std::string> other;
+  for (const std::string& n : corrector_notes) {
+    const Component* part = nullptr;
+    for (const Component& c : topo.components)
+      if (n.rfind("component " + c.label + ": ", 0) == 0 && (!part || c.label.size() > part->label.size())) part = &c;
+    if (!part) {
+      other.push_back(n);
+      continue;
+    }
+    if (std::find(rigid_list.begin(), rigid_list.end(), part) != rigid_list.end()) continue;
+    const std::string note = n.substr(part->label.size() + 12);
+    auto it = std::find_if(notes.begin(), notes.end(), [&](const auto& g) { return g.first == note; });
+    if (it == notes.end()) notes.push_back({note, {part}});
+    else it->second.push_back(part);
+  }
+  if (rigid_list.size() == 1)
+    out.push_back("component " + rigid_list[0]->label +
+                  " is rigidly bound to one joint: plain skinning keeps its volume, nothing to correct");
+  else if (!rigid_list.empty())
+    out.push_back(std::to_string(rigid_list.size()) +
+                  " parts rigidly bound to one joint: plain skinning keeps their volume, nothing to correct (largest: " +
+                  largest(rigid_list)->label + ")");
+  for (const auto& [note, parts] : notes)
+    out.push_back(parts.size() == 1 ? "component " + parts[0]->label + ": " + note
+                                    : std::to_string(parts.size()) + " parts: " + note + " (largest: " +
+                                          largest(parts)->label + ")");
+  add_counted(other, out);
+}
+
+std::string bake_verdict(const Topology& topo, size_t rigid, bool correcting) {
+  if (topo.closed_components.empty())
+    return "no closed part: there is no volume to keep, so nothing to correct; volumes and drifts are left empty";
+  if (correcting && rigid == topo.closed_components.size())
+    return "every closed part is rigidly bound to one joint: plain skinning keeps their volume, nothing to correct";
+  return "";
+}
+
+void add_skip_warnings(const Topology& topo, const std::vector<CorrectionSkip>& skips, size_t frames, size_t first_frame,
                        std::vector<std::string>& out) {
   const size_t nc = topo.closed_components.size();
+  // Per reason: the parts and their frames (grid indices).
+  std::map<CorrectionSkip, std::vector<std::pair<const Component*, std::vector<size_t>>>> by_reason;
   for (size_t i = 0; i < nc; ++i) {
-    std::map<CorrectionSkip, std::vector<size_t>> by_reason;
+    std::map<CorrectionSkip, std::vector<size_t>> mine;
     for (size_t k = 0; k < frames; ++k)
-      if (skip_reason(skips[k * nc + i])) by_reason[skips[k * nc + i]].push_back(k);
-    for (const auto& [reason, list] : by_reason) {
-      std::string text;
-      for (size_t j = 0; j < list.size() && j < 10; ++j) text += (j ? ", " : "") + std::to_string(list[j]);
-      if (list.size() > 10) text += ", ...";
-      out.push_back("component " + topo.components[topo.closed_components[i]].label + ": " +
-                    std::to_string(list.size()) + " frames (" + text + ") " + skip_reason(reason));
+      if (skip_reason(skips[k * nc + i])) mine[skips[k * nc + i]].push_back(first_frame + k);
+    for (auto& [reason, list] : mine)
+      by_reason[reason].push_back({&topo.components[topo.closed_components[i]], std::move(list)});
+  }
+  for (const auto& [reason, parts] : by_reason) {
+    if (parts.size() == 1) {
+      out.push_back("component " + parts[0].first->label + ", " + frame_list(parts[0].second) + ": " +
+                    skip_reason(reason));
+      continue;
     }
+    size_t total = 0, most = 0;
+    for (size_t j = 0; j < parts.size(); ++j) {
+      total += parts[j].second.size();
+      if (parts[j].second.size() > parts[most].second.size()) most = j;
+    }
+    out.push_back(std::to_string(parts.size()) + " parts in " + std::to_string(total) + " part-frames " +
+                  skip_reason(reason) + " (most: " + parts[most].first->label + ", " +
+                  frame_list(parts[most].second) + ")");
   }
 }
 

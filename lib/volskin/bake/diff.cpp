@@ -1,58 +1,19 @@
 #include "volskin/diff.h"
 
 #include <algorithm>
-#include <filesystem>
 #include <map>
 
+#include "bake/diff_side.h"
 #include "core/file_util.h"
+#include "core/frame_list.h"
 #include "core/float_format.h"
 #include "core/strings.h"
-#include "output/bake_folder.h"
 #include "output/frame_reader.h"
 #include "volskin/errors.h"
 #include "volskin/report.h"
 
-namespace fs = std::filesystem;
-
 namespace volskin {
 namespace {
-
-// What one side of a diff holds: frame files by index and/or a report.
-struct Side {
-  std::map<size_t, std::string> frames;
-  std::map<size_t, FrameRow> report;  // by frame index
-  bool has_report = false;
-};
-
-std::map<size_t, FrameRow> index_rows(const std::vector<FrameRow>& rows) {
-  std::map<size_t, FrameRow> by_frame;
-  for (const FrameRow& r : rows) by_frame[r.frame] = r;
-  return by_frame;
-}
-
-Side open_side(const std::string& path) {
-  Side side;
-  std::error_code ec;
-  if (fs::is_directory(path, ec)) {
-    side.frames = list_frame_files(path, {".obj", ".glb"});
-    const fs::path csv = fs::path(path) / kReportFileName;
-    if (fs::exists(csv, ec)) {
-      side.report = index_rows(read_report(csv.string()));
-      side.has_report = true;
-    }
-    if (side.frames.empty() && !side.has_report)
-      throw InputError(path, "", "no frame_NNNN.obj/.glb files and no volume.csv: not a volskin bake folder");
-    return side;
-  }
-  if (!fs::exists(path, ec)) throw InputError(path, "", "does not exist");
-  if (ends_with(path, ".csv")) {
-    side.report = index_rows(read_report(path));
-    side.has_report = true;
-  } else {
-    side.frames[0] = path;
-  }
-  return side;
-}
 
 const FrameRow* row_for(const Side& s, size_t k) {
   const auto it = s.report.find(k);
@@ -63,8 +24,19 @@ const FrameRow* row_for(const Side& s, size_t k) {
 double row_volume(const FrameRow& r) { return std::isnan(r.exact_volume) ? r.corrected_volume : r.exact_volume; }
 double row_drift(const FrameRow& r) { return std::isnan(r.exact_drift) ? r.corrected_drift : r.exact_drift; }
 
+std::string side_kind(const Side& s) { return s.geometry ? s.geometry->describe() : "report"; }
+
+// The diagonal of the bounding box of a frame's positions.
+double extent_of(const std::vector<double>& p) {
+  double lo[3] = {INFINITY, INFINITY, INFINITY}, hi[3] = {-INFINITY, -INFINITY, -INFINITY};
+  for (size_t i = 0; i < p.size(); ++i) lo[i % 3] = std::min(lo[i % 3], p[i]), hi[i % 3] = std::max(hi[i % 3], p[i]);
+  if (p.empty()) return 0;
+  return std::sqrt((hi[0] - lo[0]) * (hi[0] - lo[0]) + (hi[1] - lo[1]) * (hi[1] - lo[1]) + (hi[2] - lo[2]) * (hi[2] - lo[2]));
+}
+
 // Max and RMS vertex distance of two frames with the same vertices and
-// triangles; otherwise d.problem says what differs.
+// triangles; otherwise d.problem says what differs. NaN coordinates give a
+// NaN distance (which never passes).
 void compare_geometry(const ObjMesh& ma, const ObjMesh& mb, FrameDiff& d) {
   if (ma.positions.size() != mb.positions.size()) {
     d.problem = "vertex count differs: " + std::to_string(ma.positions.size() / 3) + " vs " +
@@ -77,56 +49,101 @@ void compare_geometry(const ObjMesh& ma, const ObjMesh& mb, FrameDiff& d) {
     return;
   }
   double mx = 0, sq = 0;
+  bool finite = true;
   for (size_t i = 0; i < ma.positions.size(); i += 3) {
     const double dx = mb.positions[i] - ma.positions[i], dy = mb.positions[i + 1] - ma.positions[i + 1],
                  dz = mb.positions[i + 2] - ma.positions[i + 2];
     const double d2 = dx * dx + dy * dy + dz * dz;
+    finite &= std::isfinite(d2);
     mx = std::max(mx, d2);
     sq += d2;
   }
-  d.max_distance = std::sqrt(mx);
+  d.max_distance = finite ? std::sqrt(mx) : NAN;
   d.rms_distance = ma.positions.empty() ? 0 : std::sqrt(sq / double(ma.positions.size() / 3));
 }
+
+std::string g3(double x) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.3g", x);
+  return buf;
+}
+
+// Frames that share a kind of difference, so that each kind is one line.
+struct Classes {
+  std::map<std::string, std::vector<size_t>> problems;  // structural, by text
+  std::vector<size_t> positions, volumes, one_sided;
+  double worst_position = -1, worst_allowed = 0, worst_volume = -1;
+  size_t worst_position_frame = 0, worst_volume_frame = 0;
+
+  void add(const FrameDiff& d, const DiffOptions& opt, bool geometry) {
+    if (!d.problem.empty()) {
+      problems[d.problem].push_back(d.frame);
+      return;
+    }
+    if (geometry && !(d.max_distance <= d.allowed_distance)) {
+      positions.push_back(d.frame);
+      const double m = std::isnan(d.max_distance) ? INFINITY : d.max_distance;
+      if (m > worst_position) worst_position = m, worst_allowed = d.allowed_distance, worst_position_frame = d.frame;
+    }
+    if (std::isnan(d.volume_a) != std::isnan(d.volume_b)) one_sided.push_back(d.frame);
+    else if (!std::isnan(d.volume_a) && !(std::abs(d.volume_difference) <= opt.tolerance_volume)) {
+      volumes.push_back(d.frame);
+      const double v = std::isnan(d.volume_difference) ? INFINITY : std::abs(d.volume_difference);
+      if (v > worst_volume) worst_volume = v, worst_volume_frame = d.frame;
+    }
+  }
+  void report(const DiffOptions& opt, std::vector<std::string>& out) const {
+    for (const auto& [text, ks] : problems) out.push_back(text + " in " + frame_list(ks));
+    if (!positions.empty())
+      out.push_back("positions differ beyond tolerance in " + frame_list(positions) + " (worst: frame " +
+                    std::to_string(worst_position_frame) + ", max distance " +
+                    (std::isinf(worst_position) ? std::string("not finite") : g3(worst_position)) + " > " +
+                    g3(worst_allowed) + ")");
+    if (!volumes.empty())
+      out.push_back("volumes differ beyond tolerance in " + frame_list(volumes) + " (worst: frame " +
+                    std::to_string(worst_volume_frame) + ", relative " +
+                    (std::isinf(worst_volume) ? std::string("not finite") : g3(worst_volume)) + " > " +
+                    g3(opt.tolerance_volume) + ")");
+    if (!one_sided.empty()) out.push_back("volume defined on one side only in " + frame_list(one_sided));
+  }
+};
 
 struct Comparison {
   const Side& a;
   const Side& b;
-  const std::string& a_path;
-  const std::string& b_path;
+  const DiffOptions& opt;
   bool geometry, reports;
   DiffResult& result;
 
-  void differ(const std::string& what) {
-    result.differences.push_back(what);
-    result.within_tolerance = false;
+  std::vector<size_t> frames_of(const Side& s) const {
+    if (geometry) return s.geometry->frames();
+    std::vector<size_t> ks;
+    for (const auto& [k, r] : s.report) ks.push_back(k);
+    return ks;
   }
 
   // The frame indices both sides have; the others are differences.
   std::vector<size_t> pair_frames() {
-    std::vector<size_t> indices;
-    if (geometry) {
-      if (a.frames.size() != b.frames.size())
-        differ("frame count differs: " + std::to_string(a.frames.size()) + " vs " + std::to_string(b.frames.size()));
-      for (const auto& [k, path] : a.frames)
-        if (b.frames.count(k)) indices.push_back(k);
-        else differ("frame " + std::to_string(k) + " only in " + a_path);
-      for (const auto& [k, path] : b.frames)
-        if (!a.frames.count(k)) differ("frame " + std::to_string(k) + " only in " + b_path);
-    } else {
-      if (a.report.size() != b.report.size())
-        differ("frame count differs: " + std::to_string(a.report.size()) + " vs " + std::to_string(b.report.size()));
-      for (const auto& [k, r] : a.report)
-        if (row_for(b, k)) indices.push_back(k);
-    }
-    return indices;
+    const std::vector<size_t> ka = frames_of(a), kb = frames_of(b);
+    std::vector<size_t> both, only_a, only_b;
+    std::set_intersection(ka.begin(), ka.end(), kb.begin(), kb.end(), std::back_inserter(both));
+    std::set_difference(ka.begin(), ka.end(), kb.begin(), kb.end(), std::back_inserter(only_a));
+    std::set_difference(kb.begin(), kb.end(), ka.begin(), ka.end(), std::back_inserter(only_b));
+    if (ka.size() != kb.size())
+      result.differences.push_back("frame count differs: " + std::to_string(ka.size()) + " vs " + std::to_string(kb.size()));
+    if (!only_a.empty()) result.differences.push_back(frame_list(only_a) + " only in A (" + a.path + ")");
+    if (!only_b.empty()) result.differences.push_back(frame_list(only_b) + " only in B (" + b.path + ")");
+    return both;
   }
 
-  FrameDiff compare(size_t k) {
+  FrameDiff compare(size_t k) const {
     FrameDiff d;
     d.frame = k;
     if (geometry) {
-      const ObjMesh ma = read_frame(a.frames.at(k)), mb = read_frame(b.frames.at(k));
+      const ObjMesh ma = a.geometry->read(k), mb = b.geometry->read(k);
       compare_geometry(ma, mb, d);
+      d.extent = extent_of(ma.positions);
+      d.allowed_distance = std::max(opt.tolerance_position, opt.tolerance_position_relative * d.extent);
       if (d.problem.empty() && !reports) {
         d.volume_a = frame_volume(ma);
         d.volume_b = frame_volume(mb);
@@ -145,22 +162,39 @@ struct Comparison {
   }
 };
 
+void check_option(const char* name, double x) {
+  if (!std::isfinite(x) || x < 0) throw OptionError(name, "must be a finite number >= 0");
+}
+
 }  // namespace
 
+void validate(const DiffOptions& opt) {
+  check_option("tolerance_position", opt.tolerance_position);
+  check_option("tolerance_position_relative", opt.tolerance_position_relative);
+  check_option("tolerance_volume", opt.tolerance_volume);
+}
+
+void check_diff_input(const std::string& path) { (void)open_side(path); }
+
 DiffResult diff_bakes(const std::string& a_path, const std::string& b_path, const DiffOptions& opt) {
+  validate(opt);
   const Side a = open_side(a_path), b = open_side(b_path);
   DiffResult result;
-  Comparison cmp{a, b, a_path, b_path, !a.frames.empty() && !b.frames.empty(), a.has_report && b.has_report, result};
+  Comparison cmp{a, b, opt, a.geometry && b.geometry, a.has_report && b.has_report, result};
   if (!cmp.geometry && !cmp.reports)
     throw InputError(a_path, "", "nothing to compare with " + b_path + " (one side has only frames, the other only a report)");
+  result.a_kind = side_kind(a), result.b_kind = side_kind(b);
+  result.positions_compared = cmp.geometry;
+  if (!cmp.geometry) result.not_compared = std::string(a.geometry ? "B" : "A") + " is a report alone";
+  for (const Side* s : {&a, &b})
+    for (const std::string& p : s->problems) result.differences.push_back(p);
+  Classes classes;
   double worst_distance = -1, worst_volume = -1;
   for (size_t k : cmp.pair_frames()) {
     const FrameDiff d = cmp.compare(k);
-    if (!d.problem.empty()) cmp.differ("frame " + std::to_string(k) + ": " + d.problem);
-    if (d.max_distance > opt.tolerance_position) result.within_tolerance = false;
-    if (std::abs(d.volume_difference) > opt.tolerance_volume) result.within_tolerance = false;
-    if (std::isnan(d.volume_a) != std::isnan(d.volume_b))
-      cmp.differ("frame " + std::to_string(k) + ": volume defined on one side only");
+    classes.add(d, opt, cmp.geometry);
+    result.volumes_compared |= !std::isnan(d.volume_difference);
+    if (!std::isnan(d.extent)) result.max_extent = std::isnan(result.max_extent) ? d.extent : std::max(result.max_extent, d.extent);
     const double dist = std::isnan(d.max_distance) ? -1 : d.max_distance;
     const double vol = std::isnan(d.volume_difference) ? -1 : std::abs(d.volume_difference);
     if (dist > worst_distance || (dist == worst_distance && vol > worst_volume)) {
@@ -169,15 +203,18 @@ DiffResult diff_bakes(const std::string& a_path, const std::string& b_path, cons
     }
     result.frames.push_back(d);
   }
+  classes.report(opt, result.differences);
+  result.within_tolerance = result.differences.empty();
   return result;
 }
 
 std::string format_diff_csv(const DiffResult& r) {
-  std::string s = "frame,max_distance,rms_distance,volume_a,volume_b,volume_difference,drift_a,drift_b,drift_difference,problem\n";
+  std::string s = "frame,max_distance,rms_distance,volume_a,volume_b,volume_difference,drift_a,drift_b,drift_difference,"
+                  "extent,allowed_distance,problem\n";
   for (const FrameDiff& d : r.frames) {
     s += std::to_string(d.frame);
     for (double x : {d.max_distance, d.rms_distance, d.volume_a, d.volume_b, d.volume_difference, d.drift_a, d.drift_b,
-                     d.drift_difference}) {
+                     d.drift_difference, d.extent, d.allowed_distance}) {
       s += ',';
       append_optional(s, x);
     }

@@ -33,14 +33,20 @@ std::map<size_t, std::string> list_frame_files(const std::string& dir, std::init
   std::map<size_t, std::string> frames;
   std::error_code ec;
   for (const auto& e : fs::directory_iterator(dir, ec)) {
-    size_t k;
+    size_t k = 0;
     const std::string name = e.path().filename().string();
-    if (!e.is_regular_file() || !parse_frame_file_name(name, k, extensions)) continue;
+    if (!parse_frame_file_name(name, k, extensions)) continue;
+    // A frame entry that is a folder, FIFO or device is not skipped: the
+    // folder would then look like a bake with that frame missing.
+    std::error_code st;
+    if (!fs::is_regular_file(e.path(), st))
+      throw InputError(e.path().string(), "", "is not a regular file (a frame file is expected here)");
     if (frames.count(k))
       throw InputError(dir, "", "two frame files for frame " + std::to_string(k) + " (" + name + " and " +
                                     fs::path(frames[k]).filename().string() + ")");
     frames[k] = e.path().string();
   }
+  if (ec) throw InputError(dir, "", "cannot read folder: " + ec.message());
   return frames;
 }
 

@@ -19,7 +19,8 @@ std::string frame_file_name(size_t k, const char* ext);
 bool parse_frame_file_name(const std::string& name, size_t& k, std::initializer_list<const char*> extensions);
 
 /// Frame files of `dir` by frame index. Throws InputError naming both files
-/// when two have the same index.
+/// when two have the same index, and naming the entry when one is not a
+/// regular file (or a link to one).
 std::map<size_t, std::string> list_frame_files(const std::string& dir, std::initializer_list<const char*> extensions);
 
 /// Creates `dir` if needed. Throws OutputError when it exists and is not empty

@@ -3,19 +3,20 @@
 #include <tiny_gltf.h>
 
 #include <cmath>
+#include <filesystem>
 
+#include "core/file_util.h"
 #include "core/strings.h"
 #include "gltf/accessor.h"
 #include "gltf/reader.h"
 #include "volskin/errors.h"
 #include "volskin/topology.h"
 
-namespace volskin {
-namespace {
+namespace fs = std::filesystem;
 
-ObjMesh read_gltf_frame(const std::string& path) {
-  tinygltf::Model model;
-  read_gltf_model(path, model);
+namespace volskin {
+
+ObjMesh frame_from_model(const tinygltf::Model& model, const std::string& path) {
   ObjMesh out;
   for (size_t n = 0; n < model.nodes.size(); ++n) {
     const int mesh = model.nodes[n].mesh;
@@ -26,6 +27,9 @@ ObjMesh read_gltf_frame(const std::string& path) {
       const auto it = prim.attributes.find("POSITION");
       if (it == prim.attributes.end()) throw InputError(path, field + ".attributes", "has no POSITION");
       const AccessorData pos = read_accessor(model, it->second, path, field + ".attributes.POSITION");
+      if (pos.components != 3) throw InputError(path, field + ".attributes.POSITION", "is not VEC3");
+      if (prim.mode != -1 && prim.mode != TINYGLTF_MODE_TRIANGLES)
+        throw InputError(path, field + ".mode", "not triangles (volskin writes TRIANGLES)");
       const uint32_t base = uint32_t(out.positions.size() / 3);
       out.positions.insert(out.positions.end(), pos.values.begin(), pos.values.end());
       if (prim.indices >= 0) {
@@ -43,12 +47,48 @@ ObjMesh read_gltf_frame(const std::string& path) {
   return out;
 }
 
+void require_regular_file(const std::string& path) {
+  std::error_code ec;
+  const fs::file_status st = fs::status(path, ec);
+  if (ec || !fs::exists(st)) throw InputError(path, "", "does not exist");
+  if (!fs::is_regular_file(st))
+    throw InputError(path, "", fs::is_directory(st) ? "is a folder, not a frame file" : "is not a regular file");
+}
+
+namespace {
+
+// volskin's own OBJ frames are checked for truncation: they end with a
+// newline, have one vn per v and have faces. (A cut at a line boundary among
+// the faces still reads as a frame with fewer triangles.)
+ObjMesh read_obj_frame(const std::string& path) {
+  const std::string text = read_file(path);
+  ObjMesh m = parse_obj(text, path);
+  if (text.rfind("# volskin frame ", 0) == 0) {
+    if (text.back() != '\n') throw InputError(path, "", "does not end with a newline: cut short?");
+    if (m.triangles.empty()) throw InputError(path, "", "has no faces: cut short?");
+    if (m.normals.size() != m.positions.size())
+      throw InputError(path, "", std::to_string(m.positions.size() / 3) + " v but " +
+                                     std::to_string(m.normals.size() / 3) + " vn lines: cut short?");
+  }
+  return m;
+}
+
 }  // namespace
 
 ObjMesh read_frame(const std::string& path) {
-  if (ends_with(path, ".obj")) return read_obj(path);
-  if (ends_with(path, ".glb") || ends_with(path, ".gltf")) return read_gltf_frame(path);
-  throw InputError(path, "", "not a frame file (.obj, .glb or .gltf)");
+  require_regular_file(path);
+  ObjMesh m;
+  if (ends_with(path, ".obj")) {
+    m = read_obj_frame(path);
+  } else if (ends_with(path, ".glb") || ends_with(path, ".gltf")) {
+    tinygltf::Model model;
+    read_gltf_model(path, model);
+    m = frame_from_model(model, path);
+  } else {
+    throw InputError(path, "", "not a frame file (.obj, .glb or .gltf)");
+  }
+  if (m.positions.empty()) throw InputError(path, "", "has no vertices");
+  return m;
 }
 
 double frame_volume(const ObjMesh& mesh) {

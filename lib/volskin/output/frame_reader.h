@@ -6,12 +6,26 @@
 
 #include "output/obj_reader.h"
 
+namespace tinygltf {
+class Model;
+}
+
 namespace volskin {
 
-/// Reads one baked frame: .obj (read_obj) or .glb/.gltf (every mesh primitive
-/// of the default scene's nodes in node order, positions concatenated, as
-/// volskin's glb sequence writes them). Throws InputError naming the file.
+/// Reads one baked frame: .obj (read_obj) or .glb/.gltf (frame_from_model).
+/// Refuses, with InputError naming the file: a path that is not a regular file
+/// (a folder, FIFO or device is never read), a frame with no vertex, and a
+/// volskin OBJ frame (first line "# volskin frame ...") that is cut short: one
+/// that does not end with a newline, has no faces or fewer `vn` than `v` lines.
 ObjMesh read_frame(const std::string& path);
+
+/// Every mesh primitive of the nodes of `model` (parsed from `path`), in node
+/// order, positions concatenated, as volskin's glb sequence writes them.
+ObjMesh frame_from_model(const tinygltf::Model& model, const std::string& path);
+
+/// Throws InputError naming `path` unless it is a regular file (or a link to
+/// one): folders, FIFOs and devices such as /dev/zero are refused unread.
+void require_regular_file(const std::string& path);
 
 /// Signed volume of the closed components of a frame mesh, after welding
 /// exactly coincident positions; NaN when it has no closed component.

@@ -7,6 +7,7 @@
 #include "core/float_format.h"
 #include "output/bake_folder.h"
 #include "output/glb_sequence.h"
+#include "output/obj_materials.h"
 #include "output/obj_writer.h"
 #include "output/rig_writer.h"
 #include "volskin/character.h"
@@ -21,7 +22,8 @@ std::string in_folder(const std::string& dir, const std::string& name) {
 
 class ObjSequenceSink : public FrameSink {
 public:
-  explicit ObjSequenceSink(const SinkSpec& spec) : dir_(spec.output_dir), writer_(*spec.character) {}
+  explicit ObjSequenceSink(const SinkSpec& spec)
+      : dir_(spec.output_dir), writer_(*spec.character, write_obj_materials(*spec.character, dir_, warnings_)) {}
   SinkNeeds needs() const override { return {.normals = true}; }
   void write(const FrameView& f, std::string& buffer) override {
     std::string header = "# volskin frame " + std::to_string(f.index) + " time ";
@@ -31,9 +33,11 @@ public:
     write_file_atomic(in_folder(dir_, frame_file_name(f.index, "obj")), buffer);
   }
   std::string output() const override { return dir_; }
+  std::vector<std::string> warnings() const override { return warnings_; }
 
 private:
   std::string dir_;
+  std::vector<std::string> warnings_;  // before writer_: filled while it is made
   ObjWriter writer_;
 };
 
@@ -60,17 +64,26 @@ class RigSink : public FrameSink {
 public:
   explicit RigSink(const SinkSpec& spec)
       : path_(in_folder(spec.output_dir, std::filesystem::path(spec.character->source).stem().string() + ".glb")),
-        storage_(spec.rig_storage), writer_(*spec.character, spec.clip, spec.times) {}
+        storage_(spec.rig_storage), first_(spec.first_frame),
+        writer_(*spec.character, spec.clip, spec.times,
+                {spec.first_frame, spec.time_before, spec.time_after, spec.rig_baked_clip_only}),
+        clips_note_(rig_clips_note(*spec.character, spec.clip, spec.rig_baked_clip_only)) {}
   SinkNeeds needs() const override { return {.bind_deltas = true}; }
-  void write(const FrameView& f, std::string&) override { writer_.set_frame(f.index, f.bind_deltas); }
+  void write(const FrameView& f, std::string&) override { writer_.set_frame(f.index - first_, f.bind_deltas); }
   void finish() override { write_file_atomic(path_, writer_.finish(storage_)); }
   std::string output() const override { return path_; }
-  std::vector<std::string> warnings() const override { return writer_.warnings(); }
+  std::vector<std::string> warnings() const override {
+    std::vector<std::string> w = writer_.warnings();
+    if (!clips_note_.empty()) w.push_back(clips_note_);
+    return w;
+  }
 
 private:
   std::string path_;
   MorphStorage storage_;
+  size_t first_;
   RigWriter writer_;
+  std::string clips_note_;
 };
 
 class NoSink : public FrameSink {

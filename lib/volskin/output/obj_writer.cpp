@@ -4,7 +4,8 @@
 
 namespace volskin {
 
-ObjWriter::ObjWriter(const Character& ch) : vertex_count_(ch.vertex_count()) {
+ObjWriter::ObjWriter(const Character& ch, const ObjMaterials& materials)
+    : vertex_count_(ch.vertex_count()), mtllib_(materials.mtllib) {
   // vt indices only exist for vertices with UVs.
   std::vector<uint32_t> vt_index(vertex_count_, 0);
   uint32_t next = 1;
@@ -17,8 +18,14 @@ ObjWriter::ObjWriter(const Character& ch) : vertex_count_(ch.vertex_count()) {
     append_double(shared_, 1.0 - double(ch.uvs[v * 2 + 1]));
     shared_ += '\n';
   }
+  // Faces primitive by primitive: `o` per skinned node, `g` and `usemtl` per
+  // primitive, so a DCC shows the parts and their materials.
   const uint32_t nt = ch.triangle_count();
+  size_t primitive = 0;
+  int instance = -1;
   for (uint32_t t = 0; t < nt; ++t) {
+    for (; primitive < ch.primitives.size() && ch.primitives[primitive].first_triangle <= t; ++primitive)
+      group_lines(ch, primitive, materials, instance);
     shared_ += 'f';
     for (int k = 0; k < 3; ++k) {
       const uint32_t v = ch.triangles[t * 3 + uint32_t(k)];
@@ -34,10 +41,32 @@ ObjWriter::ObjWriter(const Character& ch) : vertex_count_(ch.vertex_count()) {
   }
 }
 
+namespace {
+
+// A name on an o/g line: the rest of the line, so no line breaks.
+std::string line_name(const std::string& name, const std::string& fallback) {
+  std::string s;
+  for (char c : name) s += (unsigned char)c < ' ' ? '_' : c;
+  return s.empty() ? fallback : s;
+}
+
+}  // namespace
+
+void ObjWriter::group_lines(const Character& ch, size_t p, const ObjMaterials& materials, int& instance) {
+  const PrimitiveRange& r = ch.primitives[p];
+  const Instance& inst = ch.instances[size_t(r.instance)];
+  const std::string node = line_name(ch.nodes[size_t(inst.node)].name, "node_" + std::to_string(inst.node));
+  if (r.instance != instance) shared_ += "o " + node + "\n";
+  instance = r.instance;
+  shared_ += "g " + node + "_primitive_" + std::to_string(r.primitive) + "\n";
+  if (p < materials.usemtl.size() && !materials.usemtl[p].empty()) shared_ += "usemtl " + materials.usemtl[p] + "\n";
+}
+
 void ObjWriter::format(const double* positions, const double* normals, const std::string& header,
                        std::string& out) const {
   out.clear();
   out += header;
+  if (!mtllib_.empty()) out += "mtllib " + mtllib_ + "\n";
   for (uint32_t v = 0; v < vertex_count_; ++v) {
     out += "v ";
     append_double(out, positions[v * 3]);

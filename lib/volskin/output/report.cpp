@@ -1,7 +1,8 @@
 #include "volskin/report.h"
 
 #include <charconv>
-#include <sstream>
+#include <map>
+#include <string_view>
 
 #include "core/strings.h"
 #include "volskin/errors.h"
@@ -43,7 +44,7 @@ std::string drift(double v, double target) {
 }  // namespace
 
 std::string format_component_report(const std::vector<double>& times, const Topology& topo,
-                                    const std::vector<ComponentRow>& rows) {
+                                    const std::vector<ComponentRow>& rows, size_t first_frame) {
   std::string s =
       "frame,time,component,label,target_volume,skinned_volume,corrected_volume,skinned_drift,corrected_drift,"
       "exact_volume,exact_drift,max_displacement,rms_displacement\n";
@@ -51,7 +52,7 @@ std::string format_component_report(const std::vector<double>& times, const Topo
   for (size_t k = 0; k < times.size(); ++k)
     for (size_t i = 0; i < nc; ++i) {
       const ComponentRow& r = rows[k * nc + i];
-      s += std::to_string(k) + ',';
+      s += std::to_string(first_frame + k) + ',';
       append_double(s, times[k]);
       s += ',' + std::to_string(topo.closed_components[i]) + ',' +
            csv_quoted(topo.components[topo.closed_components[i]].label) + ',';
@@ -70,44 +71,105 @@ std::string format_component_report(const std::vector<double>& times, const Topo
   return s;
 }
 
+namespace {
+
+// The columns read_report fills, in FrameRow order. Found by name in the
+// header, so that a report with more columns still reads.
+constexpr const char* kReadColumns[12] = {"frame",          "time",          "rest_volume",     "target_volume",
+                                          "skinned_volume", "corrected_volume", "skinned_drift", "corrected_drift",
+                                          "exact_volume",   "exact_drift",   "max_displacement", "rms_displacement"};
+
+std::vector<std::string_view> split_fields(std::string_view line) {
+  std::vector<std::string_view> fields;
+  size_t from = 0;
+  for (size_t i = 0; i <= line.size(); ++i)
+    if (i == line.size() || line[i] == ',') {
+      fields.push_back(line.substr(from, i - from));
+      from = i + 1;
+    }
+  return fields;
+}
+
+struct ReportParser {
+  const std::string& path;
+  size_t line = 0;
+  size_t columns = 0;
+  size_t column_of[12] = {};
+
+  [[noreturn]] void fail(const std::string& what) const {
+    throw InputError(path, "line " + std::to_string(line), what);
+  }
+  void header(std::string_view text) {
+    const std::vector<std::string_view> names = split_fields(text);
+    columns = names.size();
+    for (size_t c = 0; c < 12; ++c) {
+      size_t found = 0;
+      for (size_t i = 0; i < names.size(); ++i)
+        if (names[i] == kReadColumns[c]) column_of[c] = i, ++found;
+      if (found != 1)
+        fail(std::string("not a volskin volume report header (column '") + kReadColumns[c] +
+             (found ? "' appears twice)" : "' is missing)"));
+    }
+  }
+  // A finite number; an empty field is NaN ("not computed") where `optional`.
+  double value(std::string_view f, size_t c, bool optional) const {
+    const std::string name = kReadColumns[c];
+    if (f.empty()) {
+      if (!optional) fail(name + " is empty");
+      return NAN;
+    }
+    double x;
+    const auto r = std::from_chars(f.data(), f.data() + f.size(), x);
+    if (r.ec != std::errc() || r.ptr != f.data() + f.size() || !std::isfinite(x))
+      fail(name + " '" + std::string(f.substr(0, 24)) + "' is not a finite number");
+    return x;
+  }
+  size_t frame_index(std::string_view f) const {
+    size_t k = 0;
+    const auto r = std::from_chars(f.data(), f.data() + f.size(), k);
+    if (f.empty() || f.size() > 12 || r.ec != std::errc() || r.ptr != f.data() + f.size())
+      fail("frame '" + std::string(f.substr(0, 24)) + "' is not a frame number");
+    return k;
+  }
+  FrameRow row(std::string_view text) const {
+    const std::vector<std::string_view> f = split_fields(text);
+    if (f.size() != columns)
+      fail("expected " + std::to_string(columns) + " fields, found " + std::to_string(f.size()));
+    double v[12];
+    for (size_t c = 1; c < 12; ++c) v[c] = value(f[column_of[c]], c, c != 1);
+    FrameRow r;
+    r.frame = frame_index(f[column_of[0]]);
+    r.time = v[1], r.rest_volume = v[2], r.target_volume = v[3], r.skinned_volume = v[4];
+    r.corrected_volume = v[5], r.skinned_drift = v[6], r.corrected_drift = v[7];
+    r.exact_volume = v[8], r.exact_drift = v[9], r.max_displacement = v[10], r.rms_displacement = v[11];
+    return r;
+  }
+};
+
+}  // namespace
+
 std::vector<FrameRow> read_report(const std::string& path) {
   const std::string text = read_file(path);
-  std::istringstream in(text);
-  std::string line;
-  size_t n = 0;
+  ReportParser ps{path};
+  if (text.empty()) throw InputError(path, "", "empty file: not a volskin volume report");
   std::vector<FrameRow> rows;
-  while (std::getline(in, line)) {
-    ++n;
-    if (!line.empty() && line.back() == '\r') line.pop_back();
-    if (n == 1) {
-      if (line != report_header()) throw InputError(path, "line 1", "not a volskin volume report header");
+  std::map<size_t, size_t> line_of_frame;
+  size_t from = 0;
+  while (from < text.size()) {
+    size_t to = text.find('\n', from);
+    if (to == std::string::npos) to = text.size();
+    std::string_view line(text.data() + from, to - from);
+    from = to + 1;
+    ++ps.line;
+    if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
+    if (ps.line == 1) {
+      ps.header(line);
       continue;
     }
     if (line.empty()) continue;
-    double f[12];
-    size_t field = 0;
-    const char* p = line.data();
-    const char* end = p + line.size();
-    while (field < 12) {
-      const char* comma = p;
-      while (comma < end && *comma != ',') ++comma;
-      if (comma == p) f[field] = NAN;
-      else {
-        const auto r = std::from_chars(p, comma, f[field]);
-        if (r.ec != std::errc() || r.ptr != comma)
-          throw InputError(path, "line " + std::to_string(n), "field " + std::to_string(field + 1) + " is not a number");
-      }
-      ++field;
-      if (comma == end) break;
-      p = comma + 1;
-    }
-    if (field != 12) throw InputError(path, "line " + std::to_string(n), "expected 12 fields");
-    FrameRow r;
-    r.frame = size_t(f[0]);
-    r.time = f[1], r.rest_volume = f[2], r.target_volume = f[3], r.skinned_volume = f[4];
-    r.corrected_volume = f[5], r.skinned_drift = f[6], r.corrected_drift = f[7];
-    r.exact_volume = f[8], r.exact_drift = f[9], r.max_displacement = f[10], r.rms_displacement = f[11];
-    rows.push_back(r);
+    rows.push_back(ps.row(line));
+    const auto [it, fresh] = line_of_frame.emplace(rows.back().frame, ps.line);
+    if (!fresh) ps.fail("frame " + std::to_string(rows.back().frame) + " again (first on line " + std::to_string(it->second) + ")");
   }
   return rows;
 }

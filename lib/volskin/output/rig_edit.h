@@ -7,6 +7,7 @@
 
 #include <tiny_gltf.h>
 
+#include <cmath>
 #include <string>
 #include <utility>
 #include <vector>
@@ -58,9 +59,18 @@ struct EmbeddedImage {
 void merge_buffers_and_images(const tinygltf::Model& input, const std::vector<EmbeddedImage>& images, RigEdit& e);
 /// Each skinned node gets a mesh of its own unless it is the mesh's only user.
 void assign_meshes(const tinygltf::Model& input, const Character& ch, RigEdit& e);
-/// The baked clip's weights channels (merged with an existing one) and the
-/// other animations' weights channels widened with zeros; defaults extended.
+/// The key times of the new targets' weights: target k is 1 at times[k]
+/// (float32 frame times). fade_in / fade_out (NaN: none) are the grid times
+/// just outside a frame selection: there the new weights are 0, so that the
+/// clip plays uncorrected outside the frames baked (a one-frame fade).
+struct WeightKeys {
+  std::vector<float> times;
+  float fade_in = NAN, fade_out = NAN;
+};
+
+/// The baked clip's weights channels (merged with an existing one) and, with
+/// `widen_others`, the other animations' weights channels widened with zeros.
 void add_weights_channels(const tinygltf::Model& input, const std::string& input_path, const Character& ch,
-                          int clip, const std::vector<float>& key_times, RigEdit& e);
+                          int clip, const WeightKeys& keys, bool widen_others, RigEdit& e);
 
 }  // namespace volskin

@@ -18,22 +18,29 @@ Interpolation interpolation_of(const std::string& s) {
 }
 
 // Weights of the new targets at time t: hat functions on the key times, 1 at
-// their own key, 0 at the neighbours', clamped outside.
-void hat_weights(const std::vector<float>& keys, double t, float* w) {
-  const size_t n = keys.size();
+// their own key, 0 at the neighbours'. Before the first key and after the
+// last they stay at 1 (clamped) unless a fade time is given (a frame
+// selection inside the clip): then they fall linearly to 0 by that time.
+void hat_weights(const WeightKeys& keys, double t, float* w) {
+  const std::vector<float>& k = keys.times;
+  const size_t n = k.size();
   std::fill(w, w + n, 0.0f);
-  if (t <= keys.front()) {
-    w[0] = 1;
+  auto fade = [](double t, float from, float to) {  // 0 at `from`, 1 at `to`
+    if (std::isnan(from)) return 1.0f;
+    return float(std::clamp((t - double(from)) / (double(to) - double(from)), 0.0, 1.0));
+  };
+  if (t <= k.front()) {
+    w[0] = fade(t, keys.fade_in, k.front());
     return;
   }
-  if (t >= keys.back()) {
-    w[n - 1] = 1;
+  if (t >= k.back()) {
+    w[n - 1] = fade(t, keys.fade_out, k.back());
     return;
   }
-  const size_t k = size_t(std::upper_bound(keys.begin(), keys.end(), float(t)) - keys.begin()) - 1;
-  const double a = (t - double(keys[k])) / (double(keys[k + 1]) - double(keys[k]));
-  w[k] = float(1 - a);
-  w[k + 1] = float(a);
+  const size_t i = size_t(std::upper_bound(k.begin(), k.end(), float(t)) - k.begin()) - 1;
+  const double a = (t - double(k[i])) / (double(k[i + 1]) - double(k[i]));
+  w[i] = float(1 - a);
+  w[i + 1] = float(a);
 }
 
 // The node's existing weights channel in animation `anim` (index `c` in its
@@ -88,8 +95,9 @@ void set_weights_sampler(tinygltf::Animation& a, int c, int node, tinygltf::Anim
 // as before (sampled at the union of the keys), the new ones a hat function
 // per frame. `plain_times` is the key accessor shared by nodes that merge nothing.
 void add_baked_channel(const tinygltf::Model& input, const std::string& input_path, const Instance& inst, int anim,
-                       const std::vector<float>& key_times, int& plain_times, RigEdit& e) {
+                       const WeightKeys& weight_keys, int& plain_times, RigEdit& e) {
   tinygltf::Animation& a = e.m.animations[size_t(anim)];
+  const std::vector<float>& key_times = weight_keys.times;
   const size_t frames = key_times.size();
   const size_t old_count = size_t(inst.morph_target_count), width = old_count + frames;
   int c = -1;
@@ -100,6 +108,8 @@ void add_baked_channel(const tinygltf::Model& input, const std::string& input_pa
   Channel old;
   if (c >= 0) old = read_old_channel(input, input_path, anim, c, old_count, keys);
   for (float t : key_times) keys.push_back(t);
+  for (float t : {weight_keys.fade_in, weight_keys.fade_out})
+    if (!std::isnan(t)) keys.push_back(t);
   std::sort(keys.begin(), keys.end());
   keys.erase(std::unique(keys.begin(), keys.end()), keys.end());
 
@@ -110,7 +120,7 @@ void add_baked_channel(const tinygltf::Model& input, const std::string& input_pa
     if (c >= 0) sample_channel(old, keys[j], old_w.data());
     else old_w = inst.default_weights;
     for (size_t t = 0; t < old_count; ++t) row[t] = float(old_w[t]);
-    hat_weights(key_times, keys[j], row + old_count);
+    hat_weights(weight_keys, keys[j], row + old_count);
   }
   int input_accessor;
   if (c < 0 && plain_times >= 0) {
@@ -167,8 +177,8 @@ void widen_other_animations(const tinygltf::Model& input, const std::string& inp
 }  // namespace
 
 void add_weights_channels(const tinygltf::Model& input, const std::string& input_path, const Character& ch,
-                          int clip, const std::vector<float>& key_times, RigEdit& e) {
-  const size_t frames = key_times.size();
+                          int clip, const WeightKeys& keys, bool widen_others, RigEdit& e) {
+  const size_t frames = keys.times.size();
   int anim = clip;
   if (anim < 0 && frames > 1) {
     tinygltf::Animation a;
@@ -185,9 +195,9 @@ void add_weights_channels(const tinygltf::Model& input, const std::string& input
     }
   } else {
     int plain_times = -1;
-    for (const Instance& inst : ch.instances) add_baked_channel(input, input_path, inst, anim, key_times, plain_times, e);
+    for (const Instance& inst : ch.instances) add_baked_channel(input, input_path, inst, anim, keys, plain_times, e);
   }
-  widen_other_animations(input, input_path, ch, clip, frames, e);
+  if (widen_others) widen_other_animations(input, input_path, ch, clip, frames, e);
 }
 
 }  // namespace volskin

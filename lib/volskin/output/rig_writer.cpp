@@ -9,6 +9,7 @@
 #include "core/strings.h"
 #include "gltf/document.h"
 #include "gltf/images.h"
+#include "output/rig_marker.h"
 #include "volskin/errors.h"
 
 namespace volskin {
@@ -47,8 +48,9 @@ bool keep_uri(const std::string*, const std::string*, const tinygltf::Image*, bo
 
 }  // namespace
 
-RigWriter::RigWriter(const Character& ch, int clip, std::vector<double> times)
-    : input_(document_of(ch).model), ch_(ch), input_path_(document_of(ch).path), clip_(clip), times_(std::move(times)) {
+RigWriter::RigWriter(const Character& ch, int clip, std::vector<double> times, RigFrameSpan span)
+    : input_(document_of(ch).model), ch_(ch), input_path_(document_of(ch).path), clip_(clip), times_(std::move(times)),
+      span_(span) {
   if (times_.empty()) throw std::invalid_argument("RigWriter: no frame times");
   if (clip_ < -1 || clip_ >= int(input_.animations.size()))
     throw std::invalid_argument("RigWriter: animation " + std::to_string(clip_) + " does not exist");
@@ -63,6 +65,10 @@ RigWriter::RigWriter(const Character& ch, int clip, std::vector<double> times)
                                             std::to_string(times_[k]) +
                                             " s are the same float32 key time; use a lower frame rate");
   }
+  for (double t : {span_.time_before, span_.time_after})
+    if (!std::isnan(t) && (float(t) == key_times_.front() || float(t) == key_times_.back()))
+      throw InputError(input_path_, "", "frame times " + std::to_string(t) +
+                                            " s and a selected frame's are the same float32 key time; use a lower frame rate");
   frames_.resize(times_.size());
 
   ImageReader reader(input_, input_path_);
@@ -160,8 +166,16 @@ std::string RigWriter::finish(MorphStorage storage) const {
   assign_meshes(input_, ch_, e);
   add_morph_targets(storage, e);
   extend_defaults(e);
-  add_weights_channels(input_, input_path_, ch_, clip_, key_times_, e);
+  WeightKeys keys{key_times_, float(span_.time_before), float(span_.time_after)};
+  add_weights_channels(input_, input_path_, ch_, clip_, keys, !span_.baked_clip_only, e);
   e.lay_out_pools();
+  int corrected = clip_ >= 0 ? clip_ : e.m.animations.size() > input_.animations.size() ? int(input_.animations.size()) : -1;
+  if (span_.baked_clip_only && corrected >= 0) {
+    // The other animations go (their key data stays in the buffer, unused).
+    e.m.animations = {e.m.animations[size_t(corrected)]};
+    corrected = 0;
+  }
+  write_rig_marker(e.m, {corrected, span_.first_frame, times_});
 
   tinygltf::Buffer merged;
   if (!input_.buffers.empty()) {
@@ -177,6 +191,17 @@ std::string RigWriter::finish(MorphStorage storage) const {
   std::ostringstream out;
   if (!writer.WriteGltfSceneToStream(&e.m, out, false, true)) throw OutputError("cannot serialise the rig .glb");
   return out.str();
+}
+
+std::string rig_clips_note(const Character& ch, int clip, bool baked_clip_only) {
+  const size_t n = ch.clips.size();
+  if (clip < 0 || n < 2 || baked_clip_only) return "";
+  auto name = [&](size_t a) {
+    return ch.clips[a].name.empty() ? "animation " + std::to_string(a) : "'" + ch.clips[a].name + "'";
+  };
+  std::string w = "rig: keeps the input's " + std::to_string(n) + " animations, only " + name(size_t(clip)) + " corrected";
+  if (clip != 0) w += "; viewers play the first, " + name(0) + ", unless told otherwise";
+  return w + ": --rig-clips baked keeps only " + name(size_t(clip));
 }
 
 }  // namespace volskin

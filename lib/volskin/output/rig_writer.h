@@ -30,6 +30,8 @@
 // - asset.generator names volskin.
 // With no animation (clip -1) a single frame is stored with node.weights
 // giving it weight 1; several frames get a new animation "volskin".
+// asset.extras.volskin records the corrected animation and the frame times
+// (rig_marker.h), so that `volskin diff` replays the rig at exactly those.
 //
 // Sizes: the sparse targets cost 16 bytes per non-zero delta (index and
 // value; one 1-element block for a frame without any), the weights channels
@@ -37,6 +39,7 @@
 #pragma once
 
 #include <cstddef>
+#include <cmath>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -51,6 +54,13 @@ class Model;
 
 namespace volskin {
 
+/// Which frames of the clip's grid the rig holds, and what else it keeps.
+struct RigFrameSpan {
+  size_t first_frame = 0;                  // grid index k of times[0]
+  double time_before = NAN, time_after = NAN;  // grid times just outside a frame selection (NaN: none)
+  bool baked_clip_only = false;            // drop the other animations (--rig-clips baked)
+};
+
 class RigWriter {
 public:
   /// `ch` must carry its input document (load_character); both must outlive
@@ -59,7 +69,10 @@ public:
   /// `times`: the frame times t_0 < ... < t_K (frame_times()); frame k becomes
   /// morph target k. Reads the images to embed. Throws InputError when two
   /// frame times round to the same float32 (key times are float32).
-  RigWriter(const Character& ch, int clip, std::vector<double> times);
+  /// `span`: a frame selection (targets for those frames only; outside them
+  /// the weights fade to 0 by span.time_before / time_after, so the clip
+  /// plays uncorrected there) and whether other animations are kept.
+  RigWriter(const Character& ch, int clip, std::vector<double> times, RigFrameSpan span = {});
 
   /// Frame k's bind-space deltas: 3 doubles per Character vertex, Character
   /// order. Stored as float32; only vertices with a non-zero float32 delta
@@ -92,9 +105,15 @@ private:
   int clip_ = -1;
   std::vector<double> times_;
   std::vector<float> key_times_;  // float32(times_)
+  RigFrameSpan span_;
   std::vector<Frame> frames_;
   std::vector<EmbeddedImage> images_;  // per input image; only those not in a bufferView are filled
   std::vector<std::string> warnings_;
 };
+
+/// Only the baked animation carries the correction, and a viewer plays the
+/// first one unless told otherwise: a note saying so when the rig keeps
+/// several animations (`clip` baked, of `ch`'s clips), else "".
+std::string rig_clips_note(const Character& ch, int clip, bool baked_clip_only);
 
 }  // namespace volskin

@@ -1,0 +1,68 @@
+#include "bake_output.h"
+
+#include <cmath>
+#include <cstdio>
+#include <iostream>
+
+namespace cli {
+namespace {
+
+// A drift as a percentage, e.g. "4.13 %", "3.9e-13 %".
+std::string percent(double drift) {
+  char buf[48];
+  std::snprintf(buf, sizeof buf, "%.3g %%", 100 * drift);
+  return buf;
+}
+
+std::string drift_text(const volskin::BakeOptions& o, const volskin::BakeSummary& s) {
+  if (!s.measured_frames) return "drift undefined (no closed part)";
+  const bool correcting = o.correction.method != volskin::CorrectionMethod::None;
+  std::string t = "max |drift| ";
+  if (correcting) t += "skinned " + percent(s.max_abs_skinned_drift) + ", corrected " + percent(s.max_abs_drift);
+  else t += percent(s.max_abs_skinned_drift) + " (plain skinning)";
+  if (o.oracle) t += " (CGAL exact: " + percent(s.max_abs_exact_drift) + ")";
+  return t;
+}
+
+}  // namespace
+
+Progress::Progress(bool enabled, std::string label) : enabled_(enabled), label_(std::move(label)) {}
+
+void Progress::operator()(size_t done, size_t total) {
+  if (!enabled_) return;
+  const auto now = std::chrono::steady_clock::now();
+  if (done != total && now - last_ < std::chrono::milliseconds(100)) return;
+  last_ = now;
+  const double secs = std::chrono::duration<double>(now - start_).count();
+  const double rate = secs > 0 ? double(done) / secs : 0.0;
+  char eta[32] = "";
+  if (done != total && rate > 0) std::snprintf(eta, sizeof eta, ", ETA %.0f s", double(total - done) / rate);
+  std::fprintf(stderr, "\r  %sframe %zu/%zu (%.0f %%), %.1f frames/s%s   ", label_.c_str(), done, total,
+               total ? 100.0 * double(done) / double(total) : 100.0, rate, eta);
+  if (done == total) std::fputc('\n', stderr);
+  std::fflush(stderr);
+}
+
+void print_start(const volskin::BakeSummary& s, const Verbosity& v) {
+  if (!v.warnings()) return;
+  if (!s.verdict.empty()) std::cerr << "note: " << s.verdict << "\n";
+  for (size_t i = 0; i < s.early_warnings && i < s.warnings.size(); ++i) std::cerr << "warning: " << s.warnings[i] << "\n";
+}
+
+void print_end(const volskin::BakeOptions& o, const volskin::BakeSummary& s, const Verbosity& v,
+               const std::string& label) {
+  if (v.warnings())
+    for (size_t i = s.early_warnings; i < s.warnings.size(); ++i) std::cerr << "warning: " << s.warnings[i] << "\n";
+  if (!v.summary()) return;
+  const std::string clip = s.clip_name.empty() ? "" : " of '" + s.clip_name + "'";
+  const bool subset = o.first_frame || o.last_frame != SIZE_MAX || !std::isnan(o.start_time) || !std::isnan(o.end_time);
+  char range[64] = "";
+  if (subset && s.frames) std::snprintf(range, sizeof range, " (frames %zu-%zu)", s.first_frame, s.first_frame + s.frames - 1);
+  const bool rig = o.format == volskin::OutputFormat::Rig;
+  const bool frames = o.format != volskin::OutputFormat::None;
+  std::printf("%sbaked %zu frames%s%s in %.2f s: %s; report %s%s%s\n", label.c_str(), s.frames, clip.c_str(), range,
+              s.seconds, drift_text(o, s).c_str(), s.report_path.c_str(), rig ? ", rig " : frames ? ", frames in " : "",
+              frames ? s.output.c_str() : "");
+}
+
+}  // namespace cli

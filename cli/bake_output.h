@@ -1,0 +1,47 @@
+// What `volskin bake` prints: progress (percent and ETA, on a terminal), the
+// warnings and verdict before the first frame, the per-frame notes and the
+// one-line summary after the last.
+#pragma once
+
+#include <chrono>
+#include <string>
+
+#include "volskin/bake.h"
+
+namespace cli {
+
+/// How much the user asked to see: -q hides progress and the summary, -qq (or
+/// --quiet-warnings) the warnings too. Errors are always printed.
+struct Verbosity {
+  int quiet = 0;
+  bool quiet_warnings = false;
+  bool progress() const { return quiet == 0; }
+  bool summary() const { return quiet == 0; }
+  bool warnings() const { return quiet < 2 && !quiet_warnings; }
+};
+
+/// Progress on stderr when it is a terminal: "frame 120/300 (40 %), 45 frames/s, ETA 4 s".
+class Progress {
+public:
+  Progress(bool enabled, std::string label);
+  void operator()(size_t done, size_t total);
+
+private:
+  bool enabled_;
+  std::string label_;
+  std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now(), last_{};
+};
+
+/// The verdict and the rest-time warnings (summary.warnings before
+/// early_warnings), printed before the first frame.
+void print_start(const volskin::BakeSummary& s, const Verbosity& v);
+
+/// The per-frame notes (the warnings after early_warnings), then the summary
+/// line: frames, max |drift| in percent (skinned, corrected, CGAL exact; no
+/// corrected figure with --correction none; "undefined" without a closed
+/// part), seconds, where the output went. `label` names the input and clip
+/// when several are baked ("" for one).
+void print_end(const volskin::BakeOptions& o, const volskin::BakeSummary& s, const Verbosity& v,
+               const std::string& label);
+
+}  // namespace cli

@@ -1,0 +1,147 @@
+#include "bake/diff_side.h"
+
+#include <tiny_gltf.h>
+
+#include <algorithm>
+#include <filesystem>
+
+#include "bake/rig_replay.h"
+#include "core/frame_list.h"
+#include "core/strings.h"
+#include "gltf/reader.h"
+#include "output/bake_folder.h"
+#include "output/frame_reader.h"
+#include "volskin/errors.h"
+
+namespace fs = std::filesystem;
+
+namespace volskin {
+namespace {
+
+class FrameFiles : public FrameSource {
+public:
+  explicit FrameFiles(std::map<size_t, std::string> files) : files_(std::move(files)) {}
+  std::vector<size_t> frames() const override {
+    std::vector<size_t> ks;
+    for (const auto& [k, path] : files_) ks.push_back(k);
+    return ks;
+  }
+  ObjMesh read(size_t k) const override { return read_frame(files_.at(k)); }
+  std::string describe() const override {
+    const std::string& any = files_.begin()->second;
+    const char* kind = ends_with(any, ".obj") ? "OBJ" : "glb";
+    return files_.size() == 1 ? std::string(kind) + " frame" : std::string(kind) + " frames";
+  }
+
+private:
+  std::map<size_t, std::string> files_;
+};
+
+class RigFrames : public FrameSource {
+public:
+  explicit RigFrames(std::unique_ptr<RigReplay> rig) : rig_(std::move(rig)) {}
+  std::vector<size_t> frames() const override {
+    std::vector<size_t> ks;
+    for (const auto& [k, t] : rig_->frames()) ks.push_back(k);
+    return ks;
+  }
+  ObjMesh read(size_t k) const override { return rig_->frame(k); }
+  std::string describe() const override { return "rig replayed, " + rig_->origin(); }
+
+private:
+  std::unique_ptr<RigReplay> rig_;
+};
+
+std::map<size_t, FrameRow> index_rows(const std::vector<FrameRow>& rows) {
+  std::map<size_t, FrameRow> by_frame;
+  for (const FrameRow& r : rows) by_frame[r.frame] = r;
+  return by_frame;
+}
+
+void read_side_report(const std::string& csv, Side& side) {
+  require_regular_file(csv);
+  side.report = index_rows(read_report(csv));
+  side.has_report = true;
+  if (side.report.empty()) throw InputError(csv, "", "has a header but no rows: not a finished bake's report");
+}
+
+// A .glb/.gltf with a skin is a rig, replayed; otherwise a static frame.
+std::unique_ptr<FrameSource> open_gltf(const std::string& path, const Side& side) {
+  tinygltf::Model model;
+  read_gltf_model(path, model);
+  if (model.skins.empty()) return std::make_unique<FrameFiles>(std::map<size_t, std::string>{{0, path}});
+  std::map<size_t, double> times;
+  for (const auto& [k, r] : side.report) times[k] = r.time;
+  return std::make_unique<RigFrames>(std::make_unique<RigReplay>(model, path, side.has_report ? &times : nullptr));
+}
+
+// The report and the frames of one folder describe the same frames; where
+// they do not, the folder is incomplete (a frame file removed, a row edited).
+void check_rows_match_frames(const std::string& dir, Side& side) {
+  if (!side.geometry || !side.has_report) return;
+  const std::vector<size_t> ks = side.geometry->frames();
+  std::vector<size_t> no_row, no_frame;
+  for (size_t k : ks)
+    if (!side.report.count(k)) no_row.push_back(k);
+  for (const auto& [k, r] : side.report)
+    if (!std::binary_search(ks.begin(), ks.end(), k)) no_frame.push_back(k);
+  const std::string csv = (fs::path(dir) / kReportFileName).string();
+  if (!no_row.empty())
+    side.problems.push_back(csv + " has no row for " + frame_list(no_row) + " of the folder's " + side.geometry->describe());
+  if (!no_frame.empty())
+    side.problems.push_back(csv + " has rows for " + frame_list(no_frame) + " that the folder's " +
+                            side.geometry->describe() + " lack");
+}
+
+std::vector<std::string> rig_files(const std::string& dir) {
+  std::vector<std::string> glbs;
+  std::error_code ec;
+  for (const auto& e : fs::directory_iterator(dir, ec)) {
+    const std::string name = e.path().filename().string();
+    if (name.rfind("frame_", 0) != 0 && name[0] != '.' && (ends_with(name, ".glb") || ends_with(name, ".gltf")))
+      glbs.push_back(e.path().string());
+  }
+  if (ec) throw InputError(dir, "", "cannot read folder: " + ec.message());
+  std::sort(glbs.begin(), glbs.end());
+  return glbs;
+}
+
+Side open_folder(const std::string& path) {
+  Side side;
+  side.path = path;
+  const fs::path csv = fs::path(path) / kReportFileName;
+  std::error_code ec;
+  if (fs::exists(fs::symlink_status(csv, ec))) read_side_report(csv.string(), side);
+  std::map<size_t, std::string> frames = list_frame_files(path, {".obj", ".glb"});
+  if (!frames.empty()) {
+    side.geometry = std::make_unique<FrameFiles>(std::move(frames));
+  } else if (const std::vector<std::string> rigs = rig_files(path); rigs.size() == 1) {
+    require_regular_file(rigs[0]);
+    side.geometry = open_gltf(rigs[0], side);
+  } else if (rigs.size() > 1) {
+    throw InputError(path, "", "holds " + std::to_string(rigs.size()) + " .glb/.gltf files (" +
+                                   fs::path(rigs[0]).filename().string() + ", " +
+                                   fs::path(rigs[1]).filename().string() + "...): which is the rig?");
+  }
+  if (!side.geometry && !side.has_report)
+    throw InputError(path, "", "no frame_NNNN.obj/.glb files, rig .glb or volume.csv: not a volskin bake folder");
+  check_rows_match_frames(path, side);
+  return side;
+}
+
+}  // namespace
+
+Side open_side(const std::string& path) {
+  std::error_code ec;
+  if (fs::is_directory(path, ec)) return open_folder(path);
+  require_regular_file(path);
+  Side side;
+  side.path = path;
+  if (ends_with(path, ".csv")) read_side_report(path, side);
+  else if (ends_with(path, ".glb") || ends_with(path, ".gltf")) side.geometry = open_gltf(path, side);
+  else if (ends_with(path, ".obj")) side.geometry = std::make_unique<FrameFiles>(std::map<size_t, std::string>{{0, path}});
+  else throw InputError(path, "", "not a bake folder, report (.csv), frame (.obj, .glb) or rig (.glb, .gltf)");
+  return side;
+}
+
+}  // namespace volskin

@@ -1,0 +1,110 @@
+#include "output/obj_materials.h"
+
+#include <tiny_gltf.h>
+
+#include <filesystem>
+#include <map>
+#include <set>
+
+#include "core/file_util.h"
+#include "core/float_format.h"
+#include "gltf/document.h"
+#include "gltf/images.h"
+
+namespace volskin {
+namespace {
+
+const char* extension_for(const std::string& mime) {
+  if (mime == "image/png") return "png";
+  if (mime == "image/jpeg") return "jpg";
+  if (mime == "image/webp") return "webp";
+  if (mime == "image/ktx2") return "ktx2";
+  return "bin";
+}
+
+// MTL names are single tokens: white space and control characters become '_'.
+std::string mtl_name(const std::string& name, int index, std::set<std::string>& used) {
+  std::string s;
+  for (char c : name) s += (unsigned char)c <= ' ' ? '_' : c;
+  if (s.empty()) s = "material_" + std::to_string(index);
+  std::string unique = s;
+  for (int n = 2; used.count(unique); ++n) unique = s + "_" + std::to_string(n);
+  used.insert(unique);
+  return unique;
+}
+
+// The file of image `i` in `dir` ("" when it cannot be read), written once.
+class TextureFiles {
+public:
+  TextureFiles(const GltfDocument& doc, std::string dir) : reader_(doc.model, doc.path), dir_(std::move(dir)) {}
+  std::string file(int i, std::string& problem) {
+    if (const auto it = names_.find(i); it != names_.end()) return it->second;
+    ImageBytes b;
+    if (!reader_.read(size_t(i), b, problem)) return names_[i] = "";
+    const std::string name = "texture_" + std::to_string(i) + "." + extension_for(b.mime_type);
+    write_file_atomic((std::filesystem::path(dir_) / name).string(), b.bytes);
+    return names_[i] = name;
+  }
+
+private:
+  ImageReader reader_;
+  std::string dir_;
+  std::map<int, std::string> names_;
+};
+
+void append_material(const tinygltf::Model& model, int m, const std::string& name, TextureFiles& textures,
+                     std::string& mtl, std::vector<std::string>& warnings) {
+  const tinygltf::PbrMetallicRoughness& pbr = model.materials[size_t(m)].pbrMetallicRoughness;
+  const std::vector<double>& c = pbr.baseColorFactor;
+  mtl += "newmtl " + name + "\nKd";
+  for (size_t k = 0; k < 3; ++k) {
+    mtl += ' ';
+    append_double(mtl, k < c.size() ? c[k] : 1.0);
+  }
+  mtl += '\n';
+  if (c.size() == 4 && c[3] < 1) {
+    mtl += "d ";
+    append_double(mtl, c[3]);
+    mtl += '\n';
+  }
+  const int t = pbr.baseColorTexture.index;
+  if (t < 0) return;
+  std::string problem = "no such texture";
+  const int image = size_t(t) < model.textures.size() ? model.textures[size_t(t)].source : -1;
+  const std::string file = image >= 0 && size_t(image) < model.images.size() ? textures.file(image, problem) : "";
+  if (file.empty())
+    warnings.push_back("obj frames: materials[" + std::to_string(m) + "] '" + name + "' has no map_Kd: " + problem);
+  else
+    mtl += "map_Kd " + file + "\n";
+}
+
+}  // namespace
+
+ObjMaterials write_obj_materials(const Character& ch, const std::string& dir, std::vector<std::string>& warnings) {
+  ObjMaterials out;
+  out.usemtl.assign(ch.primitives.size(), "");
+  if (!ch.document) return out;
+  const tinygltf::Model& model = ch.document->model;
+  std::map<int, std::string> names;  // glTF material -> MTL name, in first-use order of the primitives
+  std::vector<int> order;
+  std::set<std::string> used;
+  for (size_t p = 0; p < ch.primitives.size(); ++p) {
+    const PrimitiveRange& r = ch.primitives[p];
+    const int m = model.meshes[size_t(r.mesh)].primitives[size_t(r.primitive)].material;
+    if (m < 0 || size_t(m) >= model.materials.size()) continue;
+    if (!names.count(m)) {
+      names[m] = mtl_name(model.materials[size_t(m)].name, m, used);
+      order.push_back(m);
+    }
+    out.usemtl[p] = names[m];
+  }
+  if (order.empty()) return out;
+  TextureFiles textures(*ch.document, dir);
+  std::string mtl = "# volskin: base colour of the glTF materials (OBJ has no PBR)\n";
+  for (int m : order) append_material(model, m, names[m], textures, mtl, warnings);
+  out.mtllib = "materials.mtl";
+  write_file_atomic((std::filesystem::path(dir) / out.mtllib).string(), mtl);
+  return out;
+}
+
+}  // namespace volskin

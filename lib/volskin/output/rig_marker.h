@@ -1,0 +1,36 @@
+// What a volskin rig says about itself: which animation carries the
+// correction and at which frames, kept in asset.extras.volskin so that a diff
+// (or any tool) replays the rig at exactly the baked frame times.
+//
+//   "asset": {"extras": {"volskin": {"clip": 0, "first_frame": 10, "times": [0.333..., ...]}}}
+//
+// clip: the corrected animation's index in the rig (-1: the file has none, the
+// one frame is the default pose); first_frame: the grid index k of times[0]
+// (frame first_frame + i is at times[i]); times: t_k in seconds, as doubles.
+#pragma once
+
+#include <cstddef>
+#include <string>
+#include <vector>
+
+namespace tinygltf {
+class Model;
+}
+
+namespace volskin {
+
+struct RigMarker {
+  int clip = -1;
+  size_t first_frame = 0;
+  std::vector<double> times;
+};
+
+/// Stores `marker` in model.asset.extras.volskin. Leaves the model as it is
+/// when asset.extras holds something other than an object (returns false).
+bool write_rig_marker(tinygltf::Model& model, const RigMarker& marker);
+
+/// Reads the marker back; false when there is none. Throws InputError (naming
+/// `path` and asset.extras.volskin) when there is one that does not make sense.
+bool read_rig_marker(const tinygltf::Model& model, const std::string& path, RigMarker& marker);
+
+}  // namespace volskin
