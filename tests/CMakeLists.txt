@@ -19,6 +19,8 @@ add_executable(volskin_tests
   output/vat_layout_test.cpp
   bake/bake_test.cpp
   bake/diff_test.cpp
+  bake/diff_input_test.cpp
+  bake/diff_rig_test.cpp
   cli/cli_test.cpp
   cli/cli_gltf_test.cpp
 )
