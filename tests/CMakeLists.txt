@@ -21,6 +21,8 @@ add_executable(volskin_tests
   bake/diff_test.cpp
   bake/diff_input_test.cpp
   bake/diff_rig_test.cpp
+  bake/bake_warnings_test.cpp
+  bake/frame_selection_test.cpp
   cli/cli_test.cpp
   cli/cli_gltf_test.cpp
 )

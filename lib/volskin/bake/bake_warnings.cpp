@@ -26,10 +26,11 @@ std::string num(double x) {
 }
 
 // The part that matters most in a group: the largest (by |volume| when
-// closed, by triangles when open).
+// closed, by triangles and then area when open).
 const Component* largest(const std::vector<const Component*>& parts) {
   return *std::max_element(parts.begin(), parts.end(), [](const Component* a, const Component* b) {
-    return a->closed ? std::abs(a->rest_volume) < std::abs(b->rest_volume) : a->triangle_count < b->triangle_count;
+    if (a->closed) return std::abs(a->rest_volume) < std::abs(b->rest_volume);
+    return a->triangle_count != b->triangle_count ? a->triangle_count < b->triangle_count : a->rest_area < b->rest_area;
   });
 }
 
