@@ -25,6 +25,7 @@ add_executable(volskin_tests
   bake/frame_selection_test.cpp
   cli/cli_test.cpp
   cli/cli_gltf_test.cpp
+  cli/cli_everyday_test.cpp
 )
 # White-box tests: the library's private headers and dependencies too.
 target_include_directories(volskin_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/lib/volskin)
