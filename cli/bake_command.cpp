@@ -188,7 +188,10 @@ int bake_job(const volskin::Character& ch, const BakeArgs& a, volskin::BakeOptio
   print_end(o, s, v, label);
   if (golden.empty()) return 0;
   const volskin::DiffResult r = volskin::diff_bakes(golden, o.output_dir.empty() ? o.report_path : o.output_dir, a.check);
-  if (v.summary()) print_diff(r, a.check);
+  if (v.summary()) {
+    if (!label.empty()) std::printf("%scheck against %s:\n", label.c_str(), golden.c_str());
+    print_diff(r, a.check);
+  }
   return r.within_tolerance ? 0 : 1;
 }
 

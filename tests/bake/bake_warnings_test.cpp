@@ -34,6 +34,13 @@ Character boxes(int closed, int open, double s) {
   return ch;
 }
 
+BakeOptions report_only(const std::string& name) {
+  BakeOptions opt;
+  opt.output_dir = test::scratch_dir(name);
+  opt.format = OutputFormat::None;
+  return opt;
+}
+
 size_t count_with(const std::vector<std::string>& lines, const std::string& what) {
   return size_t(std::count_if(lines.begin(), lines.end(), [&](const std::string& l) { return l.find(what) != std::string::npos; }));
 }
@@ -42,9 +49,7 @@ size_t count_with(const std::vector<std::string>& lines, const std::string& what
 
 TEST_CASE("warnings are grouped: one line per kind with a count and the largest part") {
   const Character ch = boxes(5, 4, 1.5);
-  BakeOptions opt;
-  opt.output_dir = test::scratch_dir("warn_grouped");
-  opt.format = OutputFormat::None;
+  BakeOptions opt = report_only("warn_grouped");
   const BakeSummary s = bake(ch, opt);
   CHECK(count_with(s.warnings, "open") == 1);
   CHECK(count_with(s.warnings, "4 open parts left uncorrected") == 1);
@@ -67,9 +72,7 @@ TEST_CASE("warnings are grouped: one line per kind with a count and the largest 
 
 TEST_CASE("a part rigidly bound to one joint needs correcting where the target does not scale with the joint") {
   const Character ch = boxes(3, 0, 0.8);
-  BakeOptions opt;
-  opt.output_dir = test::scratch_dir("warn_rigid_bind");
-  opt.format = OutputFormat::None;
+  BakeOptions opt = report_only("warn_rigid_bind");
   opt.reference = ReferenceVolume::Bind;
   const BakeSummary s = bake(ch, opt);
   CHECK(s.verdict.empty());
@@ -80,9 +83,7 @@ TEST_CASE("a part rigidly bound to one joint needs correcting where the target d
 
 TEST_CASE("per-frame notes are summarised at the end, one line per reason over every part") {
   const Character ch = boxes(3, 0, 0.2);  // volume 0.008 of the bind volume: beyond --max-change
-  BakeOptions opt;
-  opt.output_dir = test::scratch_dir("warn_skips");
-  opt.format = OutputFormat::None;
+  BakeOptions opt = report_only("warn_skips");
   opt.reference = ReferenceVolume::Bind;
   opt.correction.weighting = Weighting::Uniform;
   const BakeSummary s = bake(ch, opt);
@@ -95,9 +96,7 @@ TEST_CASE("per-frame notes are summarised at the end, one line per reason over e
 
 TEST_CASE("on_start sees the rest-time warnings and the verdict before the first frame") {
   const Character ch = load_character(test::testdata("creature.gltf"));
-  BakeOptions opt;
-  opt.output_dir = test::scratch_dir("warn_on_start");
-  opt.format = OutputFormat::None;
+  BakeOptions opt = report_only("warn_on_start");
   size_t calls = 0, frames_done_at_start = 99, warnings_at_start = 0;
   size_t done_so_far = 0;
   opt.on_start = [&](const BakeSummary& s) {
@@ -118,9 +117,7 @@ TEST_CASE("on_start sees the rest-time warnings and the verdict before the first
 
 TEST_CASE("no closed part: a verdict up front and no drift figure") {
   const Character ch = boxes(0, 2, 1.5);
-  BakeOptions opt;
-  opt.output_dir = test::scratch_dir("warn_no_closed");
-  opt.format = OutputFormat::None;
+  BakeOptions opt = report_only("warn_no_closed");
   const BakeSummary s = bake(ch, opt);
   CHECK(s.verdict.find("no closed part") != std::string::npos);
   CHECK(s.measured_frames == 0);

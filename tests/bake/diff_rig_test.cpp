@@ -59,7 +59,7 @@ TEST_CASE("diff of rigs: axis vs normal correction differ, the same options agre
   }
 }
 
-TEST_CASE("the rig records its corrected clip and frame times; without them a rig replays its first clip at 30 fps") {
+TEST_CASE("the rig records its corrected clip and frame times, without them a rig replays its first clip at 30 fps") {
   const std::string dir = bake_to(test::testdata("features/multi_anim.gltf"), "drig_marker", "--format rig --animation jump --frames 3:9");
   const std::string rig = dir + "/multi_anim.glb";
   tinygltf::Model model;

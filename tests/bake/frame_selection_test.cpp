@@ -22,11 +22,16 @@ using namespace volskin;
 
 namespace {
 
-BakeSummary bake_into(const Character& ch, const std::string& name, OutputFormat f, size_t first, size_t last,
-                      ReferenceVolume reference = ReferenceVolume::Scaled) {
+BakeOptions options_for(const std::string& name, OutputFormat f) {
   BakeOptions opt;
   opt.output_dir = test::scratch_dir(name);
   opt.format = f;
+  return opt;
+}
+
+BakeSummary bake_into(const Character& ch, const std::string& name, OutputFormat f, size_t first, size_t last,
+                      ReferenceVolume reference = ReferenceVolume::Scaled) {
+  BakeOptions opt = options_for(name, f);
   opt.first_frame = first;
   opt.last_frame = last;
   opt.reference = reference;
@@ -73,11 +78,9 @@ TEST_CASE("frames baked in chunks are the whole bake's files and rows, bit for b
   }
 }
 
-TEST_CASE("frames by time select the grid frames in [start, end]; bad selections are refused by name") {
+TEST_CASE("frames by time select the grid frames in [start, end], bad selections are refused by name") {
   const Character ch = load_character(test::testdata("elbow.gltf"));  // 1 s at 30 fps: 31 frames
-  BakeOptions opt;
-  opt.output_dir = test::scratch_dir("sel_time");
-  opt.format = OutputFormat::None;
+  BakeOptions opt = options_for("sel_time", OutputFormat::None);
   opt.start_time = 0.5;
   opt.end_time = 0.75;
   const BakeSummary s = bake(ch, opt);
@@ -106,9 +109,7 @@ TEST_CASE("frames by time select the grid frames in [start, end]; bad selections
 
 TEST_CASE("a rig of a frame selection holds targets for those frames and plays plain skinning outside them") {
   const Character ch = load_character(test::testdata("elbow.gltf"));
-  BakeOptions opt;
-  opt.output_dir = test::scratch_dir("sel_rig");
-  opt.format = OutputFormat::Rig;
+  BakeOptions opt = options_for("sel_rig", OutputFormat::Rig);
   opt.first_frame = 10;
   opt.last_frame = 20;
   const BakeSummary s = bake(ch, opt);

@@ -59,7 +59,7 @@ TEST_CASE("CLI: a misspelled flag gets a suggestion, an unknown command names it
   CHECK(out.find("--frames") != std::string::npos);
 }
 
-TEST_CASE("CLI: -q hides progress and the summary but not warnings; -qq and --quiet-warnings hide those too") {
+TEST_CASE("CLI: -q hides progress and the summary but not warnings, -qq and --quiet-warnings hide those too") {
   const std::string creature = "\"" + test::testdata("creature.gltf") + "\"";
   const std::string dir = test::scratch_dir("cli_quiet");
   std::string out;
@@ -167,7 +167,7 @@ TEST_CASE("CLI info --json holds the same content as the text, --summary a few l
   CHECK(test::run_cli("info --json --summary \"" + test::testdata("creature.gltf") + "\"") == 2);
 }
 
-TEST_CASE("CLI: OBJ frames carry materials (mtllib, usemtl, the .mtl and its texture); coordinates and faces unchanged") {
+TEST_CASE("CLI: OBJ frames carry materials (mtllib, usemtl, the .mtl and its texture), coordinates and faces unchanged") {
   const std::string dir = test::scratch_dir("cli_mtl");
   nlohmann::json j = nlohmann::json::parse(volskin::read_file(test::testdata("elbow.gltf")));
   j["materials"] = {{{"name", "skin tone"},
