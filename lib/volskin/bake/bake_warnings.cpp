@@ -96,7 +96,6 @@ void add_topology_warnings(const Character& ch, const Topology& topo, const Warn
     out.push_back(std::to_string(inside_out.size()) + " closed parts are inside out (negative volume; largest: " +
                   largest(inside_out)->label + "); their signed volumes are kept");
   open_warning(open, ctx.correcting, ctx.close_holes, out);
-  if (topo.closed_components.empty()) out.push_back("no closed component: volumes and drifts are left empty");
   if (topo.degenerate_triangles)
     out.push_back(std::to_string(topo.degenerate_triangles) +
                   " degenerate triangles (a repeated vertex after welding) carry no volume");

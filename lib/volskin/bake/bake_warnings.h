@@ -21,8 +21,8 @@ struct WarningContext {
   bool close_holes = false;  // holes were capped where possible
 };
 
-/// Rest-mesh notes (capped holes, inside-out and open parts, no closed part,
-/// degenerate triangles) and the loader's warnings (identical ones once, with
+/// Rest-mesh notes (capped holes, inside-out and open parts, degenerate
+/// triangles; no closed part is the verdict's, bake_verdict) and the loader's warnings (identical ones once, with
 /// a count), appended to `out`. Throws InputError on an open part when strict.
 void add_topology_warnings(const Character& ch, const Topology& topo, const WarningContext& ctx,
                            std::vector<std::string>& out);

@@ -20,8 +20,12 @@ const FrameRow* row_for(const Side& s, size_t k) {
   return it == s.report.end() ? nullptr : &it->second;
 }
 
-// The volume a report row stands for: the exact one when it was computed.
-double row_volume(const FrameRow& r) { return std::isnan(r.exact_volume) ? r.corrected_volume : r.exact_volume; }
+// The volume a report row stands for: the exact one when it was computed;
+// none where the drift is undefined (no closed part: the sums are 0).
+double row_volume(const FrameRow& r) {
+  if (std::isnan(r.corrected_drift) && std::isnan(r.exact_drift)) return NAN;
+  return std::isnan(r.exact_volume) ? r.corrected_volume : r.exact_volume;
+}
 double row_drift(const FrameRow& r) { return std::isnan(r.exact_drift) ? r.corrected_drift : r.exact_drift; }
 
 std::string side_kind(const Side& s) { return s.geometry ? s.geometry->describe() : "report"; }
@@ -185,7 +189,8 @@ DiffResult diff_bakes(const std::string& a_path, const std::string& b_path, cons
     throw InputError(a_path, "", "nothing to compare with " + b_path + " (one side has only frames, the other only a report)");
   result.a_kind = side_kind(a), result.b_kind = side_kind(b);
   result.positions_compared = cmp.geometry;
-  if (!cmp.geometry) result.not_compared = std::string(a.geometry ? "B" : "A") + " is a report alone";
+  if (!cmp.geometry)
+    result.not_compared = !a.geometry && !b.geometry ? "both are reports" : std::string(a.geometry ? "B" : "A") + " is a report alone";
   for (const Side* s : {&a, &b})
     for (const std::string& p : s->problems) result.differences.push_back(p);
   Classes classes;
