@@ -63,7 +63,8 @@ void prepare_output_dir(const std::string& dir, bool force) {
         const std::string name = e.path().filename().string();
         const bool frame = name.rfind("frame_", 0) == 0;
         const bool temp = name.size() > 1 && name[0] == '.' && name.find(".tmp") != std::string::npos;
-        if ((frame || temp) && e.is_regular_file()) fs::remove(e.path(), ec);
+        const bool materials = name == "materials.mtl" || name.rfind("texture_", 0) == 0;  // OBJ frames' (obj_materials.h)
+        if ((frame || temp || materials) && e.is_regular_file()) fs::remove(e.path(), ec);
       }
     }
     return;

@@ -24,7 +24,8 @@ bool parse_frame_file_name(const std::string& name, size_t& k, std::initializer_
 std::map<size_t, std::string> list_frame_files(const std::string& dir, std::initializer_list<const char*> extensions);
 
 /// Creates `dir` if needed. Throws OutputError when it exists and is not empty
-/// unless `force`; with `force`, removes earlier frame files and temporaries.
+/// unless `force`; with `force`, removes earlier frame files, OBJ materials
+/// (materials.mtl, texture_*) and temporaries.
 void prepare_output_dir(const std::string& dir, bool force);
 
 }  // namespace volskin
