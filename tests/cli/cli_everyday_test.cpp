@@ -198,6 +198,10 @@ TEST_CASE("CLI: OBJ frames carry materials (mtllib, usemtl, the .mtl and its tex
   CHECK(lines_starting(plain, "mtllib") == 0);
   CHECK(lines_starting(plain, "o elbow_mesh") == 1);
   CHECK_FALSE(fs::exists(dir + "/plain/materials.mtl"));
+  // A re-bake with --force leaves no stale materials behind.
+  REQUIRE(test::run_cli("bake " + elbow() + " -qq --force -o \"" + dir + "/out\"") == 0);
+  CHECK_FALSE(fs::exists(dir + "/out/materials.mtl"));
+  CHECK_FALSE(fs::exists(dir + "/out/texture_0.png"));
 }
 
 TEST_CASE("CLI --format rig: names as the input, --rig-clips baked keeps only the corrected clip") {
