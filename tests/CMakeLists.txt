@@ -48,3 +48,8 @@ add_test(NAME make_testdata_check_names_changed_missing_extra_files
 # Picture script (scripts/render_compare.py): skipped where matplotlib is missing.
 add_test(NAME render_compare COMMAND "${PROJECT_SOURCE_DIR}/scripts/test_render_compare.sh")
 set_tests_properties(render_compare PROPERTIES SKIP_REGULAR_EXPRESSION "SKIPPED:")
+
+# ctest runs each doctest case by name, and a ';' in a name splits it into a
+# filter that matches nothing (the case would silently not run).
+add_test(NAME test_names_are_ctest_safe
+         COMMAND sh -c "! '$<TARGET_FILE:volskin_tests>' --list-test-cases --no-version | grep -n ';'")

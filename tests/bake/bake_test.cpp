@@ -128,7 +128,7 @@ TEST_CASE("the Khronos characters load with the published counts and close after
   }
 }
 
-TEST_CASE("every Khronos clip bakes; the fast volume agrees with CGAL to 1e-9 on every frame") {
+TEST_CASE("every Khronos clip bakes, the fast volume agrees with CGAL to 1e-9 on every frame") {
   if (!test::shared_assets_available("Khronos bakes")) return;
   for (const Asset& a : kAssets) {
     const Character ch = load_character(test::asset(a.path));
@@ -144,7 +144,8 @@ TEST_CASE("every Khronos clip bakes; the fast volume agrees with CGAL to 1e-9 on
       const Clip& c = ch.clips[clip];
       CHECK(s.frames == size_t(std::lround((c.end - c.start) * 30)) + 1);
       CHECK(s.rows.front().time == c.start);
-      CHECK(s.rows.back().time == doctest::Approx(c.end).epsilon(1e-12));
+      // t_K = min(t0 + K / F, t1): the clip end itself only when K / F reaches it.
+      CHECK(s.rows.back().time == std::min(c.start + double(s.frames - 1) / 30, c.end));
       for (const FrameRow& r : s.rows) {
         if (!a.closed) {
           CHECK(std::isnan(r.skinned_drift));

@@ -19,7 +19,7 @@ std::string bake(const std::string& name, const std::string& args) {
 }
 }  // namespace
 
-TEST_CASE("diff: identical bakes are within tolerance; corrected vs plain differs") {
+TEST_CASE("diff: identical bakes are within tolerance, corrected vs plain differs") {
   const std::string a = bake("diff_a", ""), b = bake("diff_b", ""), plain = bake("diff_plain", "--correction none");
   std::string out;
   CHECK(test::run_cli("diff \"" + a + "\" \"" + b + "\"", &out) == 0);

@@ -73,7 +73,7 @@ TEST_CASE("CLI bake of the Khronos characters reads back exactly") {
   bake_and_check(test::asset("SimpleSkin/glTF/SimpleSkin.gltf"), test::scratch_dir("cli_ss"), "--fps 5");
 }
 
-TEST_CASE("CLI: --oracle off leaves the exact columns empty; --format none writes no frames") {
+TEST_CASE("CLI: --oracle off leaves the exact columns empty, --format none writes no frames") {
   const std::string dir = test::scratch_dir("cli_fast");
   REQUIRE(test::run_cli("bake \"" + test::testdata("elbow.gltf") + "\" -o \"" + dir + "\" -q --oracle off --format none") == 0);
   const auto rows = read_report(dir + "/volume.csv");

@@ -72,7 +72,7 @@ TEST_CASE("rotation keys slerp along the shortest path") {
   check_vertex(skinned(ch, "", 2.0), 7, -0.366025, 1, 1.366025);
 }
 
-TEST_CASE("node hierarchy: non-joint animated root, a matrix joint, TRS joints; the skinned node's transform is ignored") {
+TEST_CASE("node hierarchy: non-joint animated root, a matrix joint, TRS joints, the skinned node's transform is ignored") {
   const Character ch = feature("hierarchy.gltf");
   CHECK(ch.nodes[1].has_matrix);
   const auto bind = skinned(ch, "", 0.0);

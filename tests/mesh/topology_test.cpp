@@ -36,7 +36,7 @@ TEST_CASE("a seam-split box is open until welded, closed after") {
     for (int k = 0; k < 3; ++k) CHECK(p[v * 3 + k] == topo.welded_rest[topo.weld[v] * 3 + k]);
 }
 
-TEST_CASE("two boxes are two closed components; a missing face makes one open") {
+TEST_CASE("two boxes are two closed components, a missing face makes one open") {
   std::vector<double> p;
   std::vector<uint32_t> t;
   test::box(0, 0, 0, 1, 1, 1, p, t);

@@ -482,7 +482,7 @@ TEST_CASE("CoR centres are bit-identical for any thread count") {
   }
 }
 
-TEST_CASE("Lbs is skin_positions bit for bit; DQS and CoR agree with it on singly bound vertices") {
+TEST_CASE("Lbs is skin_positions bit for bit, DQS and CoR agree with it on singly bound vertices") {
   const Character ch = load_character(test::testdata("creature.gltf"));
   REQUIRE(!ch.clips.empty());
   Pose pose = make_pose(ch);
