@@ -28,6 +28,8 @@ add_library(volskin STATIC
   volskin/gltf_images.cpp
   volskin/glb_sequence.cpp
   volskin/rig_writer.cpp
+  volskin/mesh/exact_sum.cpp
+  volskin/mesh/fast_exact_volume.cpp
   $<TARGET_OBJECTS:volskin_exact>
 )
 target_include_directories(volskin PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

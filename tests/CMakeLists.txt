@@ -14,8 +14,10 @@ add_executable(volskin_tests
   diff_test.cpp
   cli_gltf_test.cpp
   gltf_out_test.cpp
+  mesh/fast_exact_volume_test.cpp
 )
 target_link_libraries(volskin_tests PRIVATE volskin doctest::doctest)
+target_include_directories(volskin_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})  # test_support.h from subfolders
 target_compile_definitions(volskin_tests PRIVATE
   VOLSKIN_TESTDATA="${PROJECT_SOURCE_DIR}/testdata"
   VOLSKIN_SHARED_ASSETS="${PROJECT_SOURCE_DIR}/../shared/assets"
