@@ -194,6 +194,28 @@ TEST_CASE("ExactSum: sums and triple products of random doubles, rounded once, m
   }
 }
 
+TEST_CASE("ExactSum: one value, or a few bits, divided by 6") {
+  // Values with few significant digits: the division must run on below them.
+  std::mt19937_64 rng(8);
+  std::uniform_real_distribution<double> u(-1, 1);
+  for (int i = 0; i < 2000; ++i) {
+    double x;
+    switch (i % 4) {
+      case 0: x = double(int64_t(rng() % 1000) - 500); break;                      // small integers
+      case 1: x = std::ldexp(double(rng() % 64 + 1), int(rng() % 2100) - 1100); break;  // a few bits anywhere
+      case 2: x = std::ldexp(u(rng), int(rng() % 2100) - 1074); break;              // any double
+      default: x = std::ldexp(1.0, int(rng() % 2098) - 1074) * (rng() % 2 ? 3 : -3); break;  // exact thirds
+    }
+    if (!std::isfinite(x)) continue;
+    ExactSum s;
+    s.add(x);
+    INFO("x = " << x);
+    CHECK(is_nearest(s.round_div6(), ET(ET(x) / 6)));
+    CHECK(bits(s.round_div6(Rounding::TowardZero)) == bits(CGAL::to_double(ET(ET(x) / 6))));
+    CHECK(s.round_to_double() == x);
+  }
+}
+
 TEST_CASE("ExactSum: cancellation to zero, ties, subnormal and overflowing results, poisoning") {
   ExactSum s;
   s.add(1e300);

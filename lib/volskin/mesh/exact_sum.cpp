@@ -57,7 +57,7 @@ void ExactSum::clear() {
   if (lo_ == kChunks && hi_ == -1) std::fill(chunk_, chunk_ + kChunks, int64_t(0));  // first use
   lo_ = kChunks;
   hi_ = -1;
-  adds_until_normalize_ = 1 << 30;
+  adds_ = 0;
   poisoned_ = false;
 }
 
@@ -128,95 +128,110 @@ void ExactSum::add_product3(double a, double b, double c) {
 void ExactSum::merge(const ExactSum& other) {
   if (other.poisoned_) poisoned_ = true;
   if (other.hi_ < other.lo_) return;
-  ExactSum o = other;
-  o.normalize();  // digits below 2^32: one more add each
-  for (int i = o.lo_; i <= o.hi_; ++i) chunk_[i] += o.chunk_[i];
-  lo_ = std::min(lo_, o.lo_);
-  hi_ = std::max(hi_, o.hi_);
-  note_add();
+  if (adds_ + other.adds_ + 1 >= kMaxAdds) normalize();
+  if (adds_ + other.adds_ + 1 < kMaxAdds) {
+    // Both chunk bounds add up: (n1 + 1) 2^32 + (n2 + 1) 2^32.
+    for (int i = other.lo_; i <= other.hi_; ++i) chunk_[i] += other.chunk_[i];
+    adds_ += other.adds_ + 1;
+  } else {
+    ExactSum o = other;
+    o.normalize();
+    for (int i = o.lo_; i <= o.hi_; ++i) chunk_[i] += o.chunk_[i];
+    adds_ += 1;
+  }
+  lo_ = std::min(lo_, other.lo_);
+  hi_ = std::max(hi_, other.hi_);
 }
+
+namespace {
+
+// Carries c[lo..hi] upward so that c[lo..hi-1] lie in [0, 2^32) and the top
+// one holds the sign; trims zero chunks. c[hi + 1] must exist and be zero:
+// adds stop two chunks short of the end, and a value below 2^3136 (2^64
+// terms below 2^3072) never carries into the last chunk. Returns the sign.
+int normalize_range(int64_t* c, int& lo, int& hi) {
+  if (hi < lo) return 0;
+  int64_t carry = 0;
+  for (int i = lo; i < hi; ++i) {
+    const int64_t v = c[i] + carry;
+    carry = v >> 32;  // arithmetic shift: floor division by 2^32
+    c[i] = v & int64_t(kMask32);
+  }
+  c[hi] += carry;
+  while (c[hi] >= int64_t(1) << 32 || c[hi] <= -(int64_t(1) << 32)) {
+    const int64_t v = c[hi];
+    c[hi] = v & int64_t(kMask32);
+    c[hi + 1] += v >> 32;
+    ++hi;
+  }
+  while (hi >= lo && c[hi] == 0) --hi;
+  while (lo <= hi && c[lo] == 0) ++lo;
+  if (hi < lo) return 0;
+  return c[hi] < 0 ? -1 : 1;
+}
+
+}  // namespace
 
 void ExactSum::normalize() {
-  adds_until_normalize_ = 1 << 30;
+  adds_ = 0;
   if (hi_ < lo_) return;
-  // Digits lo_ .. hi_-1 into [0, 2^32), carries upward; the top one keeps
-  // the sign. Carries never leave the array: adds stop two chunks short.
-  int64_t carry = 0;
-  for (int i = lo_; i < hi_; ++i) {
-    const int64_t v = chunk_[i] + carry;
-    carry = v >> 32;  // arithmetic shift: floor division by 2^32
-    chunk_[i] = v & int64_t(kMask32);
-  }
-  chunk_[hi_] += carry;
-  while (chunk_[hi_] >= int64_t(1) << 32 || chunk_[hi_] <= -(int64_t(1) << 32)) {
-    const int64_t v = chunk_[hi_];
-    chunk_[hi_] = v & int64_t(kMask32);
-    chunk_[hi_ + 1] += v >> 32;
-    ++hi_;
-  }
-  while (hi_ >= lo_ && chunk_[hi_] == 0) --hi_;
-  while (lo_ <= hi_ && chunk_[lo_] == 0) ++lo_;
-  if (hi_ < lo_) lo_ = kChunks, hi_ = -1;
+  if (normalize_range(chunk_, lo_, hi_) == 0) lo_ = kChunks, hi_ = -1;
 }
 
-int ExactSum::magnitude(uint32_t* digits, int* top) const {
-  ExactSum s = *this;
-  s.normalize();
-  if (s.hi_ < s.lo_) return 0;
-  int sign = 1;
-  if (s.chunk_[s.hi_] < 0) {
-    sign = -1;
-    for (int i = s.lo_; i <= s.hi_; ++i) s.chunk_[i] = -s.chunk_[i];
-    s.normalize();
+int ExactSum::digits_of(uint32_t* d, int* lo, int* top) const {
+  if (poisoned_ || hi_ < lo_) return 0;
+  int64_t c[kChunks];
+  int l = lo_, h = hi_;
+  std::copy(chunk_ + l, chunk_ + h + 1, c + l);
+  c[h + 1] = 0;
+  int sign = normalize_range(c, l, h);
+  if (sign == 0) return 0;
+  if (sign < 0) {
+    for (int i = l; i <= h; ++i) c[i] = -c[i];
+    c[h + 1] = 0;
+    normalize_range(c, l, h);
   }
-  std::fill(digits, digits + kChunks, 0u);
-  for (int i = s.lo_; i <= s.hi_; ++i) digits[i] = uint32_t(s.chunk_[i]);
-  *top = s.hi_;
+  for (int i = l; i <= h; ++i) d[i] = uint32_t(c[i]);
+  *lo = l;
+  *top = h;
   return sign;
 }
 
 int ExactSum::sign() const {
-  if (poisoned_) return 0;
-  ExactSum s = *this;
-  s.normalize();
-  if (s.hi_ < s.lo_) return 0;
-  return s.chunk_[s.hi_] < 0 ? -1 : 1;
+  uint32_t d[kChunks];
+  int lo = 0, top = 0;
+  return digits_of(d, &lo, &top);
 }
 
 bool ExactSum::equals(const ExactSum& other) const {
   if (poisoned_ || other.poisoned_) return false;
-  ExactSum a = *this, b = other;
-  a.normalize();
-  b.normalize();
-  if (a.lo_ != b.lo_ || a.hi_ != b.hi_) return false;
-  for (int i = a.lo_; i <= a.hi_; ++i)
-    if (a.chunk_[i] != b.chunk_[i]) return false;
-  return true;
+  uint32_t a[kChunks], b[kChunks];
+  int alo = 0, atop = 0, blo = 0, btop = 0;
+  const int sa = digits_of(a, &alo, &atop), sb = other.digits_of(b, &blo, &btop);
+  if (sa != sb) return false;
+  if (sa == 0) return true;
+  if (alo != blo || atop != btop) return false;
+  return std::equal(a + alo, a + atop + 1, b + blo);
 }
 
-// digits[0..top] is a magnitude (digits[top] != 0) in units of 2^lsb_exp;
-// `sticky` says a nonzero part lies below digit 0. Rounds once.
-double ExactSum::round_digits(const uint32_t* digits, int top, int sign, bool sticky, int lsb_exp, Rounding mode) {
-  const int b = top_bit(digits[top]);
+// d[lo..top] is a magnitude (d[top] != 0) in units of 2^lsb_exp; `sticky`
+// says a nonzero part lies below d[lo]. Rounds once.
+double ExactSum::round_digits(const uint32_t* d, int lo, int top, int sign, bool sticky, int lsb_exp, Rounding mode) {
+  const int b = top_bit(d[top]);
   const long msb_exp = long(lsb_exp) + long(top) * kChunkBits + b;
   // The 64 bits from the leading one down, and whether anything lies below.
-  uint64_t w = 0;
-  int have = 0;  // bits gathered into w
-  int i = top;
-  {
-    const int n = b + 1;  // bits of the top digit
-    w = uint64_t(digits[i]) << (64 - n);
-    have = n;
-  }
-  for (--i; i >= 0 && have < 64; --i) {
-    const uint64_t d = digits[i];
+  int have = b + 1;  // bits of the top digit
+  uint64_t w = uint64_t(d[top]) << (64 - have);
+  int i = top - 1;
+  for (; i >= lo && have < 64; --i) {
+    const uint64_t x = d[i];
     const int take = std::min(32, 64 - have);
-    w |= (d >> (32 - take)) << (64 - have - take);
-    if (take < 32 && (d & ((uint64_t(1) << (32 - take)) - 1))) sticky = true;
+    w |= (x >> (32 - take)) << (64 - have - take);
+    if (take < 32 && (x & ((uint64_t(1) << (32 - take)) - 1))) sticky = true;
     have += take;
   }
-  for (; i >= 0 && !sticky; --i)
-    if (digits[i]) sticky = true;
+  for (; i >= lo && !sticky; --i)
+    if (d[i]) sticky = true;
 
   if (msb_exp > 1023) return sign * std::numeric_limits<double>::infinity();
   const long lsb = std::max(msb_exp - 52, long(-1074));  // weight of the result's last bit
@@ -234,37 +249,43 @@ double ExactSum::round_digits(const uint32_t* digits, int top, int sign, bool st
   if (mode == Rounding::NearestEven && (rem > half || (rem == half && (sticky || (m & 1))))) ++m;
   // m <= 2^53 and the result is representable, or overflows to inf in
   // NearestEven (exactly what correct rounding asks); ldexp is then exact.
-  const double r = std::ldexp(double(m), int(lsb));
-  return sign * r;
+  return sign * std::ldexp(double(m), int(lsb));
 }
 
 double ExactSum::round_to_double(Rounding mode) const {
   if (poisoned_) return std::numeric_limits<double>::quiet_NaN();
-  uint32_t digits[kChunks];
-  int top = 0;
-  const int sign = magnitude(digits, &top);
+  uint32_t d[kChunks];
+  int lo = 0, top = 0;
+  const int sign = digits_of(d, &lo, &top);
   if (sign == 0) return 0.0;
-  return round_digits(digits, top, sign, false, kLowExp, mode);
+  return round_digits(d, lo, top, sign, false, kLowExp, mode);
 }
 
 double ExactSum::round_div6(Rounding mode) const {
   if (poisoned_) return std::numeric_limits<double>::quiet_NaN();
-  uint32_t digits[kChunks];
-  int top = 0;
-  const int sign = magnitude(digits, &top);
+  uint32_t d[kChunks];
+  int lo = 0, top = 0;
+  const int sign = digits_of(d, &lo, &top);
   if (sign == 0) return 0.0;
-  // S / 6 = (S / 3) * 2^-1. Long division by 3, digit by digit from the top;
-  // the result's last bit weighs at least 2^-1074, far above 2^kLowExp, so a
-  // nonzero remainder only makes the discarded part nonzero (sticky).
+  // S / 6 = (S / 3) * 2^-1. Long division by 3 from the top digit, for five
+  // quotient digits (at least 128 significant bits: more than rounding
+  // needs), continuing into zero digits below `lo` when S has fewer; what is
+  // left -- remainder and lower digits -- only says whether the discarded part
+  // is nonzero (sticky). Five digits reach below 2^kLowExp + 32 only for
+  // values far below the smallest subnormal.
+  const int stop = std::max(0, top - 4);
+  for (int i = stop; i < lo; ++i) d[i] = 0;
   uint64_t r = 0;
-  for (int i = top; i >= 0; --i) {
-    const uint64_t cur = (r << 32) | digits[i];
-    digits[i] = uint32_t(cur / 3);
+  for (int i = top; i >= stop; --i) {
+    const uint64_t cur = (r << 32) | d[i];
+    d[i] = uint32_t(cur / 3);
     r = cur % 3;
   }
-  while (top > 0 && digits[top] == 0) --top;
-  if (digits[top] == 0) return sign * 0.0;  // |S| < 3 units: far below the smallest subnormal
-  return round_digits(digits, top, sign, r != 0, kLowExp - 1, mode);
+  bool sticky = r != 0;
+  for (int i = lo; i < stop && !sticky; ++i) sticky = d[i] != 0;  // digits never divided
+  while (top > stop && d[top] == 0) --top;
+  if (d[top] == 0) return sign * 0.0;  // |S| < 3 units: far below the smallest subnormal
+  return round_digits(d, stop, top, sign, sticky, kLowExp - 1, mode);
 }
 
 }  // namespace volskin

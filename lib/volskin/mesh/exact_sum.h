@@ -19,7 +19,7 @@ enum class Rounding {
 /// Holds any value sum_i c_i * 2^e_i exactly, for terms anywhere in
 /// [2^-3328, 2^3200): every finite double, every product of three finite
 /// doubles (whose exact value lies in [2^-3222, 2^3072)), and sums of up to
-/// 2^64 of them. A non-finite input, or a scaled term outside that range,
+/// 2^64 of them (merged partials count their terms). A non-finite input, or a scaled term outside that range,
 /// poisons the sum: results are then NaN (never a wrong number).
 /// Fixed size (about 1.7 KB), no allocation; copyable.
 class ExactSum {
@@ -69,21 +69,24 @@ public:
 
 private:
   // Chunk i holds a signed count of units 2^(kLowExp + 32 i). Between
-  // normalisations a chunk may exceed 32 bits ("carry-save"); every add adds
-  // less than 2^32 to any chunk, so 2^30 adds keep all chunks below 2^63.
+  // normalisations a chunk may exceed 32 bits ("carry-save"): every add adds
+  // less than 2^32 to any chunk, so after n adds |chunk| < (n + 1) 2^32, and
+  // normalising every 2^30 adds keeps all chunks far below 2^63.
+  static constexpr int64_t kMaxAdds = int64_t(1) << 30;
   // Adds (or subtracts) the integer with 32-bit digits d[0..n) times 2^lsb_exp.
   void add_digits(const uint32_t* d, int n, int lsb_exp, bool negative);
   void normalize();
   void note_add() {
-    if (--adds_until_normalize_ == 0) normalize();
+    if (++adds_ >= kMaxAdds) normalize();
   }
-  // Magnitude as 32-bit digits (normalised copy); returns the sign.
-  int magnitude(uint32_t* digits, int* top) const;
-  static double round_digits(const uint32_t* digits, int top, int sign, bool sticky, int lsb_exp, Rounding mode);
+  // The exact value as sign and magnitude digits d[lo..top] (d[top] != 0),
+  // without changing *this; returns the sign (0: zero, d untouched).
+  int digits_of(uint32_t* d, int* lo, int* top) const;
+  static double round_digits(const uint32_t* d, int lo, int top, int sign, bool sticky, int lsb_exp, Rounding mode);
 
   int64_t chunk_[kChunks];
   int lo_ = kChunks, hi_ = -1;  // chunks that may be nonzero: [lo_, hi_]
-  int adds_until_normalize_ = 1 << 30;
+  int64_t adds_ = 0;            // adds since the last normalisation
   bool poisoned_ = false;
 };
 
