@@ -4,8 +4,9 @@
 //   CGAL    ExactVolume (exact_volume.h): Epeck, PMP::volume, the oracle.
 // The mesh is a generated UV sphere (default 316 x 318: ~100k vertices, ~200k
 // triangles) off the origin, radii perturbed so coordinates are generic
-// doubles; optional glTF characters are measured per closed component as the
-// bake does. Variants run round-robin so machine noise hits them alike; times
+// doubles; it is measured as generated (float and exact only) and welded by
+// build_topology (all three); optional glTF characters are measured per
+// closed component as the bake does. Variants run round-robin so machine noise hits them alike; times
 // are per call, min and median over the repetitions, wall clock and thread CPU.
 // Usage: volskin_bench_exact_volume [SEGMENTS STACKS [CHARACTER.gltf ...]]
 #include <time.h>
@@ -169,6 +170,29 @@ void bench_topology(const char* label, const Topology& topo, int rounds, int cga
               st.fast_blocks, st.careful_blocks, st.integer_blocks);
 }
 
+// The plain arrays as generated (rings in order: better locality than the
+// welded layout build_topology makes), float against the exact kernels only.
+void bench_arrays(const std::vector<double>& p, const std::vector<uint32_t>& t, int rounds) {
+  const size_t nt = t.size() / 3, nv = p.size() / 3;
+  std::printf("generated sphere, arrays in generation order: %zu vertices, %zu triangles\n", nv, nt);
+  std::vector<Variant> vs;
+  vs.emplace_back("float", [&] { return signed_volume(t.data(), nt, p.data()); });
+  std::vector<FastExactVolume> engines;
+  for (VolumeIsa isa : kernels()) engines.emplace_back(Rounding::NearestEven, isa);
+  const TriangleRange all{0, nt};
+  for (FastExactVolume& e : engines)
+    vs.emplace_back(std::string("exact ") + isa_name(e.isa()),
+                    [&] { return e.compute(t.data(), &all, 1, p.data(), nv, nullptr); });
+  measure(vs, rounds);
+  for (const Variant& v : vs)
+    std::printf("  %-16s min %9.3f ms  median %9.3f ms  (cpu min %9.3f ms, %zu runs)  value %.17g\n", v.name.c_str(),
+                v.t.min_wall() * 1e3, v.t.median_wall() * 1e3, v.t.min_cpu() * 1e3, v.t.wall.size(), v.value);
+  for (size_t i = 1; i < vs.size(); ++i)
+    std::printf("  %-16s exact/float %.2f (median %.2f, cpu %.2f)\n", vs[i].name.c_str(),
+                vs[i].t.min_wall() / vs[0].t.min_wall(), vs[i].t.median_wall() / vs[0].t.median_wall(),
+                vs[i].t.min_cpu() / vs[0].t.min_cpu());
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -195,8 +219,9 @@ int main(int argc, char** argv) {
       t.insert(t.end(), {ring(i, j), ring(i + 1, j + 1), ring(i, j + 1)});
     }
   }
+  bench_arrays(p, t, 60);
   const Topology topo = build_topology(rigid(p, t));
-  bench_topology("generated sphere", topo, 60, 10);
+  bench_topology("generated sphere, welded (as the bake sees it)", topo, 60, 10);
   for (int i = 3; i < argc; ++i) bench_topology(argv[i], build_topology(load_character(argv[i])), 400, 10);
   return 0;
 }

@@ -1,12 +1,21 @@
 // Exact signed volume of triangle meshes at about the cost of the floating-point
 // sum: V = 1/6 sum_t p1 . (p2 x p3), with the origin at (0,0,0) and the
 // coordinates exactly as given -- what CGAL computes with Epeck (the sum of
-// CGAL::volume(origin, p1, p2, p3)) -- but without rationals: each triple
-// product is split exactly into four doubles (error-free transformations with
-// fma), the doubles go through a fixed cascade of binned accumulators
-// (error-free Fast2Sum into bins 42 bits apart; Rump-Ogita-Oishi / ReproBLAS
-// style) that is flushed into an exact integer superaccumulator (ExactSum), and
-// the exact sum is rounded once, S / 6 included.
+// CGAL::volume(origin, p1, p2, p3)) -- but without rationals.
+//
+// How: coordinates are scaled by a power of two into (-1, 1); each of the six
+// triple products of a triangle is split exactly into four doubles by fma
+// (a b = h + l, h c = p + e1, l c = p2 + e2); each part goes through two
+// error-free Fast2Sum bins of its size class (fixed-exponent accumulators in
+// the manner of Rump-Ogita-Oishi / ReproBLAS, vectorised over triangles); every
+// block of triangles the bins are flushed as exact integers into an ExactSum,
+// the integer superaccumulator, which rounds once at the end, S / 6 included.
+// Whatever the bins cannot hold is never dropped: a block whose products reach
+// below the last bin is redone with those leftovers added to the ExactSum (or
+// first at its own, smaller scale); one whose nonzero coordinates span more
+// than 306 binades, or all lie below 2^-1023, is summed by exact integer
+// products. So every finite input gives the exact value
+// rounded once; a non-finite coordinate gives NaN.
 #pragma once
 
 #include <cstddef>
@@ -30,6 +39,9 @@ enum class VolumeIsa { Auto, Scalar, Avx2, Avx512 };
 /// Not thread-safe: one per thread.
 class FastExactVolume {
 public:
+  /// `rounding`: NearestEven gives the correctly rounded volume; TowardZero
+  /// gives what CGAL::to_double of the Epeck value gives (ExactVolume's
+  /// numbers, bit for bit).
   explicit FastExactVolume(Rounding rounding = Rounding::NearestEven, VolumeIsa isa = VolumeIsa::Auto);
 
   /// Exact volumes of `range_count` triangle ranges of `triangles` (index
@@ -37,8 +49,9 @@ public:
   /// `vertex_count`). `per_range[i]` gets range i's exact volume rounded once
   /// (may be null); returns the exact sum of the exact range volumes, rounded
   /// once. A range that uses a non-finite coordinate gets NaN, and so does the
-  /// total. Any finite coordinates are handled exactly: huge, tiny and
-  /// subnormal ones go through scaled or integer paths, never lose a bit.
+  /// total; a volume beyond the double range is +-inf. Any finite coordinates
+  /// are handled exactly: huge, tiny and subnormal ones go through scaled or
+  /// integer paths and never lose a bit. Throws nothing.
   double compute(const uint32_t* triangles, const TriangleRange* ranges, size_t range_count, const double* positions,
                  size_t vertex_count, double* per_range);
 
