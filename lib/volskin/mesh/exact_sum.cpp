@@ -108,8 +108,8 @@ void ExactSum::add_product3(double a, double b, double c) {
   uint64_t ma, mb, mc;
   int ea, eb, ec;
   bool na, nb, nc;
-  const bool finite = decompose(a, ma, ea, na) & decompose(b, mb, eb, nb) & decompose(c, mc, ec, nc);
-  if (!finite) {
+  const bool fa = decompose(a, ma, ea, na), fb = decompose(b, mb, eb, nb), fc = decompose(c, mc, ec, nc);
+  if (!(fa && fb && fc)) {
     poisoned_ = true;
     return;
   }

@@ -114,13 +114,21 @@ using T = V::T;
 }  // namespace scalar
 
 #if VOLSKIN_X86_KERNELS
+// Each kernel is compiled for its own instruction set (target regions), and
+// chosen at run time (resolve()).
+#if !defined(__clang__)
 // GCC 12's own intrinsic headers trip -W(maybe-)uninitialized (`__m256d __Y = __Y`).
 #pragma GCC diagnostic push
 #pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
 #pragma GCC diagnostic ignored "-Wuninitialized"
+#endif
 // ---------------------------------------------------------------- AVX2 + FMA
+#if defined(__clang__)
+#pragma clang attribute push(__attribute__((target("avx2,fma"))), apply_to = function)
+#else
 #pragma GCC push_options
 #pragma GCC target("avx2,fma")
+#endif
 namespace avx2 {
 struct V {
   using T = __m256d;
@@ -205,11 +213,19 @@ struct V {
 using T = V::T;
 #include "volskin/mesh/fast_exact_volume_kernel.inc"
 }  // namespace avx2
+#if defined(__clang__)
+#pragma clang attribute pop
+#else
 #pragma GCC pop_options
+#endif
 
 // ---------------------------------------------------------------- AVX-512
+#if defined(__clang__)
+#pragma clang attribute push(__attribute__((target("avx512f,avx512dq,avx512vl,avx2,fma"))), apply_to = function)
+#else
 #pragma GCC push_options
 #pragma GCC target("avx512f,avx512dq,avx512vl,avx2,fma")
+#endif
 namespace avx512 {
 struct V {
   using T = __m512d;
@@ -289,8 +305,12 @@ struct V {
 using T = V::T;
 #include "volskin/mesh/fast_exact_volume_kernel.inc"
 }  // namespace avx512
+#if defined(__clang__)
+#pragma clang attribute pop
+#else
 #pragma GCC pop_options
 #pragma GCC diagnostic pop
+#endif
 #endif  // VOLSKIN_X86_KERNELS
 
 struct Kernel {
