@@ -13,3 +13,8 @@ add_executable(volskin_bench_skinning bench_skinning.cpp)
 target_link_libraries(volskin_bench_skinning PRIVATE volskin)
 target_include_directories(volskin_bench_skinning PRIVATE ${PROJECT_SOURCE_DIR}/lib/volskin)
 target_compile_options(volskin_bench_skinning PRIVATE -Wall -Wextra)
+
+add_executable(volskin_bench_exact_volume bench_exact_volume.cpp)
+target_link_libraries(volskin_bench_exact_volume PRIVATE volskin CGAL::CGAL)
+target_include_directories(volskin_bench_exact_volume PRIVATE ${PROJECT_SOURCE_DIR}/lib/volskin)
+target_compile_options(volskin_bench_exact_volume PRIVATE -Wall -Wextra)

@@ -14,6 +14,8 @@ add_library(volskin STATIC
   volskin/core/float_format.cpp
 
   volskin/mesh/components.cpp
+  volskin/mesh/exact_sum.cpp
+  volskin/mesh/fast_exact_volume.cpp
   volskin/mesh/normals.cpp
   volskin/mesh/topology.cpp
   volskin/mesh/volume.cpp

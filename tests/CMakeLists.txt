@@ -4,6 +4,7 @@ include(${doctest_DIR}/doctest.cmake)
 add_executable(volskin_tests
   main.cpp
   test_support.cpp
+  mesh/fast_exact_volume_test.cpp
   mesh/topology_test.cpp
   mesh/volume_test.cpp
   rig/animation_test.cpp
