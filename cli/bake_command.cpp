@@ -33,7 +33,7 @@ struct Progress {
 struct BakeArgs {
   volskin::BakeOptions options;
   std::string input, format = "obj", rig_storage = "sparse", oracle = "on";
-  std::string correction = "axis", weighting = "joint", reference = "scaled";
+  std::string correction = "axis", weighting = "joint", reference = "scaled", skinning = "lbs", constraint = "part";
   std::string check_golden;
   bool quiet = false;
 };
@@ -54,8 +54,17 @@ void to_options(BakeArgs& a) {
                                                      {"smallest", MorphStorage::Smallest}});
   o.oracle = a.oracle == "on";
   o.correction.method = pick<CorrectionMethod>(
-      a.correction, {{"axis", CorrectionMethod::Axis}, {"normal", CorrectionMethod::Normal}, {"none", CorrectionMethod::None}});
-  o.correction.weighting = pick<Weighting>(a.weighting, {{"joint", Weighting::Joint}, {"uniform", Weighting::Uniform}});
+      a.correction, {{"axis", CorrectionMethod::Axis}, {"normal", CorrectionMethod::Normal},
+                     {"smooth", CorrectionMethod::Smooth}, {"none", CorrectionMethod::None}});
+  o.correction.constraint = pick<volskin::VolumeConstraint>(
+      a.constraint, {{"part", volskin::VolumeConstraint::Part}, {"region", volskin::VolumeConstraint::Region}});
+  o.skinning.method = pick<volskin::SkinningMethod>(a.skinning, {{"lbs", volskin::SkinningMethod::Lbs},
+                                                                 {"dqs", volskin::SkinningMethod::Dqs},
+                                                                 {"cor", volskin::SkinningMethod::Cor}});
+  o.correction.weighting = pick<Weighting>(a.weighting, {{"joint", Weighting::Joint},
+                                                         {"uniform", Weighting::Uniform},
+                                                         {"attribute", Weighting::Attribute},
+                                                         {"joint*attribute", Weighting::JointTimesAttribute}});
   o.reference = pick<ReferenceVolume>(a.reference, {{"scaled", ReferenceVolume::Scaled},
                                                     {"morphed", ReferenceVolume::Morphed},
                                                     {"bind", ReferenceVolume::Bind},
@@ -78,10 +87,26 @@ void add_options(CLI::App* bake, BakeArgs& a) {
   bake->add_option("--oracle", a.oracle, "CGAL exact volume of every frame: on or off (default on)")
       ->check(CLI::IsMember({"on", "off"}));
   bake->add_option("--threads", o.threads, "Worker threads (default: one per core)");
-  bake->add_option("--correction", a.correction, "Volume correction: axis, normal or none (default axis)")
-      ->check(CLI::IsMember({"axis", "normal", "none"}));
-  bake->add_option("--weighting", a.weighting, "Who moves: uniform or joint (default joint)")
-      ->check(CLI::IsMember({"uniform", "joint"}));
+  bake->add_option("--skinning", a.skinning,
+                   "Base skinning under the correction: lbs (glTF's linear blend), dqs (dual quaternions) or cor "
+                   "(optimized centres of rotation); default lbs")
+      ->check(CLI::IsMember({"lbs", "dqs", "cor"}));
+  bake->add_option("--correction", a.correction, "Volume correction: smooth, axis, normal or none (default axis)")
+      ->check(CLI::IsMember({"smooth", "axis", "normal", "none"}));
+  bake->add_option("--mu", o.correction.mu, "Smooth correction: weight of the Laplacian smoothness term (default 10)");
+  bake->add_option("--normal-smoothing", o.correction.normal_smoothing,
+                   "Smooth correction: smoothing iterations of the displacement directions (default 0)");
+  bake->add_option("--constraint", a.constraint,
+                   "Smooth correction: one volume constraint per closed part, or per joint region of a part "
+                   "(region: volume lost at a joint is restored at that joint); default part")
+      ->check(CLI::IsMember({"part", "region"}));
+  bake->add_option("--weighting", a.weighting,
+                   "Who moves: joint (gamma = (1 - w_max^q)^p; default), uniform, attribute (painted per vertex, "
+                   "--gamma-attribute) or joint*attribute (both)")
+      ->check(CLI::IsMember({"uniform", "joint", "attribute", "joint*attribute"}));
+  bake->add_option("--gamma-attribute", o.correction.gamma_attribute,
+                   "The painted weight: a vertex attribute (default _VOLSKIN_GAMMA) or a channel of one (COLOR_0.r); "
+                   "with --weighting attribute or joint*attribute");
   bake->add_option("--p", o.correction.p, "Joint weighting gamma = (1 - w_max^q)^p: exponent p (default 2)");
   bake->add_option("--q", o.correction.q, "Joint weighting exponent q (default 2)");
   bake->add_option("--smooth", o.correction.smooth_iterations,
@@ -95,6 +120,10 @@ void add_options(CLI::App* bake, BakeArgs& a) {
   bake->add_option("--report-components", o.component_report_path, "CSV with one row per frame and closed component");
   bake->add_flag("--close-holes", o.close_holes,
                  "Cap the boundary loops of nearly-closed parts with virtual triangles (CGAL hole filling) so their volume is kept");
+  bake->add_flag("--quality", o.quality,
+                 "Shape measures per frame as extra volume.csv columns: share, idle, roughness, tangential, "
+                 "new_inversions, pop, max_displacement_ratio (README: definitions); costs about a second evaluation "
+                 "per frame");
   bake->add_flag("--strict", o.strict, "Fail when a component is open instead of leaving it uncorrected");
   bake->add_flag("--force", o.force, "Write into a non-empty output folder, replacing earlier frames");
   bake->add_flag("-q,--quiet", a.quiet, "No progress or summary");
@@ -139,6 +168,9 @@ std::string flag_for_option(const std::string& option) {
       {"correction.p/q", "--p/--q"},
       {"correction.smooth_iterations", "--smooth"},
       {"correction.max_change", "--max-change"},
+      {"correction.mu", "--mu"},
+      {"skinning.cor_sigma", "--cor-sigma"},
+      {"skinning.cor_subdivision", "--cor-subdivision"},
   };
   const auto it = flags.find(option);
   return it == flags.end() ? option : it->second;

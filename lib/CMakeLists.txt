@@ -34,11 +34,16 @@ add_library(volskin STATIC
   volskin/gltf/diagnose.cpp
   volskin/gltf/images.cpp
   volskin/gltf/reader.cpp
+  volskin/gltf/vertex_scalar.cpp
 
   volskin/correction/corrector.cpp
   volskin/correction/gamma.cpp
+  volskin/correction/joint_regions.cpp
+  volskin/correction/smooth_system.cpp
   volskin/correction/solve_axis.cpp
   volskin/correction/solve_normal.cpp
+  volskin/correction/solve_smooth.cpp
+  volskin/correction/surface_terms.cpp
   volskin/correction/target_volume.cpp
 
   volskin/output/bake_folder.cpp
@@ -64,11 +69,12 @@ add_library(volskin STATIC
   volskin/bake/frame_evaluator.cpp
   volskin/bake/frame_pool.cpp
   volskin/bake/info.cpp
+  volskin/bake/quality.cpp
   $<TARGET_OBJECTS:volskin_cgal>
 )
 target_include_directories(volskin PUBLIC include PRIVATE volskin)
 # Static library: its private dependencies still reach the final link.
-target_link_libraries(volskin PRIVATE TinyGLTF::TinyGLTF CGAL::CGAL Threads::Threads)
+target_link_libraries(volskin PRIVATE TinyGLTF::TinyGLTF CGAL::CGAL Eigen3::Eigen Threads::Threads)
 # OpenEXR 3.1 (Debian 12 libopenexr-dev) ships a CMake package config;
 # OpenEXR::OpenEXR brings Imath, Iex, IlmThread and zlib. Its headers stay
 # inside lib/volskin/output/*.cpp.

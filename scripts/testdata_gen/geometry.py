@@ -47,7 +47,7 @@ def smoothstep(e0, e1, x):
 CYL_SEG, CYL_RINGS, CYL_R = 24, 41, 0.25
 
 
-def cylinder():
+def cylinder(rings=CYL_RINGS):
     """Closed cylinder along +X, x in [0, 2], radius 0.25, 24 segments, 41 rings.
 
     Vertex layout (1075 vertices):
@@ -55,10 +55,11 @@ def cylinder():
                        j = 24 copies the position/normal of j = 0 bit for bit, u = 1)
       cap0  1025 + j  (j = 0..23, copy of side ring 0 positions, normal -X), 1049 = centre (0,0,0)
       cap1  1050 + j  (j = 0..23, copy of side ring 40 positions, normal +X), 1074 = centre (2,0,0)
-    position(k, j) = (x_k, 0.25 cos(phi_j), 0.25 sin(phi_j)); normal = (0, cos phi, sin phi)."""
+    position(k, j) = (x_k, 0.25 cos(phi_j), 0.25 sin(phi_j)); normal = (0, cos phi, sin phi).
+    `rings` other than 41 makes a longer or shorter tube, x in [0, (rings - 1) / 20], same layout."""
     ring = [cos_sin_deg(15.0 * j) for j in range(CYL_SEG)]
     pos, nrm, uv, ring_of = [], [], [], []
-    for k in range(CYL_RINGS):
+    for k in range(rings):
         x = f32(k / 20.0)
         for j in range(CYL_SEG + 1):
             c, s = ring[j % CYL_SEG]
@@ -66,8 +67,8 @@ def cylinder():
             nrm.append((0.0, f32(c), f32(s)))
             uv.append((f32(j / 24.0), f32(k / 40.0)))
             ring_of.append(k)
-    tris = grid_tris(CYL_RINGS, CYL_SEG + 1)
-    for k, nx in ((0, -1.0), (CYL_RINGS - 1, 1.0)):
+    tris = grid_tris(rings, CYL_SEG + 1)
+    for k, nx in ((0, -1.0), (rings - 1, 1.0)):
         base = len(pos)
         for j in range(CYL_SEG):
             c, s = ring[j]

@@ -13,6 +13,7 @@
 #include "volskin/correction.h"
 #include "volskin/frame_sink.h"
 #include "volskin/report.h"
+#include "volskin/skinning.h"
 
 namespace volskin {
 
@@ -27,10 +28,13 @@ struct BakeOptions {
   bool force = false;              // write into a non-empty output_dir
   bool oracle = true;              // CGAL exact volume of every written frame
   unsigned threads = 0;            // 0: one per hardware thread
+  SkinningOptions skinning;        // the base skinning under the correction (LBS: glTF's own)
   CorrectionOptions correction;    // method None: plain skinning, bit for bit
   ReferenceVolume reference = ReferenceVolume::Scaled;
   bool strict = false;             // an open component is an error
   bool close_holes = false;        // cap nearly-closed parts (virtual triangles, never written)
+  bool quality = false;            // shape measures per frame as extra report columns (bake/quality.h);
+                                   // evaluates the previous frame again for the pop measure
   const std::atomic<bool>* cancel = nullptr;  // set (e.g. from a signal handler) to stop: throws Interrupted
 };
 

@@ -17,11 +17,20 @@ enum class CorrectionMethod {
   None,    // plain skinning
   Axis,    // exact in three passes: x, then y, then z, each a linear problem
   Normal,  // along the vertex normals, linearised and iterated to rounding level
+  Smooth,  // along the normals, min sum rho^2 / gamma + mu |L rho|^2 (a sparse system factored at rest)
+};
+
+/// Which volumes are held (CorrectionMethod::Smooth).
+enum class VolumeConstraint {
+  Part,    // one constraint per closed part
+  Region,  // per joint region of a part, its share of the part's exact deficit (correction/joint_regions.h)
 };
 
 enum class Weighting {
-  Uniform,  // gamma = 1
-  Joint,    // gamma = (1 - w_max^q)^p: vertices near joints move, rigid ones do not
+  Uniform,             // gamma = 1
+  Joint,               // gamma = (1 - w_max^q)^p: vertices near joints move, rigid ones do not
+  Attribute,           // gamma painted per vertex (CorrectionOptions::gamma_attribute), clamped to [0, 1]
+  JointTimesAttribute, // the joint weighting times the painted value
 };
 
 /// The volume each closed component is held to.
@@ -38,6 +47,12 @@ struct CorrectionOptions {
   double p = 2, q = 2;          // joint weighting exponents (README: how they were chosen)
   int smooth_iterations = 0;    // Laplacian smoothing of gamma over the rest mesh
   double max_change = 0.5;      // |dV / V_target| beyond this is refused for that frame
+  double mu = 10;               // Smooth: weight of the Laplacian term (README: how it was chosen)
+  int normal_smoothing = 0;     // Smooth: Jacobi iterations smoothing the displacement directions
+  // Attribute weightings: the painted attribute, e.g. "_VOLSKIN_GAMMA" or
+  // "COLOR_0.r" (gltf/vertex_scalar.h); primitives without it count as 1.
+  std::string gamma_attribute = "_VOLSKIN_GAMMA";
+  VolumeConstraint constraint = VolumeConstraint::Part;  // Smooth: per part or per joint region
 };
 
 /// Checks `options` in library terms. Throws OptionError naming the field
@@ -45,7 +60,9 @@ struct CorrectionOptions {
 void validate(const CorrectionOptions& options);
 
 /// Why a component was not corrected in a frame.
-enum class CorrectionSkip { None, AtTarget, TooLarge, SignFlip, NoFreedom };
+/// Widened: corrected, but over the whole part with uniform weighting, because
+/// the local correction would have turned triangles inside out (Smooth).
+enum class CorrectionSkip { None, AtTarget, TooLarge, SignFlip, NoFreedom, Widened };
 
 /// Everything that depends only on the rest mesh, computed once: gamma per
 /// welded vertex, and per closed component the vertices free to move (gamma >
@@ -62,6 +79,9 @@ public:
   struct Workspace {
     std::vector<double> gradient;  // 3 per welded vertex
     std::vector<double> normal;    // 3 per welded vertex
+    std::vector<double> directions;  // Smooth: free vertices x (regions + 1)
+    std::vector<double> dense;       // Smooth: the regions' small systems
+    std::vector<double> saved;       // Smooth: the free vertices before the step, and the base triangle normals
   };
   Workspace make_workspace() const;
 

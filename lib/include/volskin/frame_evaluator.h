@@ -16,6 +16,7 @@
 namespace volskin {
 
 class ExactVolume;
+class Skinner;
 class TargetVolumes;
 
 struct EvaluatorOptions {
@@ -26,6 +27,9 @@ struct EvaluatorOptions {
   // glb), applied before they are measured; empty: doubles as computed.
   std::function<void(double* positions)> quantize;
   bool bind_deltas = false;     // also map the correction back to bind space (the rig's morph deltas)
+  // The base skinning (rig/skinner.h), null: LBS. Must outlive the evaluator.
+  const Skinner* skinner = nullptr;
+  bool keep_lbs = false;        // keep the plain LBS positions of every frame (lbs_positions())
 };
 
 class FrameEvaluator {
@@ -42,7 +46,11 @@ public:
   /// The frame's output positions (3 per vertex, glTF order) and normals.
   const std::vector<double>& positions() const { return positions_; }
   const std::vector<double>& normals();
-  /// With options.bind_deltas: the correction mapped to bind space
+  /// Plain LBS positions of the last frame (3 per vertex): kept with
+  /// options.keep_lbs, or whenever the base skinning is not LBS and bind
+  /// deltas are wanted (the rig plays over glTF's LBS); empty otherwise.
+  const std::vector<double>& lbs_positions() const { return lbs_; }
+  /// With options.bind_deltas: the final shape's offset from plain LBS mapped to bind space
   /// (bind_space_delta), 3 per vertex, zero where nothing moved.
   const std::vector<double>& bind_deltas() const { return deltas_; }
   /// Vertices of the last frame whose blended skinning matrix was
@@ -53,8 +61,10 @@ public:
   const std::vector<ComponentRow>& components() const { return components_; }
 
 private:
+  void skin();
   void set_targets_and_correct();
   void apply_correction(double& max_sq, double& sum_sq);
+  void base_offsets_to_bind_space();
   void fill_row(double time, double max_sq, double sum_sq, FrameRow& row);
 
   const Character& ch_;
@@ -62,13 +72,15 @@ private:
   const VolumeCorrector* corrector_;
   EvaluatorOptions options_;
   Pose pose_;
-  std::vector<double> positions_, welded_, normals_, normal_scratch_, exact_;
+  std::vector<double> positions_, welded_, normals_, normal_scratch_, exact_, lbs_;
   std::vector<ComponentRow> components_;
   std::vector<uint32_t> closed_index_;  // component -> index in closed_components, or UINT32_MAX
   std::unique_ptr<TargetVolumes> targets_;
   struct TargetScratch;
   std::unique_ptr<TargetScratch> target_scratch_;
   std::unique_ptr<VolumeCorrector::Workspace> workspace_;
+  struct SkinScratch;
+  std::unique_ptr<SkinScratch> skin_scratch_;
   std::unique_ptr<ExactVolume> oracle_;
   bool normals_valid_ = false;
   std::vector<double> deltas_;

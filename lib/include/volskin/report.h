@@ -11,6 +11,12 @@
 
 namespace volskin {
 
+/// The shape measures of a frame (bake --quality; bake/quality.h defines them).
+struct QualityRow {
+  double share = NAN, idle = NAN, roughness = NAN, tangential = NAN;
+  double inversions = 0, new_inversions = 0, pop = 0, max_displacement_ratio = 0;
+};
+
 /// One frame. Volumes are summed over the closed components; drifts are
 /// V / V_target - 1. NaN means "not computed" and is written as an empty field.
 struct FrameRow {
@@ -26,6 +32,8 @@ struct FrameRow {
   double exact_drift = NAN;
   double max_displacement = 0;
   double rms_displacement = 0;
+  bool has_quality = false;  // the quality columns follow (bake --quality)
+  QualityRow quality;
 };
 
 /// One frame of one closed component (Topology::closed_components order).
@@ -38,6 +46,8 @@ struct ComponentRow {
 
 /// The header line, without newline.
 const char* report_header();
+/// The quality columns that follow it with bake --quality.
+const char* quality_header();
 
 /// The CSV text for `rows` (header included).
 std::string format_report(const std::vector<FrameRow>& rows);

@@ -8,8 +8,10 @@
 
 #include "bake/bake_warnings.h"
 #include "bake/frame_pool.h"
+#include "bake/quality.h"
 #include "core/file_util.h"
 #include "output/bake_folder.h"
+#include "rig/skinner.h"
 #include "volskin/errors.h"
 #include "volskin/frame_evaluator.h"
 
@@ -26,8 +28,11 @@ struct FrameResults {
   std::atomic<size_t> damped{0};
 };
 
-std::vector<double> probe_first_frame(const Character& ch, const Topology& topo, const Clip* clip, double t0) {
-  FrameEvaluator probe(ch, topo, nullptr);
+std::vector<double> probe_first_frame(const Character& ch, const Topology& topo, const Clip* clip, double t0,
+                                      const Skinner& skinner) {
+  EvaluatorOptions eo;
+  eo.skinner = &skinner;
+  FrameEvaluator probe(ch, topo, nullptr, eo);
   FrameRow row;
   probe.evaluate(clip, t0, row);
   std::vector<double> volumes;
@@ -45,6 +50,31 @@ struct FrameSetup {
   const std::vector<double>& times;
   FrameSink& sink;
   const BakeOptions& opt;
+  const QualityMeter* quality;  // null: no shape measures
+};
+
+// A worker's shape measures: u of frame k against u of frame k - 1, which a
+// second evaluator recomputes (frames run in any order on any thread).
+struct QualityJob {
+  const FrameSetup& s;
+  FrameEvaluator previous;
+  QualityMeter::Workspace now, before;
+  QualityRow unused;
+
+  explicit QualityJob(const FrameSetup& setup, const EvaluatorOptions& eo)
+      : s(setup), previous(setup.ch, setup.topo, setup.corrector, eo), now(setup.quality->make_workspace()),
+        before(setup.quality->make_workspace()) {}
+
+  void measure(size_t k, const FrameEvaluator& eval, QualityRow& row) {
+    if (k > 0) {
+      FrameRow r;
+      previous.evaluate(s.clip, s.times[k - 1], r);
+      s.quality->measure(previous.pose(), previous.lbs_positions().data(), previous.positions().data(), nullptr, before,
+                         unused);
+    }
+    s.quality->measure(eval.pose(), eval.lbs_positions().data(), eval.positions().data(), k > 0 ? &before.u : nullptr,
+                       now, row);
+  }
 };
 
 // Every frame on the worker threads: evaluate, keep its rows, hand it to the sink.
@@ -55,12 +85,23 @@ void run_all_frames(const FrameSetup& s, const ProgressFn& progress, FrameResult
   out.skips.assign(frames * nc, CorrectionSkip::None);
   const SinkNeeds needs = s.sink.needs();
   auto make_job = [&]() -> FrameJob {
-    auto eval = std::make_shared<FrameEvaluator>(s.ch, s.topo, s.corrector, s.eo);
+    EvaluatorOptions eo = s.eo;
+    eo.keep_lbs = s.quality != nullptr;
+    auto eval = std::make_shared<FrameEvaluator>(s.ch, s.topo, s.corrector, eo);
     auto buffer = std::make_shared<std::string>();
-    return [&, eval, buffer](size_t k) {
+    std::shared_ptr<QualityJob> quality;
+    if (s.quality) {
+      eo.oracle = eo.bind_deltas = false;
+      quality = std::make_shared<QualityJob>(s, eo);
+    }
+    return [&, eval, buffer, quality](size_t k) {
       FrameRow& row = out.rows[k];
       row.frame = k;
       eval->evaluate(s.clip, s.times[k], row);
+      if (quality) {
+        quality->measure(k, *eval, row.quality);
+        row.has_quality = true;
+      }
       for (size_t i = 0; i < nc; ++i) {
         out.skips[k * nc + i] = eval->components()[i].skip;
         if (!out.components.empty()) out.components[k * nc + i] = eval->components()[i];
@@ -124,10 +165,14 @@ BakeSummary bake(const Character& ch, const BakeOptions& opt, const ProgressFn& 
     corrector = std::make_unique<VolumeCorrector>(ch, topo, opt.correction);
     for (const std::string& w : corrector->warnings()) summary.warnings.push_back(w);
   }
+  SkinningOptions so = opt.skinning;
+  if (!so.threads) so.threads = opt.threads;
+  const Skinner skinner(ch, so);
   EvaluatorOptions eo;
   eo.oracle = opt.oracle;
   eo.reference = opt.reference;
-  if (opt.reference == ReferenceVolume::FirstFrame) eo.first_frame_volumes = probe_first_frame(ch, topo, clip, times.front());
+  eo.skinner = &skinner;
+  if (opt.reference == ReferenceVolume::FirstFrame) eo.first_frame_volumes = probe_first_frame(ch, topo, clip, times.front(), skinner);
 
   if (!opt.output_dir.empty()) prepare_output_dir(opt.output_dir, opt.force);
   summary.report_path = opt.report_path.empty()
@@ -141,7 +186,9 @@ BakeSummary bake(const Character& ch, const BakeOptions& opt, const ProgressFn& 
   eo.bind_deltas = sink->needs().bind_deltas;
 
   FrameResults out;
-  run_all_frames({ch, topo, corrector.get(), eo, clip, times, *sink, opt}, progress, out);
+  std::unique_ptr<QualityMeter> quality;
+  if (opt.quality) quality = std::make_unique<QualityMeter>(ch, topo);
+  run_all_frames({ch, topo, corrector.get(), eo, clip, times, *sink, opt, quality.get()}, progress, out);
   if (out.damped) summary.warnings.push_back(damped_warning(out.damped));
   sink->finish();
   summary.output = sink->output();

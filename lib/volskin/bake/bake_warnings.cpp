@@ -12,6 +12,8 @@ const char* skip_reason(CorrectionSkip s) {
     case CorrectionSkip::TooLarge: return "need a volume change beyond --max-change; left uncorrected";
     case CorrectionSkip::SignFlip: return "are turned inside out by the skinning (volume changes sign); left uncorrected";
     case CorrectionSkip::NoFreedom: return "have no vertex free to move (zero volume gradient); left uncorrected";
+    case CorrectionSkip::Widened:
+      return "would have folded at the joint: corrected over the whole part with uniform weighting instead";
     default: return nullptr;
   }
 }

@@ -5,6 +5,7 @@
 #include "correction/target_volume.h"
 #include "mesh/exact_volume.h"
 #include "mesh/normals.h"
+#include "rig/skinner.h"
 #include "rig/skinning.h"
 
 namespace volskin {
@@ -12,6 +13,16 @@ namespace volskin {
 struct FrameEvaluator::TargetScratch {
   TargetVolumes::Workspace ws;
 };
+
+struct FrameEvaluator::SkinScratch {
+  Skinner::Workspace ws;
+};
+
+namespace {
+
+bool plain_lbs(const Skinner* skinner) { return !skinner || skinner->options().method == SkinningMethod::Lbs; }
+
+}  // namespace
 
 FrameEvaluator::FrameEvaluator(const Character& ch, const Topology& topo, const VolumeCorrector* corrector,
                                const EvaluatorOptions& options)
@@ -32,6 +43,9 @@ FrameEvaluator::FrameEvaluator(const Character& ch, const Topology& topo, const 
   if (corrector) workspace_ = std::make_unique<VolumeCorrector::Workspace>(corrector->make_workspace());
   if (options.oracle) oracle_ = std::make_unique<ExactVolume>(topo);
   deltas_.assign(options.bind_deltas ? positions_.size() : 0, 0.0);
+  if (!plain_lbs(options.skinner))
+    skin_scratch_ = std::make_unique<SkinScratch>(SkinScratch{options.skinner->make_workspace()});
+  if (options.keep_lbs || (options.bind_deltas && !plain_lbs(options.skinner))) lbs_.resize(positions_.size());
 }
 
 FrameEvaluator::~FrameEvaluator() = default;
@@ -48,12 +62,13 @@ void FrameEvaluator::evaluate(const Clip* clip, double time, FrameRow& row) {
   normals_valid_ = false;
   sample_clip(ch_, clip, time, pose_);
   evaluate_skeleton(ch_, pose_);
-  skin_positions(ch_, pose_, positions_.data());
+  skin();
   gather_welded(topo_, positions_.data(), welded_.data());
   joint_determinants(ch_, pose_, target_scratch_->ws.dets.data());
   set_targets_and_correct();
   double max_sq = 0, sum_sq = 0;
   apply_correction(max_sq, sum_sq);
+  if (options_.bind_deltas && !plain_lbs(options_.skinner)) base_offsets_to_bind_space();
   if (options_.quantize) {
     // What the file holds (float32 for glb): measure that, not the doubles.
     options_.quantize(positions_.data());
@@ -67,6 +82,31 @@ void FrameEvaluator::evaluate(const Clip* clip, double time, FrameRow& row) {
                                    ? component_volume(topo_, topo_.components[topo_.closed_components[i]], welded_.data())
                                    : components_[i].skinned;
   fill_row(time, max_sq, sum_sq, row);
+}
+
+void FrameEvaluator::skin() {
+  const bool lbs_base = plain_lbs(options_.skinner);
+  if (lbs_base) skin_positions(ch_, pose_, positions_.data());
+  else options_.skinner->skin(pose_, skin_scratch_->ws, positions_.data());
+  if (lbs_.empty()) return;
+  if (lbs_base) std::copy(positions_.begin(), positions_.end(), lbs_.begin());
+  else skin_positions(ch_, pose_, lbs_.data());
+}
+
+// The rig plays over glTF's LBS: every vertex's offset of the final shape from
+// plain LBS (the base skinning's own change included, on open parts too) goes
+// to bind space.
+void FrameEvaluator::base_offsets_to_bind_space() {
+  damped_ = 0;
+  const uint32_t nv = ch_.vertex_count();
+  for (uint32_t v = 0; v < nv; ++v) {
+    const double* p = positions_.data() + size_t(v) * 3;
+    const double* q = lbs_.data() + size_t(v) * 3;
+    const double u[3] = {p[0] - q[0], p[1] - q[1], p[2] - q[2]};
+    if (u[0] == 0 && u[1] == 0 && u[2] == 0) continue;
+    if (!bind_space_delta(ch_, pose_, v, u, deltas_.data() + size_t(v) * 3)) ++damped_;
+    delta_vertices_.push_back(v);
+  }
 }
 
 void FrameEvaluator::set_targets_and_correct() {
@@ -87,6 +127,7 @@ void FrameEvaluator::apply_correction(double& max_sq, double& sum_sq) {
   delta_vertices_.clear();
   damped_ = 0;
   if (!corrector_) return;
+  const bool lbs_base = plain_lbs(options_.skinner);
   const uint32_t nv = ch_.vertex_count();
   for (uint32_t v = 0; v < nv; ++v) {
     const uint32_t w = topo_.weld[v];
@@ -96,7 +137,7 @@ void FrameEvaluator::apply_correction(double& max_sq, double& sum_sq) {
     const double* q = welded_.data() + size_t(w) * 3;
     const double dx = q[0] - p[0], dy = q[1] - p[1], dz = q[2] - p[2];
     const double d2 = dx * dx + dy * dy + dz * dz;
-    if (options_.bind_deltas && d2 > 0) {
+    if (options_.bind_deltas && d2 > 0 && lbs_base) {
       const double u[3] = {dx, dy, dz};
       if (!bind_space_delta(ch_, pose_, v, u, deltas_.data() + size_t(v) * 3)) ++damped_;
       delta_vertices_.push_back(v);

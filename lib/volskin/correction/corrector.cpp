@@ -85,10 +85,13 @@ void validate(const CorrectionOptions& co) {
   if (co.smooth_iterations < 0 || co.smooth_iterations > 1000)
     throw OptionError("correction.smooth_iterations", "must be between 0 and 1000 iterations");
   if (!(co.max_change > 0)) throw OptionError("correction.max_change", "must be a positive fraction");
+  if (!(co.mu >= 0) || !std::isfinite(co.mu)) throw OptionError("correction.mu", "must be a number >= 0");
 }
 
 VolumeCorrector::VolumeCorrector(const Character& ch, const Topology& topo, const CorrectionOptions& options) {
-  auto impl = std::make_unique<Impl>(Impl{ch, topo, options, vertex_gamma(ch, topo, options), {}, {}});
+  std::vector<std::string> notes;
+  std::vector<double> gamma = vertex_gamma(ch, topo, options, notes);
+  auto impl = std::make_unique<Impl>(Impl{ch, topo, options, std::move(gamma), {}, {}, std::move(notes)});
   const std::vector<int64_t> sole_joint = sole_joints(ch, topo);
   impl->parts.resize(topo.components.size());
   for (uint32_t ci : topo.closed_components) {
@@ -101,6 +104,13 @@ VolumeCorrector::VolumeCorrector(const Character& ch, const Topology& topo, cons
                                ": joint weighting gives gamma = 0 on every vertex (all rigidly bound); using uniform weighting");
     }
     impl->parts[ci] = make_part(c, topo, impl->gamma, sole_joint);
+    if (options.method == CorrectionMethod::Smooth) {
+      CorrectorPart& part = impl->parts[ci];
+      part.smooth = std::make_unique<SmoothSystem>(topo, c, impl->gamma, options.mu);
+      part.regions = make_joint_regions(ch, topo, c, part.smooth->free(), options.constraint == VolumeConstraint::Region);
+      impl->uniform.assign(topo.welded_count(), 1.0);
+      part.wide = std::make_unique<CorrectorPart>(make_part(c, topo, impl->uniform, sole_joint));
+    }
   }
   impl_ = std::move(impl);
 }
@@ -115,6 +125,17 @@ VolumeCorrector::Workspace VolumeCorrector::make_workspace() const {
   Workspace ws;
   ws.gradient.assign(size_t(impl_->topo.welded_count()) * 3, 0.0);
   ws.normal.assign(size_t(impl_->topo.welded_count()) * 3, 0.0);
+  size_t directions = 0, dense = 0, saved = 0;
+  for (const CorrectorPart& p : impl_->parts)
+    if (p.smooth) {
+      const size_t r = p.regions.regions.size();
+      directions = std::max(directions, p.smooth->free().size() * (r + 3));
+      saved = std::max(saved, p.smooth->free().size() * 3 + p.active_tris.size());
+      dense = std::max(dense, r * (r + 4));
+    }
+  ws.directions.assign(directions, 0.0);
+  ws.dense.assign(dense, 0.0);
+  ws.saved.assign(saved, 0.0);
   return ws;
 }
 
@@ -123,6 +144,7 @@ CorrectionSkip VolumeCorrector::correct(size_t ci, double target, const Pose& po
   switch (impl_->options.method) {
     case CorrectionMethod::Axis: return impl_->solve_axis(part, target, pose, welded, ws);
     case CorrectionMethod::Normal: return impl_->solve_normal(part, target, pose, welded, ws);
+    case CorrectionMethod::Smooth: return impl_->solve_smooth(part, target, pose, welded, ws);
     default: return CorrectionSkip::None;
   }
 }

@@ -2,8 +2,11 @@
 // it per frame (solve_axis.cpp, solve_normal.cpp).
 #pragma once
 
+#include <memory>
 #include <vector>
 
+#include "correction/joint_regions.h"
+#include "correction/smooth_system.h"
 #include "volskin/correction.h"
 
 namespace volskin {
@@ -27,6 +30,9 @@ struct CorrectorPart {
   std::vector<uint32_t> fixed_tris;    // other triangles not bound to one single joint
   std::vector<uint32_t> rigid_tris;    // triangles bound wholly to one joint (explicit fallback)
   std::vector<RigidGroup> rigid;
+  std::unique_ptr<SmoothSystem> smooth;  // Smooth only
+  JointRegions regions;                  // Smooth only (one region unless VolumeConstraint::Region)
+  std::unique_ptr<CorrectorPart> wide;   // Smooth only: the whole part free, for the uniform fallback
 };
 
 struct VolumeCorrector::Impl {
@@ -34,6 +40,7 @@ struct VolumeCorrector::Impl {
   const Topology& topo;
   CorrectionOptions options;
   std::vector<double> gamma;        // per welded vertex
+  std::vector<double> uniform;      // Smooth only: 1 per welded vertex (the fallback's gamma)
   std::vector<CorrectorPart> parts;  // per component (empty for open ones)
   std::vector<std::string> warnings;
 
@@ -44,11 +51,19 @@ struct VolumeCorrector::Impl {
   CorrectionSkip solve_axis(const CorrectorPart& part, double target, const Pose& pose, double* welded,
                             Workspace& ws) const;
   CorrectionSkip solve_normal(const CorrectorPart& part, double target, const Pose& pose, double* welded,
+                              Workspace& ws) const {
+    return solve_normal(part, target, pose, welded, ws, gamma);
+  }
+  CorrectionSkip solve_normal(const CorrectorPart& part, double target, const Pose& pose, double* welded,
+                              Workspace& ws, const std::vector<double>& weights) const;
+  CorrectionSkip solve_smooth(const CorrectorPart& part, double target, const Pose& pose, double* welded,
                               Workspace& ws) const;
 };
 
 /// gamma per welded vertex: 1 (uniform) or joint_gamma of its largest weight,
 /// then `options.smooth_iterations` Laplacian smoothing steps over the rest mesh.
-std::vector<double> vertex_gamma(const Character& ch, const Topology& topo, const CorrectionOptions& options);
+/// Painted weightings read the attribute from the character's document; notes go to `warnings`.
+std::vector<double> vertex_gamma(const Character& ch, const Topology& topo, const CorrectionOptions& options,
+                                 std::vector<std::string>& warnings);
 
 }  // namespace volskin

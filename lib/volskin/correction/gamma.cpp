@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "correction/corrector_impl.h"
+#include "gltf/vertex_scalar.h"
 
 namespace volskin {
 
@@ -11,17 +12,25 @@ double joint_gamma(double w_max, double p, double q) {
   return base <= 0 ? 0.0 : std::pow(base, p);
 }
 
-std::vector<double> vertex_gamma(const Character& ch, const Topology& topo, const CorrectionOptions& options) {
+std::vector<double> vertex_gamma(const Character& ch, const Topology& topo, const CorrectionOptions& options,
+                                 std::vector<std::string>& warnings) {
   const uint32_t nw = topo.welded_count();
   const size_t width = size_t(ch.influences_per_vertex);
   std::vector<double> gamma(nw, 1.0);
-  if (options.weighting == Weighting::Joint)
+  const bool joint = options.weighting == Weighting::Joint || options.weighting == Weighting::JointTimesAttribute;
+  const bool painted = options.weighting == Weighting::Attribute || options.weighting == Weighting::JointTimesAttribute;
+  if (joint)
     for (uint32_t w = 0; w < nw; ++w) {
       const uint32_t v = topo.representative[w];
       double wmax = 0;
       for (size_t k = 0; k < width; ++k) wmax = std::max(wmax, ch.influence_weights[v * width + k]);
       gamma[w] = joint_gamma(wmax, options.p, options.q);
     }
+  if (painted) {
+    // Seam copies share a welded vertex: it takes its representative's paint.
+    const std::vector<double> paint = read_vertex_scalar(ch, options.gamma_attribute, 1.0, warnings);
+    for (uint32_t w = 0; w < nw; ++w) gamma[w] *= std::min(1.0, std::max(0.0, paint[topo.representative[w]]));
+  }
   if (options.smooth_iterations <= 0) return gamma;
   // Jacobi iterations of the umbrella Laplacian on the welded rest mesh:
   // gamma <- (gamma + mean of neighbours) / 2. Spreads the correction smoothly

@@ -1,6 +1,8 @@
 #include "volskin/report.h"
 
+#include <algorithm>
 #include <charconv>
+#include <cstring>
 #include <sstream>
 
 #include "core/strings.h"
@@ -15,8 +17,14 @@ const char* report_header() {
          "corrected_drift,exact_volume,exact_drift,max_displacement,rms_displacement";
 }
 
+const char* quality_header() {
+  return "share,idle,roughness,tangential,inversions,new_inversions,pop,max_displacement_ratio";
+}
+
 std::string format_report(const std::vector<FrameRow>& rows) {
+  const bool quality = std::any_of(rows.begin(), rows.end(), [](const FrameRow& r) { return r.has_quality; });
   std::string s = report_header();
+  if (quality) s += std::string(",") + quality_header();
   s += '\n';
   for (const FrameRow& r : rows) {
     s += std::to_string(r.frame);
@@ -25,6 +33,14 @@ std::string format_report(const std::vector<FrameRow>& rows) {
                      r.max_displacement, r.rms_displacement}) {
       s += ',';
       append_optional(s, x);
+    }
+    if (quality) {
+      const QualityRow& q = r.quality;
+      for (double x : {q.share, q.idle, q.roughness, q.tangential, q.inversions, q.new_inversions, q.pop,
+                       q.max_displacement_ratio}) {
+        s += ',';
+        if (r.has_quality) append_optional(s, x);
+      }
     }
     s += '\n';
   }
@@ -80,7 +96,10 @@ std::vector<FrameRow> read_report(const std::string& path) {
     ++n;
     if (!line.empty() && line.back() == '\r') line.pop_back();
     if (n == 1) {
-      if (line != report_header()) throw InputError(path, "line 1", "not a volskin volume report header");
+      // Optional columns (bake --quality) may follow the twelve of every report.
+      if (line.rfind(report_header(), 0) != 0 ||
+          (line.size() > std::strlen(report_header()) && line[std::strlen(report_header())] != ','))
+        throw InputError(path, "line 1", "not a volskin volume report header");
       continue;
     }
     if (line.empty()) continue;
@@ -101,7 +120,7 @@ std::vector<FrameRow> read_report(const std::string& path) {
       if (comma == end) break;
       p = comma + 1;
     }
-    if (field != 12) throw InputError(path, "line " + std::to_string(n), "expected 12 fields");
+    if (field < 12) throw InputError(path, "line " + std::to_string(n), "expected 12 fields");
     FrameRow r;
     r.frame = size_t(f[0]);
     r.time = f[1], r.rest_volume = f[2], r.target_volume = f[3], r.skinned_volume = f[4];

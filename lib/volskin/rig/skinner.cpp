@@ -228,9 +228,9 @@ Skinner::Skinner(const Character& ch, const SkinningOptions& options) : ch_(ch),
   if (options_.method == SkinningMethod::Lbs) return;
   if (options_.method == SkinningMethod::Cor) {
     if (!(options_.cor_sigma > 0) || !std::isfinite(options_.cor_sigma))
-      throw InputError("", "cor_sigma", "must be a positive number");
+      throw OptionError("skinning.cor_sigma", "must be a positive number");
     if (!(options_.cor_subdivision > 0) || !std::isfinite(options_.cor_subdivision))
-      throw InputError("", "cor_subdivision", "must be a positive number");
+      throw OptionError("skinning.cor_subdivision", "must be a positive number");
   }
   const size_t width = size_t(ch.influences_per_vertex);
   main_.resize(ch.vertex_count());

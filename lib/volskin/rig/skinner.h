@@ -14,17 +14,9 @@
 
 #include "volskin/character.h"
 #include "volskin/pose.h"
+#include "volskin/skinning.h"
 
 namespace volskin {
-
-enum class SkinningMethod { Lbs, Dqs, Cor };
-
-struct SkinningOptions {
-  SkinningMethod method = SkinningMethod::Lbs;
-  double cor_sigma = 0.1;        // width of the weight similarity kernel (Le & Hodgins: 0.1)
-  double cor_subdivision = 0.1;  // subdivide triangles until corner weights differ by less than this
-  unsigned threads = 0;          // for the CoR precompute; 0 = hardware concurrency
-};
 
 /// Precomputes what depends only on the rest mesh (the CoR centres), then skins
 /// any pose. Holds a reference to `ch`, which must outlive it. Thread-safe:

@@ -1,0 +1,164 @@
+#!/usr/bin/env python3
+"""The shape table: bakes the bundled characters (and the Khronos ones in
+../shared/assets when present) with every correction method and base skinning,
+with `volskin bake --quality`, and prints one table per character:
+
+  max |drift| (fast, and CGAL's exact), share (worst frame), idle, roughness and
+  tangential (worst frame), inversions and new inversions (summed over the clip,
+  frames before the last), pop (worst), max |u| / diagonal, and ms per frame
+  (a second bake, one thread, no quality measures, no exact check: the bake's own
+  seconds, precomputes included, loading not, over the frame count).
+
+Python 3 standard library only. Usage:
+  scripts/quality_table.py [--volskin build/bin/volskin] [--out DIR] [--quick] [--markdown FILE]
+--quick bakes only the bundled characters with a few configurations.
+"""
+import argparse
+import csv
+import math
+import os
+import re
+import subprocess
+import sys
+
+ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+
+# (label, extra bake options). u is always measured against plain LBS.
+CORRECTIONS = [
+    ("LBS (no correction)", ["--correction", "none"]),
+    ("axis, joint", ["--correction", "axis"]),
+    ("axis, uniform", ["--correction", "axis", "--weighting", "uniform"]),
+    ("normal, joint", ["--correction", "normal"]),
+    ("normal, uniform", ["--correction", "normal", "--weighting", "uniform"]),
+    ("smooth mu=1, part", ["--correction", "smooth", "--mu", "1"]),
+    ("smooth mu=10, part", ["--correction", "smooth", "--mu", "10"]),
+    ("smooth mu=100, part", ["--correction", "smooth", "--mu", "100"]),
+    ("smooth mu=10, region", ["--correction", "smooth", "--mu", "10", "--constraint", "region"]),
+    ("smooth mu=100, region", ["--correction", "smooth", "--mu", "100", "--constraint", "region"]),
+]
+BASES = [
+    ("DQS (no correction)", ["--skinning", "dqs", "--correction", "none"]),
+    ("DQS + smooth mu=10, region", ["--skinning", "dqs", "--correction", "smooth", "--mu", "10", "--constraint", "region"]),
+    ("CoR (no correction)", ["--skinning", "cor", "--correction", "none"]),
+    ("CoR + normal, joint", ["--skinning", "cor", "--correction", "normal"]),
+    ("CoR + smooth mu=10, region", ["--skinning", "cor", "--correction", "smooth", "--mu", "10", "--constraint", "region"]),
+]
+QUICK = [0, 1, 3, 4, 6, 8]  # indices into CORRECTIONS for --quick
+
+
+def characters(quick):
+    td = os.path.join(ROOT, "testdata")
+    out = [("elbow", os.path.join(td, "elbow.gltf"), None), ("twist", os.path.join(td, "twist.glb"), None),
+           ("arm", os.path.join(td, "arm.glb"), None), ("creature", os.path.join(td, "creature.gltf"), None)]
+    shared = os.path.join(ROOT, "..", "shared", "assets")
+    if quick:
+        return out
+    if os.path.isdir(shared):
+        out += [("CesiumMan", os.path.join(shared, "CesiumMan", "glTF-Binary", "CesiumMan.glb"), None),
+                ("RiggedFigure", os.path.join(shared, "RiggedFigure", "glTF-Binary", "RiggedFigure.glb"), None),
+                ("RiggedSimple", os.path.join(shared, "RiggedSimple", "glTF-Binary", "RiggedSimple.glb"), None)]
+        for clip in ("Survey", "Walk", "Run"):
+            out.append(("Fox " + clip, os.path.join(shared, "Fox", "glTF-Binary", "Fox.glb"), clip))
+    else:
+        print("note: ../shared/assets is absent: bundled characters only", file=sys.stderr)
+    return out
+
+
+def number(s):
+    return float(s) if s not in ("", None) else math.nan
+
+
+def bake(volskin, path, clip, options, out, quality=True):
+    cmd = [volskin, "bake", path, "-o", out, "--force", "--format", "none"] + options
+    if clip:
+        cmd += ["--animation", clip]
+    if quality:
+        cmd += ["--quality"]
+    else:
+        cmd += ["--oracle", "off", "--threads", "1"]
+    r = subprocess.run(cmd, capture_output=True, text=True)
+    if r.returncode != 0:
+        raise RuntimeError("%s: exit %d: %s" % (" ".join(cmd), r.returncode, r.stderr.strip()))
+    # The summary's seconds: the bake itself (precomputes included), not loading.
+    m = re.search(r" in ([0-9.]+) s", r.stdout)
+    seconds = float(m.group(1)) if m else math.nan
+    with open(os.path.join(out, "volume.csv")) as f:
+        return list(csv.DictReader(f)), seconds
+
+
+def worst(rows, key, pick):
+    vals = [number(r[key]) for r in rows if r.get(key) not in ("", None)]
+    vals = [v for v in vals if not math.isnan(v)]
+    return pick(vals) if vals else math.nan
+
+
+def summarise(rows):
+    before_last = rows[:-1] if len(rows) > 1 else rows
+    return {
+        "drift": worst(rows, "corrected_drift", lambda v: max(abs(x) for x in v)),
+        "exact": worst(rows, "exact_drift", lambda v: max(abs(x) for x in v)),
+        "share": worst(rows, "share", min),
+        "idle": worst(rows, "idle", max),
+        "rough": worst(rows, "roughness", max),
+        "tang": worst(rows, "tangential", max),
+        "inv": sum(number(r["inversions"]) for r in before_last),
+        "newinv": sum(number(r["new_inversions"]) for r in before_last),
+        "pop": worst(rows, "pop", max),
+        "maxu": worst(rows, "max_displacement_ratio", max),
+    }
+
+
+def fmt(x, kind):
+    if isinstance(x, float) and math.isnan(x):
+        return "-"
+    if kind == "e":
+        return "%.1e" % x
+    if kind == "i":
+        return "%d" % x
+    if kind == "p":
+        return "%.2f%%" % (100 * x)
+    return "%.3f" % x
+
+
+COLUMNS = [("max drift", "drift", "e"), ("CGAL", "exact", "e"), ("share", "share", "f"), ("idle", "idle", "f"),
+           ("rough", "rough", "f"), ("tang", "tang", "f"), ("inv", "inv", "i"), ("new inv", "newinv", "i"),
+           ("pop", "pop", "p"), ("max u", "maxu", "p"), ("ms/frame", "ms", "f")]
+
+
+def table(name, results):
+    lines = ["### " + name, "", "| method | " + " | ".join(c[0] for c in COLUMNS) + " |",
+             "|---|" + "---|" * len(COLUMNS)]
+    for label, s in results:
+        lines.append("| %s | %s |" % (label, " | ".join(fmt(s[k], kind) for _, k, kind in COLUMNS)))
+    return "\n".join(lines) + "\n"
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--volskin", default=os.path.join(ROOT, "build", "bin", "volskin"))
+    ap.add_argument("--out", default=os.path.join(ROOT, "build", "quality_table"))
+    ap.add_argument("--quick", action="store_true")
+    ap.add_argument("--markdown", help="also write the tables to this file")
+    args = ap.parse_args()
+    configs = [CORRECTIONS[i] for i in QUICK] if args.quick else CORRECTIONS + BASES
+    text = []
+    for name, path, clip in characters(args.quick):
+        results = []
+        for label, options in configs:
+            out = os.path.join(args.out, name.replace(" ", "_"), label.replace(" ", "_").replace(",", "").replace("=", ""))
+            rows, _ = bake(args.volskin, path, clip, options, out)
+            s = summarise(rows)
+            _, seconds = bake(args.volskin, path, clip, options, out + "_timing", quality=False)
+            s["ms"] = 1000 * seconds / max(1, len(rows))
+            results.append((label, s))
+        t = table(name, results)
+        print(t, flush=True)
+        text.append(t)
+    if args.markdown:
+        with open(args.markdown, "w") as f:
+            f.write("\n".join(text))
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
