@@ -3,8 +3,8 @@
 ../shared/assets when present) with every correction method and base skinning,
 with `volskin bake --quality`, and prints one table per character:
 
-  max |drift| (fast, and CGAL's exact), share (worst frame), idle, roughness and
-  tangential (worst frame), inversions and new inversions (summed over the clip,
+  max |drift| (fast, and CGAL's exact); share, idle and roughness at the worst
+  frame (the largest plain-LBS volume loss); tangential (the largest); inversions and new inversions (summed over the clip,
   frames before the last), pop (worst), max |u| / diagonal, and ms per frame
   (a second bake, one thread, no quality measures, no exact check: the bake's own
   seconds, precomputes included, loading not, over the frame count).
@@ -94,12 +94,16 @@ def worst(rows, key, pick):
 
 def summarise(rows):
     before_last = rows[:-1] if len(rows) > 1 else rows
+    # The worst frame for a correction: where plain skinning lost the most volume.
+    losses = [abs(number(r["skinned_drift"])) for r in rows]
+    k = max(range(len(rows)), key=lambda i: -1 if math.isnan(losses[i]) else losses[i])
+    at_worst = [rows[k]]
     return {
         "drift": worst(rows, "corrected_drift", lambda v: max(abs(x) for x in v)),
         "exact": worst(rows, "exact_drift", lambda v: max(abs(x) for x in v)),
-        "share": worst(rows, "share", min),
-        "idle": worst(rows, "idle", max),
-        "rough": worst(rows, "roughness", max),
+        "share": worst(at_worst, "share", min),
+        "idle": worst(at_worst, "idle", max),
+        "rough": worst(at_worst, "roughness", max),
         "tang": worst(rows, "tangential", max),
         "inv": sum(number(r["inversions"]) for r in before_last),
         "newinv": sum(number(r["new_inversions"]) for r in before_last),

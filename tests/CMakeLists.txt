@@ -12,6 +12,7 @@ add_executable(volskin_tests
   gltf/errors_test.cpp
   gltf/loader_test.cpp
   correction/correction_test.cpp
+  correction/smooth_test.cpp
   output/gltf_out_support.cpp
   output/glb_sequence_test.cpp
   output/rig_writer_test.cpp
