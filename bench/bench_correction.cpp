@@ -14,6 +14,7 @@
 #include "volskin/frame_evaluator.h"
 #include "volskin/correction.h"
 #include "volskin/gltf.h"
+#include "rig/skinner.h"
 #include "rig/skinning.h"
 #include "volskin/topology.h"
 
@@ -114,6 +115,7 @@ void cost(int rings, int segments) {
   Pose pose = make_pose(ch);
   std::vector<double> pos(size_t(ch.vertex_count()) * 3), welded(size_t(topo.welded_count()) * 3);
   CorrectionOptions axis_opt, normal_opt;
+  axis_opt.method = CorrectionMethod::Axis;
   normal_opt.method = CorrectionMethod::Normal;
   const VolumeCorrector axis(ch, topo, axis_opt), normal(ch, topo, normal_opt);
   VolumeCorrector::Workspace ws = axis.make_workspace();
@@ -156,17 +158,32 @@ void cost(int rings, int segments) {
 // skin, volumes, target, correction, displacement statistics.
 void evaluator_cost(const char* label, const Character& ch, int rounds) {
   const Topology topo = build_topology(ch);
-  CorrectionOptions axis_opt, normal_opt;
+  CorrectionOptions axis_opt, normal_opt, smooth_opt;
+  axis_opt.method = CorrectionMethod::Axis;
   normal_opt.method = CorrectionMethod::Normal;
+  smooth_opt.method = CorrectionMethod::Smooth;
+  auto start_setup = Clock::now();
   const VolumeCorrector axis(ch, topo, axis_opt), normal(ch, topo, normal_opt);
-  FrameEvaluator e_plain(ch, topo, nullptr), e_axis(ch, topo, &axis), e_normal(ch, topo, &normal);
+  const double setup_other = seconds_since(start_setup);
+  start_setup = Clock::now();
+  const VolumeCorrector smooth(ch, topo, smooth_opt);
+  const double setup_smooth = seconds_since(start_setup);
+  SkinningOptions cor_opt;
+  cor_opt.method = SkinningMethod::Cor;
+  start_setup = Clock::now();
+  const Skinner cor(ch, cor_opt);
+  const double setup_cor = seconds_since(start_setup);
+  EvaluatorOptions with_cor;
+  with_cor.skinner = &cor;
+  FrameEvaluator e_plain(ch, topo, nullptr), e_axis(ch, topo, &axis), e_normal(ch, topo, &normal),
+      e_smooth(ch, topo, &smooth), e_default(ch, topo, &smooth, with_cor);
   const Clip& clip = ch.clips[0];
   const auto times = frame_times(clip.start, clip.end, 30);
-  double t[3] = {0, 0, 0};
+  double t[5] = {0, 0, 0, 0, 0};
   FrameRow row;
   for (int round = 0; round < rounds; ++round) {
-    FrameEvaluator* evals[3] = {&e_plain, &e_axis, &e_normal};
-    for (int variant = 0; variant < 3; ++variant) {
+    FrameEvaluator* evals[5] = {&e_plain, &e_axis, &e_normal, &e_smooth, &e_default};
+    for (int variant = 0; variant < 5; ++variant) {
       const auto start = Clock::now();
       for (double time : times) evals[variant]->evaluate(&clip, time, row);
       t[variant] += seconds_since(start);
@@ -176,6 +193,10 @@ void evaluator_cost(const char* label, const Character& ch, int rounds) {
   std::printf("whole frame (skin + measure%s), %s, %u vertices:\n", "", label, ch.vertex_count());
   std::printf("  plain      %8.3f ms\n  axis       %8.3f ms   ratio %.2f\n  normal     %8.3f ms   ratio %.2f\n",
               1e3 * t[0] / frames, 1e3 * t[1] / frames, t[1] / t[0], 1e3 * t[2] / frames, t[2] / t[0]);
+  std::printf("  smooth     %8.3f ms   ratio %.2f\n  CoR+smooth %8.3f ms   ratio %.2f (the default)\n",
+              1e3 * t[3] / frames, t[3] / t[0], 1e3 * t[4] / frames, t[4] / t[0]);
+  std::printf("  set-up: axis + normal %.3f s, smooth (factorisation) %.3f s, CoR centres %.3f s\n", setup_other,
+              setup_smooth, setup_cor);
 }
 
 void localisation(const std::string& elbow) {

@@ -33,7 +33,7 @@ struct Progress {
 struct BakeArgs {
   volskin::BakeOptions options;
   std::string input, format = "obj", rig_storage = "sparse", oracle = "on";
-  std::string correction = "axis", weighting = "joint", reference = "scaled", skinning = "lbs", constraint = "part";
+  std::string correction = "smooth", weighting = "joint", reference = "scaled", skinning = "cor", constraint = "part";
   std::string check_golden;
   bool quiet = false;
 };
@@ -89,9 +89,9 @@ void add_options(CLI::App* bake, BakeArgs& a) {
   bake->add_option("--threads", o.threads, "Worker threads (default: one per core)");
   bake->add_option("--skinning", a.skinning,
                    "Base skinning under the correction: lbs (glTF's linear blend), dqs (dual quaternions) or cor "
-                   "(optimized centres of rotation); default lbs")
+                   "(optimized centres of rotation; default)")
       ->check(CLI::IsMember({"lbs", "dqs", "cor"}));
-  bake->add_option("--correction", a.correction, "Volume correction: smooth, axis, normal or none (default axis)")
+  bake->add_option("--correction", a.correction, "Volume correction: smooth (default), axis, normal or none")
       ->check(CLI::IsMember({"smooth", "axis", "normal", "none"}));
   bake->add_option("--mu", o.correction.mu, "Smooth correction: weight of the Laplacian smoothness term (default 10)");
   bake->add_option("--normal-smoothing", o.correction.normal_smoothing,

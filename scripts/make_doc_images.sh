@@ -17,30 +17,44 @@ bake() {  # NAME INPUT ARGS...
   shift 2
   "$volskin" bake "$input" -o "$b/$name" --force "$@" >/dev/null
 }
-bake elbow_none "$root/testdata/elbow.gltf" --correction none
-bake elbow_axis "$root/testdata/elbow.gltf" --correction axis
-bake elbow_normal "$root/testdata/elbow.gltf" --correction normal
-bake elbow_axis_uniform "$root/testdata/elbow.gltf" --correction axis --weighting uniform
-bake elbow_normal_uniform "$root/testdata/elbow.gltf" --correction normal --weighting uniform
-bake twist_none "$root/testdata/twist.glb" --correction none
-bake twist_axis "$root/testdata/twist.glb" --correction axis
-bake twist_normal "$root/testdata/twist.glb" --correction normal
+E="$root/testdata/elbow.gltf"
+T="$root/testdata/twist.glb"
+L=(--skinning lbs)
+bake elbow_none "$E" "${L[@]}" --correction none
+bake elbow_axis "$E" "${L[@]}" --correction axis
+bake elbow_normal "$E" "${L[@]}" --correction normal
+bake elbow_smooth "$E" "${L[@]}" --correction smooth
+bake elbow_axis_uniform "$E" "${L[@]}" --correction axis --weighting uniform
+bake elbow_normal_uniform "$E" "${L[@]}" --correction normal --weighting uniform
+bake elbow_dqs "$E" --skinning dqs --correction none
+bake elbow_cor "$E" --skinning cor --correction none
+bake elbow_default "$E"
+bake twist_none "$T" "${L[@]}" --correction none
+bake twist_axis "$T" "${L[@]}" --correction axis
+bake twist_normal "$T" "${L[@]}" --correction normal
+bake twist_smooth "$T" "${L[@]}" --correction smooth
+bake twist_dqs "$T" --skinning dqs --correction none
+bake twist_cor "$T" --skinning cor --correction none
+bake twist_default "$T"
 
 # The commands below are the ones docs/img/README.md quotes: run in out/doc_bakes.
 cd "$b"
 render=("$py" ../../scripts/render_compare.py)
-"${render[@]}" frames --out ../../docs/img/elbow_120.png --title "elbow at 120 deg (last frame), joint weighting" \
-  none=elbow_none axis=elbow_axis normal=elbow_normal
-"${render[@]}" frames --out ../../docs/img/elbow_120_across.png --section-plane across \
-  --title "elbow at 120 deg: section across the joint" none=elbow_none axis=elbow_axis normal=elbow_normal
+"${render[@]}" frames --out ../../docs/img/elbow_120.png --title "elbow at 120 deg: corrections on plain LBS, joint weighting" \
+  LBS=elbow_none axis=elbow_axis normal=elbow_normal smooth=elbow_smooth
+"${render[@]}" frames --out ../../docs/img/elbow_120_bases.png --title "elbow at 120 deg: base skinnings, and the default (CoR + smooth)" \
+  LBS=elbow_none DQS=elbow_dqs CoR=elbow_cor default=elbow_default
 "${render[@]}" frames --out ../../docs/img/elbow_120_uniform.png --title "elbow at 120 deg, uniform weighting" \
-  none=elbow_none axis-uniform=elbow_axis_uniform normal-uniform=elbow_normal_uniform
-"${render[@]}" frames --out ../../docs/img/twist_090.png --time 0.5 --title "twist at 90 deg (t = 0.5 s)" \
-  none=twist_none axis=twist_axis normal=twist_normal
-"${render[@]}" frames --out ../../docs/img/twist_150.png --time 0.8333 --title "twist at 150 deg (t = 0.833 s)" \
-  none=twist_none axis=twist_axis normal=twist_normal
+  LBS=elbow_none axis-uniform=elbow_axis_uniform normal-uniform=elbow_normal_uniform
+"${render[@]}" frames --out ../../docs/img/twist_090.png --time 0.5 --title "twist at 90 deg: corrections on plain LBS" \
+  LBS=twist_none axis=twist_axis normal=twist_normal smooth=twist_smooth
+"${render[@]}" frames --out ../../docs/img/twist_150.png --time 0.8333 --title "twist at 150 deg: corrections on plain LBS" \
+  LBS=twist_none axis=twist_axis normal=twist_normal smooth=twist_smooth
+"${render[@]}" frames --out ../../docs/img/twist_090_bases.png --time 0.5 --title "twist at 90 deg: base skinnings, and the default" \
+  LBS=twist_none DQS=twist_dqs CoR=twist_cor default=twist_default
+"${render[@]}" frames --out ../../docs/img/twist_150_bases.png --time 0.8333 --title "twist at 150 deg: base skinnings, and the default" \
+  LBS=twist_none DQS=twist_dqs CoR=twist_cor default=twist_default
 "${render[@]}" drift --out ../../docs/img/drift_elbow.png --title "elbow 0 -> 120 deg: volume drift per frame" \
-  none=elbow_none axis=elbow_axis normal=elbow_normal axis-uniform=elbow_axis_uniform \
-  normal-uniform=elbow_normal_uniform
+  LBS=elbow_none axis=elbow_axis smooth=elbow_smooth DQS=elbow_dqs CoR=elbow_cor default=elbow_default
 "${render[@]}" drift --out ../../docs/img/drift_twist.png --title "twist 0 -> 180 deg: volume drift per frame" \
-  none=twist_none axis=twist_axis normal=twist_normal
+  LBS=twist_none smooth=twist_smooth DQS=twist_dqs CoR=twist_cor default=twist_default

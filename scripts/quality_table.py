@@ -75,7 +75,7 @@ def bake(volskin, path, clip, options, out, quality=True):
     if quality:
         cmd += ["--quality"]
     else:
-        cmd += ["--oracle", "off", "--threads", "1"]
+        cmd += ["--oracle", "off", "--threads", "1", "--fps", "300"]  # 10x the frames: a measurable time
     r = subprocess.run(cmd, capture_output=True, text=True)
     if r.returncode != 0:
         raise RuntimeError("%s: exit %d: %s" % (" ".join(cmd), r.returncode, r.stderr.strip()))

@@ -20,7 +20,7 @@ std::string bake(const std::string& name, const std::string& args) {
 }  // namespace
 
 TEST_CASE("diff: identical bakes are within tolerance, corrected vs plain differs") {
-  const std::string a = bake("diff_a", ""), b = bake("diff_b", ""), plain = bake("diff_plain", "--correction none");
+  const std::string a = bake("diff_a", ""), b = bake("diff_b", ""), plain = bake("diff_plain", "--correction none --skinning lbs");
   std::string out;
   CHECK(test::run_cli("diff \"" + a + "\" \"" + b + "\"", &out) == 0);
   CHECK(out.find("within tolerance") != std::string::npos);

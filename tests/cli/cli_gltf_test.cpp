@@ -42,19 +42,20 @@ namespace {
 
 // Bakes `input` with `options` as OBJ frames and as a rig, replays the rig
 // with volskin's own loader and no correction, and compares.
-void check_rig_replay(const char* input, const char* options) {
+// `tag` keeps the scratch folders of tests that run in parallel apart.
+void check_rig_replay(const std::string& tag, const char* input, const char* options) {
   const std::string name = input;
   CAPTURE(name);
   CAPTURE(std::string(options));
-  const std::string corrected = test::scratch_dir("cli_rig_obj"), rigdir = test::scratch_dir("cli_rig_out"),
-                    replay = test::scratch_dir("cli_rig_replay"), half = test::scratch_dir("cli_rig_half");
+  const std::string corrected = test::scratch_dir(tag + "_obj"), rigdir = test::scratch_dir(tag + "_out"),
+                    replay = test::scratch_dir(tag + "_replay"), half = test::scratch_dir(tag + "_half");
   const std::string in = test::testdata(input);
   REQUIRE(test::run_cli("bake \"" + in + "\" -q -o \"" + corrected + "\" " + options) == 0);
   REQUIRE(test::run_cli("bake \"" + in + "\" -q -o \"" + rigdir + "\" --format rig " + options) == 0);
   const std::string rig = rigdir + "/" + fs::path(input).stem().string() + ".glb";
   REQUIRE(fs::exists(rig));
   // Replay: the rig baked with volskin's own loader and no correction.
-  REQUIRE(test::run_cli("bake \"" + rig + "\" -q -o \"" + replay + "\" --correction none") == 0);
+  REQUIRE(test::run_cli("bake \"" + rig + "\" -q -o \"" + replay + "\" --correction none --skinning lbs") == 0);
   DiffOptions tol;
   tol.tolerance_position = 1e-6;  // float32 of metre-sized coordinates
   tol.tolerance_volume = 1e-5;
@@ -76,8 +77,8 @@ void check_rig_replay(const char* input, const char* options) {
   CHECK(worst < 1e-5);
   // Half-way between samples the crossfaded corrections are not exact: measure how far off.
   // The true targets there come from a corrected bake of the input at 60 fps.
-  const std::string half_target = test::scratch_dir("cli_rig_half_target");
-  REQUIRE(test::run_cli("bake \"" + rig + "\" -q -o \"" + half + "\" --correction none --format none --fps 60") == 0);
+  const std::string half_target = test::scratch_dir(tag + "_half_target");
+  REQUIRE(test::run_cli("bake \"" + rig + "\" -q -o \"" + half + "\" --correction none --skinning lbs --format none --fps 60") == 0);
   REQUIRE(test::run_cli("bake \"" + in + "\" -q -o \"" + half_target + "\" --format none --fps 60 " + options) == 0);
   const auto mid = read_report(half + "/volume.csv"), mid_target = read_report(half_target + "/volume.csv");
   REQUIRE(mid.size() == mid_target.size());
@@ -95,7 +96,7 @@ void check_rig_replay(const char* input, const char* options) {
 TEST_CASE("CLI --format rig: the rig replays the corrected frames, within float32, at every sampled frame") {
   const std::pair<const char*, const char*> cases[] = {
       {"elbow.gltf", ""}, {"creature.gltf", ""}, {"features/morph.gltf", "--reference morphed"}};
-  for (const auto& [input, options] : cases) check_rig_replay(input, options);
+  for (const auto& [input, options] : cases) check_rig_replay("cli_rig", input, options);
 }
 
 TEST_CASE("CLI --format rig plays any base skinning under the correction over glTF's own LBS") {
@@ -104,7 +105,7 @@ TEST_CASE("CLI --format rig plays any base skinning under the correction over gl
   const std::pair<const char*, const char*> cases[] = {{"elbow.gltf", "--skinning dqs --correction smooth"},
                                                        {"elbow.gltf", "--skinning cor --correction smooth"},
                                                        {"creature.gltf", "--skinning cor --correction smooth"}};
-  for (const auto& [input, options] : cases) check_rig_replay(input, options);
+  for (const auto& [input, options] : cases) check_rig_replay("cli_rig_bases", input, options);
 }
 
 TEST_CASE("CLI --rig-targets: sparse targets are smaller than dense ones on the elbow") {

@@ -55,7 +55,7 @@ std::vector<FrameRow> bake_and_check(const std::string& input, const std::string
 
 TEST_CASE("CLI bake of the bundled elbow: frames and report read back and agree with CGAL") {
   const std::string dir = test::scratch_dir("cli_elbow");
-  const auto rows = bake_and_check(test::testdata("elbow.gltf"), dir, "--correction none");
+  const auto rows = bake_and_check(test::testdata("elbow.gltf"), dir, "--correction none --skinning lbs");
   CHECK(rows.size() == 31);  // 1 s at 30 fps
   CHECK(std::abs(rows.front().skinned_drift) < 1e-12);
   // The collapsing elbow: bent to 120 deg, LBS loses 4.1 % (testdata/README.md).

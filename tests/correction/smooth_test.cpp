@@ -160,7 +160,7 @@ TEST_CASE("smooth correction widens to the whole part instead of folding the twi
   for (const FrameRow& r : s.rows) CHECK(std::abs(r.corrected_drift) < 1e-13);
 }
 
-TEST_CASE("painted weights: vertices painted 0 do not move; COLOR_0.r reads the same paint") {
+TEST_CASE("painted weights: vertices painted 0 do not move, COLOR_0.r reads the same paint") {
   const Character ch = load_character(test::testdata("features/painted.gltf"));
   const Topology topo = build_topology(ch);
   CorrectionOptions co;

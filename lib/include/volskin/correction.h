@@ -3,6 +3,7 @@
 // V(x + u) = V_target, one constraint per closed component, on the welded mesh.
 #pragma once
 
+#include <cmath>
 #include <memory>
 #include <string>
 #include <vector>
@@ -42,7 +43,7 @@ enum class ReferenceVolume {
 };
 
 struct CorrectionOptions {
-  CorrectionMethod method = CorrectionMethod::Axis;
+  CorrectionMethod method = CorrectionMethod::Smooth;  // the default: README, "Choosing the default"
   Weighting weighting = Weighting::Joint;
   double p = 2, q = 2;          // joint weighting exponents (README: how they were chosen)
   int smooth_iterations = 0;    // Laplacian smoothing of gamma over the rest mesh
@@ -89,8 +90,12 @@ public:
   /// `target`. `welded`: the skinned frame's welded positions (3 doubles per
   /// welded vertex), updated in place; `pose`: the frame's pose (joint matrices
   /// and morph weights). Returns why nothing was done, or CorrectionSkip::None.
+  /// `measured`: the caller's own measure of the skinned volume (NaN: none);
+  /// within rounding (1e-14) of the target it is left alone, so that a frame
+  /// already at its target, as the caller reports it, moves nothing.
   /// Safe to call from several threads at once with different workspaces.
-  CorrectionSkip correct(size_t ci, double target, const Pose& pose, double* welded, Workspace& ws) const;
+  CorrectionSkip correct(size_t ci, double target, const Pose& pose, double* welded, Workspace& ws,
+                         double measured = NAN) const;
 
   /// gamma per welded vertex.
   const std::vector<double>& gamma() const;

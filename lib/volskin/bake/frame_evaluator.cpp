@@ -115,7 +115,8 @@ void FrameEvaluator::set_targets_and_correct() {
     ComponentRow& r = components_[i];
     r.skinned = component_volume(topo_, topo_.components[ci], welded_.data());
     r.target = targets_->target(i, pose_, target_scratch_->ws);
-    r.skip = corrector_ ? corrector_->correct(ci, r.target, pose_, welded_.data(), *workspace_) : CorrectionSkip::None;
+    r.skip = corrector_ ? corrector_->correct(ci, r.target, pose_, welded_.data(), *workspace_, r.skinned)
+                        : CorrectionSkip::None;
     r.max_displacement = r.sum_sq_displacement = 0;
   }
 }

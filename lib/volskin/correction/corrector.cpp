@@ -139,7 +139,9 @@ VolumeCorrector::Workspace VolumeCorrector::make_workspace() const {
   return ws;
 }
 
-CorrectionSkip VolumeCorrector::correct(size_t ci, double target, const Pose& pose, double* welded, Workspace& ws) const {
+CorrectionSkip VolumeCorrector::correct(size_t ci, double target, const Pose& pose, double* welded, Workspace& ws,
+                                        double measured) const {
+  if (std::abs(target - measured) <= 1e-14 * std::abs(target)) return CorrectionSkip::AtTarget;
   const CorrectorPart& part = impl_->parts[ci];
   switch (impl_->options.method) {
     case CorrectionMethod::Axis: return impl_->solve_axis(part, target, pose, welded, ws);

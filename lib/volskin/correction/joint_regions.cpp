@@ -101,17 +101,20 @@ void region_deficits6(const JointRegions& rs, const Pose& pose, const double* we
     const JointRegion& r = rs.regions[i];
     double centre[3];
     mid_transform(pose, r, r.centre_rest, centre);
-    double scale = r.shares.empty() ? 1.0 : 0.0;
-    for (const auto& [joint, share] : r.shares) scale += share * det3(pose.joint_matrices.data() + size_t(joint) * 12);
+    double scale = 1.0;  // as TargetVolumes: exactly 1 for rigid motions
+    for (const auto& [joint, share] : r.shares) scale += share * (det3(pose.joint_matrices.data() + size_t(joint) * 12) - 1);
     deficit6[i] = r.rest_volume6 * scale - cone_volume6(rs, r, welded, centre);
   }
 }
 
 void share_deficit(const double* d, size_t n, double total6, double negligible, double* share6) {
-  double sum = 0, sum_abs = 0;
-  for (size_t i = 0; i < n; ++i) sum += d[i], sum_abs += std::abs(d[i]);
+  // Only regions whose own change goes the way of the part's deficit take a
+  // share, in proportion: a region that gained while the part lost is not
+  // pushed in (opposite bulges side by side fold the surface).
+  double sum = 0;
+  for (size_t i = 0; i < n; ++i) sum += std::max(0.0, total6 > 0 ? d[i] : -d[i]);
   for (size_t i = 0; i < n; ++i)
-    share6[i] = sum_abs > negligible ? d[i] + (total6 - sum) * std::abs(d[i]) / sum_abs : total6 / double(n);
+    share6[i] = sum > negligible ? total6 * std::max(0.0, total6 > 0 ? d[i] : -d[i]) / sum : total6 / double(n);
 }
 
 }  // namespace volskin

@@ -41,10 +41,10 @@ JointRegions make_joint_regions(const Character& ch, const Topology& topo, const
 /// `welded` the frame's welded positions.
 void region_deficits6(const JointRegions& r, const Pose& pose, const double* welded, double* deficit6);
 
-/// Shares the part's exact deficit `total6` among the regions: region r gets
-/// d_r + (total6 - sum d) |d_r| / sum |d|, which sums to total6 and leaves a
-/// region with no loss of its own (d_r = 0) without correction. When no region
-/// lost more than `negligible`, the shares are equal.
+/// Shares the part's exact deficit `total6` among the regions in proportion to
+/// their own changes in the same direction, max(0, d_r sign(total6)): the shares
+/// sum to total6, and a region with no loss of its own (or a gain while the part
+/// lost) gets none. When no region's change exceeds `negligible`, the shares are equal.
 void share_deficit(const double* deficit6, size_t regions, double total6, double negligible, double* share6);
 
 }  // namespace volskin

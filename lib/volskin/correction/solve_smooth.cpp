@@ -5,6 +5,7 @@
 // small dense system of the regions; then the exact step along the resulting
 // direction solves the cubic V(x + s d) = V_target, so one solve per region
 // reaches the target (a second cubic step absorbs the rounding of the first).
+#include <algorithm>
 #include <cmath>
 
 #include "correction/corrector_impl.h"
@@ -105,18 +106,22 @@ void save_base(const CorrectorPart& part, const double* welded, double* saved) {
   for (size_t t = 0; t * 3 < part.active_tris.size(); ++t) face_normal(welded, part.active_tris.data() + t * 3, normals + t * 3);
 }
 
-// True when the step turned an active triangle over (its normal against the
-// base frame's): the local bulge folds; the positions are then put back.
+// True when the step turned over (normal against the base frame's) more than
+// a few of the active triangles -- more than max(2, 1 %): the local bulge
+// folds; the positions are then put back. (A sliver or two turning is left:
+// widening for them would make the correction jump between frames.)
 bool turned_over(const CorrectorPart& part, double* welded, const double* saved) {
   const std::vector<uint32_t>& free = part.smooth->free();
   const double* normals = saved + free.size() * 3;
-  bool flipped = false;
-  for (size_t t = 0; t * 3 < part.active_tris.size() && !flipped; ++t) {
+  const size_t triangles = part.active_tris.size() / 3, allowed = std::max<size_t>(2, triangles / 100);
+  size_t count = 0;
+  for (size_t t = 0; t < triangles && count <= allowed; ++t) {
     double n[3];
     face_normal(welded, part.active_tris.data() + t * 3, n);
     const double* b = normals + t * 3;
-    flipped = n[0] * b[0] + n[1] * b[1] + n[2] * b[2] < 0;
+    count += n[0] * b[0] + n[1] * b[1] + n[2] * b[2] < 0;
   }
+  const bool flipped = count > allowed;
   if (flipped)
     for (size_t i = 0; i < free.size(); ++i)
       for (int a = 0; a < 3; ++a) welded[free[i] * 3 + uint32_t(a)] = saved[i * 3 + size_t(a)];

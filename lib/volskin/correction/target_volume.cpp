@@ -51,8 +51,10 @@ double TargetVolumes::target(size_t i, const Pose& pose, Workspace& ws) const {
     case ReferenceVolume::FirstFrame: return first_frame_[i];
     default: break;
   }
-  double mean_det = shares_[i].empty() ? 1.0 : 0.0;
-  for (const auto& [joint, share] : shares_[i]) mean_det += share * ws.dets[joint];
+  // 1 + sum share_j (det_j - 1), not sum share_j det_j: the shares sum to 1
+  // only up to rounding, and rigid motions (det 1) must keep the rest volume exactly.
+  double mean_det = 1.0;
+  for (const auto& [joint, share] : shares_[i]) mean_det += share * (ws.dets[joint] - 1);
   // Morphed: blend shapes are deliberate shape changes, like scale keys, so
   // the reference follows the morphed bind mesh.
   return (reference_ == ReferenceVolume::Morphed ? morphed_rest_volume(c, pose, ws) : c.rest_volume) * mean_det;

@@ -253,6 +253,7 @@ Skinner::Skinner(const Character& ch, const SkinningOptions& options) : ch_(ch),
 Skinner::Workspace Skinner::make_workspace() const {
   Workspace ws;
   ws.joints.assign(size_t(ch_.joint_count) * Workspace::kStride, 0.0);
+  ws.same_as.assign(size_t(ch_.joint_count), 0);
   return ws;
 }
 
@@ -283,6 +284,12 @@ void Skinner::decompose(const Pose& pose, Workspace& ws) const {
     double* st = rec + Workspace::kStretch;
     st[0] = s[0], st[1] = s[4], st[2] = s[8], st[3] = s[3], st[4] = s[6], st[5] = s[7], st[6] = 0, st[7] = 0;
     std::copy(m, m + 12, rec + Workspace::kMatrix);
+    ws.same_as[size_t(j)] = uint32_t(j);
+    for (int k = 0; k < j; ++k)
+      if (std::memcmp(m, pose.joint_matrices.data() + size_t(k) * 12, 12 * sizeof(double)) == 0) {
+        ws.same_as[size_t(j)] = ws.same_as[size_t(k)];
+        break;
+      }
   }
 }
 
@@ -318,6 +325,18 @@ void skin_vertices(const Character& ch, const Pose& pose, const Skinner::Workspa
         }
         // One joint: every method is M_j p (the same arithmetic as LBS).
         const double* m = pose.joint_matrices.data() + size_t(joints[main]) * 12;
+        o[0] = m[0] * p[0] + m[3] * p[1] + m[6] * p[2] + m[9];
+        o[1] = m[1] * p[0] + m[4] * p[1] + m[7] * p[2] + m[10];
+        o[2] = m[2] * p[0] + m[5] * p[1] + m[8] * p[2] + m[11];
+        continue;
+      }
+      bool rigid = true;
+      for (size_t k = 0; k < width && rigid; ++k)
+        rigid = weights[k] == 0 || ws.same_as[joints[k]] == ws.same_as[joints[main]];
+      if (rigid) {
+        // Its joints move as one: LBS's blend, bit for bit.
+        double m[12];
+        blended_matrix(ch, pose, v, m);
         o[0] = m[0] * p[0] + m[3] * p[1] + m[6] * p[2] + m[9];
         o[1] = m[1] * p[0] + m[4] * p[1] + m[7] * p[2] + m[10];
         o[2] = m[2] * p[0] + m[5] * p[1] + m[8] * p[2] + m[11];

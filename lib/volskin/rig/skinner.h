@@ -40,6 +40,10 @@ public:
   struct Workspace {
     static constexpr size_t kDual = 0, kReal = 4, kStretch = 8, kMatrix = 16, kStride = 28;
     std::vector<double> joints;
+    // Per joint: the first joint with a bit-identical skinning matrix. A vertex
+    // whose joints all share one is moved rigidly, by the LBS arithmetic, so
+    // that every method gives LBS's bits there (the rest pose, a rigid limb).
+    std::vector<uint32_t> same_as;
     double* joint(size_t j) { return joints.data() + j * kStride; }
     const double* joint(size_t j) const { return joints.data() + j * kStride; }
   };
