@@ -152,8 +152,8 @@ TEST_CASE("vat layout: every (vertex, frame) has its own texel, in its frame's b
 }
 
 TEST_CASE("vat layout: bad sizes are typed errors") {
-  CHECK_THROWS_WITH_AS(make_vat_layout(10, 3, VatLayoutOptions{0, false}), doctest::Contains("--vat-max-width"),
-                       InputError);
+  CHECK_THROWS_WITH_AS(make_vat_layout(10, 3, VatLayoutOptions{0, false}), doctest::Contains("vat.max_width"),
+                       OptionError);
   CHECK_THROWS_AS(make_vat_layout(0, 3), InputError);
   CHECK_THROWS_AS(make_vat_layout(10, 0), std::invalid_argument);
   CHECK_THROWS_WITH_AS(make_vat_layout(4096u * 4096u, 300000, VatLayoutOptions{4096, false}),
@@ -402,8 +402,9 @@ TEST_CASE("vat.json: layout, encoding, ranges, errors and the engines' keys") {
   clip.clip_name = "Walk";
   clip.fps = 24;
   clip.start_time = 0.5;
+  clip.end_time = 0.5 + 2.0 / 24;
   clip.normals = false;
-  const nlohmann::json j = nlohmann::json::parse(vat_json(enc, clip));
+  const nlohmann::json j = nlohmann::json::parse(vat_json(enc, clip, enc.errors()));
   CHECK(j["frame_count"] == 3);
   CHECK(j["fps"] == 24.0);
   CHECK(j["start_time"] == 0.5);
@@ -422,6 +423,7 @@ TEST_CASE("vat.json: layout, encoding, ranges, errors and the engines' keys") {
     CHECK(j["position_range"]["max"][a].get<double>() == enc.position_range().max[a]);
   }
   CHECK(j["error"]["max_texel_error"].get<double>() == enc.max_texel_error());
+  CHECK(j["end_time"].get<double>() == clip.end_time);
   CHECK(j["houdini_vat3_soft"]["Frame Count"] == 3);
   CHECK(j["houdini_vat3_soft"]["Houdini FPS"] == 24.0);
   CHECK(j["unreal_anim_to_texture_vertex"]["NumFrames"] == 3);
@@ -431,8 +433,45 @@ TEST_CASE("vat.json: layout, encoding, ranges, errors and the engines' keys") {
 
   VatEncoder absolute(l, rest.data(), VatEncoding::Absolute, ExrPrecision::Float);
   absolute.encode_positions(0, rest.data(), band.data());
-  const nlohmann::json a = nlohmann::json::parse(vat_json(absolute, clip));
+  const nlohmann::json a = nlohmann::json::parse(vat_json(absolute, clip, absolute.errors()));
   CHECK(a["encoding"] == "absolute");
   CHECK(a["houdini_vat3_soft"].is_null());  // both tools add the texel to the mesh's positions
   CHECK(a["unreal_anim_to_texture_vertex"].is_null());
+}
+
+TEST_CASE("vat: reconstruct() is what encode -> decode gives, and encoding its result gives it back exactly") {
+  const uint32_t n = 200;
+  const VatLayout l = make_vat_layout(n, 1, VatLayoutOptions{64, false});
+  std::vector<float> band(l.band_texels() * 4), band_ref(band.size()), decoded(size_t(n) * 3);
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> unit(-1, 1);
+  size_t cases = 0;
+  for (VatEncoding e : {VatEncoding::Offset, VatEncoding::Absolute})
+    for (ExrPrecision prec : {ExrPrecision::Half, ExrPrecision::Float})
+      for (double centre : {0.0, 3.0, 100.0, 1e4})
+        for (double scale : {1e-7, 1e-4, 0.1, 3.0}) {
+          if (e == VatEncoding::Absolute && prec == ExrPrecision::Half && centre > 100) continue;  // noise: refused
+          const std::vector<double> rest = rest_mesh(n, centre);
+          std::vector<double> p = rest;
+          for (double& x : p) x += scale * unit(rng);
+          VatEncoder enc(l, rest.data(), e, prec), ref(l, rest.data(), e, prec);
+          VatErrorStats stats;
+          std::vector<double> q(p.size());
+          enc.reconstruct(p.data(), q.data(), stats);
+          ref.encode_positions(0, p.data(), band_ref.data());
+          CHECK(stats.max_texel_error == ref.max_texel_error());
+          CHECK(stats.max_decoded_error == ref.max_decoded_error());
+          CHECK(stats.texel_error_bound == ref.texel_error_bound());
+          vat_decode_frame(l, band_ref.data(), 0, e, enc.rest_float32().data(), decoded.data());
+          size_t differs = 0;
+          for (size_t c = 0; c < q.size(); ++c) differs += double(decoded[c]) != q[c];
+          CHECK(differs == 0);
+          enc.encode_positions(0, q.data(), band.data());
+          vat_decode_frame(l, band.data(), 0, e, enc.rest_float32().data(), decoded.data());
+          for (size_t c = 0; c < q.size(); ++c) differs += double(decoded[c]) != q[c];
+          CHECK(differs == 0);
+          CHECK(enc.max_decoded_error() == 0);
+          ++cases;
+        }
+  CHECK(cases == 60);
 }

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstddef>
+#include <cstdint>
 #include <memory>
 #include <string>
 #include <vector>
@@ -11,12 +12,14 @@
 namespace volskin {
 
 struct Character;
+struct Topology;
 
 enum class OutputFormat {
   Obj,   // frame_NNNN.obj, coordinates as shortest round-trip doubles
   Glb,   // frame_NNNN.glb, one static mesh per frame, float32
   Rig,   // <input-stem>.glb: the input rig plus the correction as morph targets
   None,  // report only
+  Vat,   // vertex animation textures: positions.exr, normals.exr, mesh.glb, vat.json
 };
 
 /// How the rig output stores its morph targets.
@@ -27,6 +30,26 @@ enum class MorphStorage {
              // that moves most vertices, e.g. CesiumMan's, is smaller dense)
 };
 
+/// What a vertex animation texture stores per texel (README, "Vertex animation textures").
+enum class VatEncoding {
+  Offset,    // RGB = position - rest position (as mesh.glb stores it: float32)
+  Absolute,  // RGB = position
+};
+
+/// The channel type of an OpenEXR texture. Half (what engines import as
+/// "RGBA Half" / RGBA16F): 11 significant bits, largest finite 65504. Float:
+/// IEEE binary32.
+enum class ExrPrecision { Half, Float };
+
+/// Options of the Vat output.
+struct VatOptions {
+  VatEncoding encoding = VatEncoding::Offset;
+  ExrPrecision precision = ExrPrecision::Half;
+  bool normals = true;        // also write normals.exr
+  uint32_t max_width = 4096;  // texels a row at most (>= 1)
+  bool power_of_two = false;  // pad width and height to powers of two
+};
+
 /// What a sink needs from each frame besides its positions.
 struct SinkNeeds {
   bool normals = false;            // recomputed vertex normals
@@ -34,6 +57,8 @@ struct SinkNeeds {
                                      // half): positions are passed through quantize()
                                      // first, so the volumes reported are the file's
   bool bind_deltas = false;        // the correction mapped back to bind space
+  bool in_order = false;           // write() holds frames that come early until the ones
+                                   // before them came: the bake keeps few frames ahead
 };
 
 /// One finished frame. The pointers are valid for the duration of write().
@@ -60,7 +85,9 @@ public:
   virtual void finish() {}
   /// The file or folder written, for the summary ("" for none).
   virtual std::string output() const = 0;
-  /// Notes from setting the sink up (e.g. an image that could not be embedded).
+  /// Notes from setting the sink up (e.g. an image that could not be embedded),
+  /// then those that writing the frames and finish() raised (e.g. a precision
+  /// warning), in that order: the setup notes never change.
   virtual std::vector<std::string> warnings() const { return {}; }
 };
 
@@ -72,6 +99,9 @@ struct SinkSpec {
   std::vector<double> times;     // the frame times t_k
   int clip = -1;                 // the baked clip's index, -1 when the file has none
   MorphStorage rig_storage = MorphStorage::Sparse;
+  VatOptions vat;                // Vat
+  const Topology* topology = nullptr;  // Vat: the character's (for mesh.glb's rest normals)
+  double fps = 30;               // Vat: the sampling rate, for vat.json
 };
 
 /// The sink for `spec.format`.

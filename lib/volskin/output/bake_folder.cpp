@@ -57,7 +57,10 @@ void prepare_output_dir(const std::string& dir, bool force) {
         const std::string name = e.path().filename().string();
         const bool frame = name.rfind("frame_", 0) == 0;
         const bool temp = name.size() > 1 && name[0] == '.' && name.find(".tmp") != std::string::npos;
-        if ((frame || temp) && e.is_regular_file()) fs::remove(e.path(), ec);
+        bool vat = false;
+        for (const char* f : {kVatPositionsFileName, kVatNormalsFileName, kVatMeshFileName, kVatDescriptionFileName})
+          vat |= name == f;
+        if ((frame || temp || vat) && e.is_regular_file()) fs::remove(e.path(), ec);
       }
     }
     return;

@@ -4,6 +4,7 @@
 // the .cpp.
 #pragma once
 
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -29,6 +30,28 @@ struct ExrImage {
   /// (the top of the image), R G B A interleaved. A missing R, G or B reads
   /// as 0 and a missing A as 1 (OpenEXR's fill). HALF values convert exactly.
   std::vector<float> rgba;
+};
+
+/// An open OpenEXR file whose rows are read a range at a time, so that a
+/// tall texture (one VAT frame's band after another) is never held whole.
+class ExrRowReader {
+public:
+  /// Opens `path` and reads its header. Throws InputError(path, "", problem)
+  /// when it cannot be opened or is not a readable OpenEXR file.
+  explicit ExrRowReader(const std::string& path);
+  ~ExrRowReader();
+  ExrRowReader(const ExrRowReader&) = delete;
+  ExrRowReader& operator=(const ExrRowReader&) = delete;
+
+  const ExrInfo& info() const;
+  /// Rows first .. first + count - 1 (row 0 = the first scanline) into
+  /// `rgba`: count * width * 4 floats, as ExrImage::rgba. Throws InputError
+  /// for a damaged pixel block; std::out_of_range outside the image.
+  void read_rows(int first, int count, float* rgba);
+
+private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
 };
 
 /// The header only. Throws InputError(path, "", problem) when the file cannot

@@ -12,11 +12,9 @@
 #include <memory>
 #include <string>
 
-namespace volskin {
+#include "volskin/frame_sink.h"  // ExrPrecision
 
-/// The stored channel type. Half (what engines import as "RGBA Half" /
-/// RGBA16F): 11 significant bits, largest finite 65504. Float: IEEE binary32.
-enum class ExrPrecision { Half, Float };
+namespace volskin {
 
 const char* to_string(ExrPrecision p);  // "half" / "float"
 

@@ -11,9 +11,8 @@
 #include "volskin/topology.h"
 
 namespace volskin {
-namespace {
 
-ObjMesh read_gltf_frame(const std::string& path) {
+ObjMesh read_gltf_mesh(const std::string& path, std::vector<double>* texcoord1) {
   tinygltf::Model model;
   read_gltf_model(path, model);
   ObjMesh out;
@@ -28,6 +27,14 @@ ObjMesh read_gltf_frame(const std::string& path) {
       const AccessorData pos = read_accessor(model, it->second, path, field + ".attributes.POSITION");
       const uint32_t base = uint32_t(out.positions.size() / 3);
       out.positions.insert(out.positions.end(), pos.values.begin(), pos.values.end());
+      if (texcoord1) {
+        const auto uv = prim.attributes.find("TEXCOORD_1");
+        if (uv == prim.attributes.end()) throw InputError(path, field + ".attributes", "has no TEXCOORD_1");
+        const AccessorData t = read_accessor(model, uv->second, path, field + ".attributes.TEXCOORD_1");
+        if (t.components != 2 || t.count != pos.count)
+          throw InputError(path, field + ".attributes.TEXCOORD_1", "is not one VEC2 per vertex");
+        texcoord1->insert(texcoord1->end(), t.values.begin(), t.values.end());
+      }
       if (prim.indices >= 0) {
         const AccessorData ind = read_accessor(model, prim.indices, path, field + ".indices");
         for (double i : ind.values) {
@@ -43,11 +50,9 @@ ObjMesh read_gltf_frame(const std::string& path) {
   return out;
 }
 
-}  // namespace
-
 ObjMesh read_frame(const std::string& path) {
   if (ends_with(path, ".obj")) return read_obj(path);
-  if (ends_with(path, ".glb") || ends_with(path, ".gltf")) return read_gltf_frame(path);
+  if (ends_with(path, ".glb") || ends_with(path, ".gltf")) return read_gltf_mesh(path);
   throw InputError(path, "", "not a frame file (.obj, .glb or .gltf)");
 }
 

@@ -92,21 +92,22 @@ void GlbSequenceWriter::choose_primitives(const tinygltf::Model& input, const Ch
   }
 }
 
-json GlbSequenceWriter::lay_out_primitives(const tinygltf::Model& input, const Character& ch, GlbBuilder& b,
-                                           json& accessors) {
+json GlbSequenceWriter::lay_out_primitives(const tinygltf::Model& input, const Character& ch,
+                                           const std::vector<float>* texcoord1, GlbBuilder& b, json& accessors) {
   // Frame data first; its offsets in the template are fixed from here on.
   // Vertex views are shared by the primitives' accessors, which the spec
   // allows only with an explicit byteStride.
   const uint32_t n = vertex_count_;
   uint32_t uv_count = 0;
   for (size_t r : written_)
-    if (ch.primitives[r].has_uv) uv_count += ch.primitives[r].vertex_count;
+    if (ch.primitives[r].has_uv || texcoord1) uv_count += ch.primitives[r].vertex_count;
   const int position_view = b.add_view(nullptr, size_t(n) * 12, kArrayBuffer, 12);
   positions_in_bin_ = b.views().back().offset;
   const int normal_view = b.add_view(nullptr, size_t(n) * 12, kArrayBuffer, 12);
   normals_in_bin_ = b.views().back().offset;
   const int uv_view = uv_count ? b.add_view(nullptr, size_t(uv_count) * 8, kArrayBuffer, 8) : -1;
   const size_t uv_in_bin = uv_count ? b.views().back().offset : 0;
+  const int uv1_view = texcoord1 ? b.add_view(texcoord1->data(), size_t(n) * 8, kArrayBuffer, 8) : -1;
 
   const json slot3 = json::array({kSlotToken, kSlotToken, kSlotToken});
   json primitives = json::array();
@@ -121,13 +122,19 @@ json GlbSequenceWriter::lay_out_primitives(const tinygltf::Model& input, const C
     attributes["NORMAL"] = accessors.size();
     accessors.push_back({{"bufferView", normal_view}, {"byteOffset", size_t(p.first_vertex) * 12},
                          {"componentType", kFloat}, {"count", p.vertex_count}, {"type", "VEC3"}});
-    if (p.has_uv) {
+    if (p.has_uv || texcoord1) {
       attributes["TEXCOORD_0"] = accessors.size();
       accessors.push_back({{"bufferView", uv_view}, {"byteOffset", size_t(uv_at) * 8},
                            {"componentType", kFloat}, {"count", p.vertex_count}, {"type", "VEC2"}});
-      std::memcpy(&b.bin()[uv_in_bin + size_t(uv_at) * 8], ch.uvs.data() + size_t(p.first_vertex) * 2,
-                  size_t(p.vertex_count) * 8);
+      if (p.has_uv)  // else zeros
+        std::memcpy(&b.bin()[uv_in_bin + size_t(uv_at) * 8], ch.uvs.data() + size_t(p.first_vertex) * 2,
+                    size_t(p.vertex_count) * 8);
       uv_at += p.vertex_count;
+    }
+    if (texcoord1) {
+      attributes["TEXCOORD_1"] = accessors.size();
+      accessors.push_back({{"bufferView", uv1_view}, {"byteOffset", size_t(p.first_vertex) * 8},
+                           {"componentType", kFloat}, {"count", p.vertex_count}, {"type", "VEC2"}});
     }
     int type;
     const int view = add_indices(ch, p, b, type);
@@ -208,13 +215,16 @@ std::string GlbSequenceWriter::place_slots(const std::string& dumped) {
   return text;
 }
 
-GlbSequenceWriter::GlbSequenceWriter(const Character& ch) : vertex_count_(ch.vertex_count()) {
+GlbSequenceWriter::GlbSequenceWriter(const Character& ch, const std::vector<float>* texcoord1)
+    : vertex_count_(ch.vertex_count()) {
   if (!ch.document) throw std::invalid_argument("GlbSequenceWriter: the character has no input document");
+  if (texcoord1 && texcoord1->size() != size_t(vertex_count_) * 2)
+    throw std::invalid_argument("GlbSequenceWriter: texcoord1 needs 2 floats per vertex");
   const tinygltf::Model& input = ch.document->model;
   choose_primitives(input, ch);
   GlbBuilder b;
   json accessors = json::array();
-  json primitives = lay_out_primitives(input, ch, b, accessors);
+  json primitives = lay_out_primitives(input, ch, texcoord1, b, accessors);
   Appearance look = carry_appearance(input, used_materials_, ch.document->path, b, warnings_);
   b.pad();
   const std::string text =

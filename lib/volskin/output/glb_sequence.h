@@ -47,7 +47,13 @@ public:
   /// A primitive without vertices or triangles is not written (glTF
   /// accessors need count >= 1); its vertices stay in the buffer, unused.
   /// The document is not used after the constructor.
-  explicit GlbSequenceWriter(const Character& ch);
+  ///
+  /// `texcoord1` (2 floats per vertex, Character order), when given, is
+  /// written as every primitive's TEXCOORD_1 (the vertex animation texture
+  /// lookup); a primitive without TEXCOORD_0 then gets a zero TEXCOORD_0, as
+  /// glTF numbers texture coordinate sets from 0 without gaps. Without it
+  /// the file is as before, byte for byte.
+  explicit GlbSequenceWriter(const Character& ch, const std::vector<float>* texcoord1 = nullptr);
 
   /// Formats one frame into `buffer` (reused between frames: no allocation
   /// once it has grown to size()). `positions`, `normals`: 3 doubles per
@@ -67,8 +73,8 @@ private:
     size_t max_slot[3] = {0, 0, 0}, min_slot[3] = {0, 0, 0};  // in template_: fixed-width number fields
   };
   void choose_primitives(const tinygltf::Model& input, const Character& ch);
-  nlohmann::json lay_out_primitives(const tinygltf::Model& input, const Character& ch, GlbBuilder& b,
-                                    nlohmann::json& accessors);
+  nlohmann::json lay_out_primitives(const tinygltf::Model& input, const Character& ch,
+                                    const std::vector<float>* texcoord1, GlbBuilder& b, nlohmann::json& accessors);
   nlohmann::json document(const tinygltf::Model& input, const Character& ch, nlohmann::json accessors,
                           nlohmann::json primitives, Appearance look, const GlbBuilder& b) const;
   std::string place_slots(const std::string& dumped);

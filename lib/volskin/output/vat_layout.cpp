@@ -61,7 +61,7 @@ void VatLayout::uv(uint32_t vertex, float& u, float& v) const {
 }
 
 VatLayout make_vat_layout(uint32_t vertices, uint32_t frames, const VatLayoutOptions& options) {
-  if (options.max_width == 0) throw InputError("", "--vat-max-width", "must be at least 1");
+  if (options.max_width == 0) throw OptionError("vat.max_width", "must be at least 1");
   if (vertices == 0) throw InputError("", "", "no vertices to bake into a vertex animation texture");
   if (frames == 0) throw std::invalid_argument("make_vat_layout: no frames");
   VatLayout l;
@@ -128,6 +128,41 @@ VatEncoder::VatEncoder(const VatLayout& layout, const double* rest_positions, Va
   diagonal_ = std::isfinite(d2) ? std::sqrt(d2) : 0;
 }
 
+double VatEncoder::stored_value(const double* positions, size_t i, int a, int64_t frame) const {
+  const double p = positions[3 * i + a];
+  const bool offset = encoding_ == VatEncoding::Offset;
+  const double exact = offset ? p - double(rest_[3 * i + a]) : p;
+  const double s = round_to_precision(exact, precision_);
+  if (std::isfinite(s)) return s;
+  const std::string where = "vertex " + std::to_string(i) + (frame >= 0 ? ", frame " + std::to_string(frame) : "") +
+                            ", axis " + kAxis[a] + ": ";
+  if (!std::isfinite(p)) throw OutputError(where + "the position is not finite");
+  throw OutputError(where + (offset ? "offset " : "position ") + number(exact) +
+                    " is beyond half precision's range (65504); store float precision" +
+                    (offset ? "" : " or use the offset encoding"));
+}
+
+double VatEncoder::decoded_value(size_t i, int a, double p, double s, VatErrorStats& e) const {
+  const bool offset = encoding_ == VatEncoding::Offset;
+  const double exact = offset ? p - double(rest_[3 * i + a]) : p;
+  e.max_texel_error = std::max(e.max_texel_error, std::fabs(s - exact));
+  // The shader's reconstruction, in float32 as GPUs do it.
+  const double decoded = offset ? double(rest_[3 * i + a] + float(s)) : s;
+  e.max_decoded_error = std::max(e.max_decoded_error, std::fabs(decoded - p));
+  return decoded;
+}
+
+void VatEncoder::reconstruct(const double* positions, double* out, VatErrorStats& stats) const {
+  double largest = 0;
+  for (size_t i = 0; i < layout_.vertices; ++i)
+    for (int a = 0; a < 3; ++a) {
+      const double s = stored_value(positions, i, a, -1);
+      largest = std::max(largest, std::fabs(s));
+      out[3 * i + a] = decoded_value(i, a, positions[3 * i + a], s, stats);
+    }
+  stats.texel_error_bound = std::max(stats.texel_error_bound, vat_texel_error_bound(largest, precision_));
+}
+
 void VatEncoder::encode_positions(uint32_t frame, const double* positions, float* band) {
   const size_t n = layout_.vertices;
   const bool offset = encoding_ == VatEncoding::Offset;
@@ -136,21 +171,8 @@ void VatEncoder::encode_positions(uint32_t frame, const double* positions, float
   for (size_t i = 0; i < n; ++i) {
     double stored[3];
     for (int a = 0; a < 3; ++a) {
-      const double p = positions[3 * i + a];
-      const double exact = offset ? p - double(rest_[3 * i + a]) : p;
-      const double s = round_to_precision(exact, precision_);
-      if (!std::isfinite(s)) {
-        const std::string where =
-            "vertex " + std::to_string(i) + ", frame " + std::to_string(frame) + ", axis " + kAxis[a] + ": ";
-        if (!std::isfinite(p)) throw OutputError(where + "the position is not finite");
-        throw OutputError(where + what + " " + number(exact) +
-                          " is beyond half precision's range (65504); store float precision" +
-                          (offset ? "" : " or use the offset encoding"));
-      }
-      max_texel_error_ = std::max(max_texel_error_, std::fabs(s - exact));
-      // The shader's reconstruction, in float32 as GPUs do it.
-      const double decoded = offset ? double(rest_[3 * i + a] + float(s)) : s;
-      max_decoded_error_ = std::max(max_decoded_error_, std::fabs(decoded - p));
+      const double s = stored_value(positions, i, a, frame);
+      decoded_value(i, a, positions[3 * i + a], s, errors_);
       largest = std::max(largest, std::fabs(s));
       stored[a] = s;
       band[4 * i + a] = float(s);
@@ -161,7 +183,7 @@ void VatEncoder::encode_positions(uint32_t frame, const double* positions, float
   std::fill(band + 4 * n, band + 4 * layout_.band_texels(), 0.0f);
 
   const double bound = vat_texel_error_bound(largest, precision_);
-  texel_error_bound_ = std::max(texel_error_bound_, bound);
+  errors_.texel_error_bound = std::max(errors_.texel_error_bound, bound);
   if (diagonal_ > 0 && bound > diagonal_)
     throw OutputError("frame " + std::to_string(frame) + ": " + what + "s reach " + number(largest) + ", where " +
                       to_string(precision_) + " precision may be off by " + number(bound) +
@@ -215,7 +237,7 @@ ojson range_json(const VatRange& r) {
 
 }  // namespace
 
-std::string vat_json(const VatEncoder& enc, const VatClipInfo& clip) {
+std::string vat_json(const VatEncoder& enc, const VatClipInfo& clip, const VatErrorStats& errors) {
   const VatLayout& l = enc.layout();
   const bool offset = enc.encoding() == VatEncoding::Offset;
   const bool half = enc.precision() == ExrPrecision::Half;
@@ -227,7 +249,7 @@ std::string vat_json(const VatEncoder& enc, const VatClipInfo& clip) {
   j["frame_count"] = l.frames;
   j["fps"] = clip.fps;
   j["start_time"] = clip.start_time;
-  j["end_time"] = clip.start_time + (clip.fps > 0 ? last / clip.fps : 0.0);
+  j["end_time"] = clip.end_time;
   j["vertex_count"] = l.vertices;
   j["width"] = l.width;
   j["height"] = l.height;
@@ -252,9 +274,9 @@ std::string vat_json(const VatEncoder& enc, const VatClipInfo& clip) {
   j["error"] = {
       {"texel_bound", half ? "max(2^-11 |value|, 2^-25) per component (half, round to nearest even)"
                            : "max(2^-24 |value|, 2^-150) per component (float, round to nearest even)"},
-      {"max_texel_bound", enc.texel_error_bound()},
-      {"max_texel_error", enc.max_texel_error()},
-      {"max_decoded_error", enc.max_decoded_error()},
+      {"max_texel_bound", errors.texel_error_bound},
+      {"max_texel_error", errors.max_texel_error},
+      {"max_decoded_error", errors.max_decoded_error},
       {"decoded", offset ? "rest + texel, added in float32" : "texel"}};
 
   // Keys under the names those tools' materials show. Both add the decoded
@@ -265,7 +287,7 @@ std::string vat_json(const VatEncoder& enc, const VatClipInfo& clip) {
         {"Houdini FPS", clip.fps},
         {"Position Texture", clip.positions_file},
         {"note", "lookup UVs in uv2 (TEXCOORD_1) and frame-major bands match; Bound Min/Max and their layout flags, "
-                 "the rotation texture and the engine axes do not: see docs/VAT.md"}};
+                 "the rotation texture and the engine axes do not: see volskin's docs/VAT.md"}};
     j["unreal_anim_to_texture_vertex"] = {
         {"NumFrames", l.frames},
         {"SampleRate", clip.fps},
@@ -278,7 +300,7 @@ std::string vat_json(const VatEncoder& enc, const VatClipInfo& clip) {
         {"VertexPositionTexture", clip.positions_file},
         {"note", "MinBBox 0 and SizeBBox 1 make its decode (texel * SizeBBox + MinBBox) the identity on these "
                  "unnormalised offsets; its normal texture holds (n + 1) / 2, ours n; axes and units differ: see "
-                 "docs/VAT.md"}};
+                 "volskin's docs/VAT.md"}};
   } else {
     j["houdini_vat3_soft"] = nullptr;
     j["unreal_anim_to_texture_vertex"] = nullptr;

@@ -2,7 +2,7 @@
 // into texel rows, what an engine decodes from them, and vat.json. No I/O
 // here: vat_writer.h streams the rows into OpenEXR files.
 //
-// Layout (docs/VAT.md). N vertices (glTF vertex order, seam copies
+// Layout (README.md, "Vertex animation textures"). N vertices (glTF vertex order, seam copies
 // included), frames k = 0..K (K + 1 of them), W = min(N, max width) texels a
 // row, R = ceil(N / W) rows a frame. Vertex i of frame k is the texel at
 // column c = i mod W, row r = k * R + floor(i / W), row 0 being the first
@@ -26,14 +26,11 @@
 #include <string>
 #include <vector>
 
+#include "output/bake_folder.h"
 #include "output/exr_stream.h"
+#include "volskin/frame_sink.h"  // VatEncoding, VatOptions
 
 namespace volskin {
-
-enum class VatEncoding {
-  Offset,    // RGB = position - rest (rest as mesh.glb stores it: float32)
-  Absolute,  // RGB = position
-};
 
 const char* to_string(VatEncoding e);  // "offset" / "absolute"
 
@@ -61,6 +58,11 @@ struct VatLayout {
   /// TEXCOORD_1 of `vertex`: u = (c + 0.5) / W, v = (floor(i / W) + 0.5) / H,
   /// computed in double and rounded once to float (glTF stores float32).
   void uv(uint32_t vertex, float& u, float& v) const;
+  /// The texel a shader fetches for TEXCOORD_1 (u, v) in `frame`, computed
+  /// as the README's shaders do, in float32: (int(u * W), int(v * H) + frame * R).
+  VatTexel texel_from_uv(float u, float v, uint32_t frame) const {
+    return {uint32_t(int32_t(u * float(width))), uint32_t(int32_t(v * float(height))) + frame * rows_per_frame};
+  }
   /// What a shader adds to TEXCOORD_1.v to read frame k: k * R / H.
   double frame_v_offset(uint32_t frame) const { return double(frame) * rows_per_frame / height; }
   /// Texels in one frame's band: W * R (multiply by 4 for floats).
@@ -70,9 +72,9 @@ struct VatLayout {
 /// Layout of `vertices` vertices over `frames` frames. W = min(N, max_width);
 /// with power_of_two, W = the next power of two of that, or the largest power
 /// of two <= max_width when that is smaller, and H = the next power of two of
-/// frames * R. Throws InputError (field "--vat-max-width") when max_width is
-/// 0, InputError when there are no vertices or the texture would be over
-/// 2^30 rows (OpenEXR's limit); std::invalid_argument when frames is 0.
+/// frames * R. Throws OptionError ("vat.max_width") when max_width is 0,
+/// InputError (no file named) when there are no vertices or the texture would
+/// be over 2^30 rows (OpenEXR's limit); std::invalid_argument when frames is 0.
 VatLayout make_vat_layout(uint32_t vertices, uint32_t frames, const VatLayoutOptions& options = {});
 
 /// The texture height that every current GPU and engine accepts.
@@ -105,10 +107,23 @@ struct VatRange {
 /// +-infinity for |x| >= 65520.
 double round_to_precision(double x, ExrPrecision precision);
 
-/// The bound on |round_to_precision(x) - x| stated in vat.json and VAT.md:
+/// The bound on |round_to_precision(x) - x| stated in vat.json and the README:
 /// half: max(2^-11 |x|, 2^-25) (2^-25 = half the spacing of half's
 /// subnormals, below 2^-14); float: max(2^-24 |x|, 2^-150).
 double vat_texel_error_bound(double x, ExrPrecision precision);
+
+/// How far the stored positions are from the positions given, over the
+/// frames seen: what vat.json's "error" block reports.
+struct VatErrorStats {
+  double max_texel_error = 0;    // largest |stored - exact| of a texel component (exact: the double offset or position)
+  double texel_error_bound = 0;  // the stated bound at the largest stored magnitude of a frame
+  double max_decoded_error = 0;  // largest |decoded - position|, decoded as a float32 shader does
+  void merge(const VatErrorStats& o) {
+    if (o.max_texel_error > max_texel_error) max_texel_error = o.max_texel_error;
+    if (o.texel_error_bound > texel_error_bound) texel_error_bound = o.texel_error_bound;
+    if (o.max_decoded_error > max_decoded_error) max_decoded_error = o.max_decoded_error;
+  }
+};
 
 /// Encodes frames into texel bands and keeps what vat.json reports. Reuse
 /// one per texture; frames may come in any order, but the writer needs them
@@ -130,7 +145,20 @@ public:
   /// rest mesh's bounding-box diagonal (the texture would be noise: e.g. a
   /// character 10 km from the origin, absolute, in half). Adds one warning
   /// when that bound exceeds 0.1 % of the diagonal.
+  ///
+  /// Encoding what reconstruct() returned gives texels that decode to it
+  /// again (rounding to nearest: the texel nearest to decoded - rest is no
+  /// farther than the one that produced it), so a sink may measure the
+  /// reconstruction and encode it later.
   void encode_positions(uint32_t frame, const double* positions, float* band);
+
+  /// What an engine reconstructs from the texels of `positions` (3 * N
+  /// doubles): into `out` (3 * N, may be `positions`), rest + texel added
+  /// in float32 (Offset) or the texel (Absolute). Adds this frame's errors
+  /// to `stats`. Const and safe from several threads at once. Throws
+  /// OutputError (naming vertex and axis, not the frame) for a position that
+  /// is not finite or a half overflow, as encode_positions.
+  void reconstruct(const double* positions, double* out, VatErrorStats& stats) const;
 
   /// The same for unit normals (3 * N doubles): RGB = the normal as given,
   /// rounded, A = 1. Throws OutputError when a component is not finite.
@@ -143,24 +171,29 @@ public:
   const std::vector<float>& rest_float32() const { return rest_; }
   const VatRange& position_range() const { return positions_; }
   const VatRange& normal_range() const { return normals_; }
-  /// Over all encoded frames: the largest |stored - exact| of a position
-  /// texel component (exact = the double offset or position), its stated
-  /// bound at the largest stored magnitude, and the largest |decoded -
-  /// position| a float32 shader gets (rest + texel, rounded to float).
-  double max_texel_error() const { return max_texel_error_; }
-  double texel_error_bound() const { return texel_error_bound_; }
-  double max_decoded_error() const { return max_decoded_error_; }
+  /// Over all encoded frames, against the positions encode_positions got.
+  const VatErrorStats& errors() const { return errors_; }
+  double max_texel_error() const { return errors_.max_texel_error; }
+  double texel_error_bound() const { return errors_.texel_error_bound; }
+  double max_decoded_error() const { return errors_.max_decoded_error; }
   double rest_diagonal() const { return diagonal_; }
   const std::vector<std::string>& warnings() const { return warnings_; }
 
 private:
+  // Component `a` of vertex `i` as stored; throws OutputError for a
+  // non-finite position or a half overflow (`frame` < 0: not named).
+  double stored_value(const double* positions, size_t i, int a, int64_t frame) const;
+  // What the shader makes of stored value `s` for that component; adds the
+  // errors against the exact position `p` to `e`.
+  double decoded_value(size_t i, int a, double p, double s, VatErrorStats& e) const;
+
   VatLayout layout_;
   VatEncoding encoding_;
   ExrPrecision precision_;
   std::vector<float> rest_;
   double diagonal_ = 0;
   VatRange positions_, normals_;
-  double max_texel_error_ = 0, texel_error_bound_ = 0, max_decoded_error_ = 0;
+  VatErrorStats errors_;
   bool warned_ = false;
   std::vector<std::string> warnings_;
 };
@@ -177,13 +210,16 @@ struct VatClipInfo {
   std::string clip_name;       // empty: the bind pose or an unnamed clip
   double fps = 30;
   double start_time = 0;       // seconds: the time of frame 0
+  double end_time = 0;         // seconds: the time of frame K (the clip's end when the grid is clamped to it)
   bool normals = false;        // normals.exr written
-  std::string positions_file = "positions.exr", normals_file = "normals.exr", mesh_file = "mesh.glb";
+  std::string positions_file = kVatPositionsFileName, normals_file = kVatNormalsFileName, mesh_file = kVatMeshFileName;
 };
 
-/// vat.json (docs/VAT.md lists every key): volskin's own description, then
+/// vat.json (README.md lists every key): volskin's own description, then
 /// the keys Houdini's Labs VAT 3.0 soft-body material and Unreal's
-/// AnimToTexture (vertex mode) read, where they map. Ends with a newline.
-std::string vat_json(const VatEncoder& encoder, const VatClipInfo& clip);
+/// AnimToTexture (vertex mode) read, where they map (docs/VAT.md). `errors`:
+/// what the "error" block reports (encoder.errors(), or the statistics of
+/// reconstruct() against the bake's own positions). Ends with a newline.
+std::string vat_json(const VatEncoder& encoder, const VatClipInfo& clip, const VatErrorStats& errors);
 
 }  // namespace volskin

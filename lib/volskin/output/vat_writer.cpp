@@ -4,6 +4,8 @@
 #include <filesystem>
 #include <stdexcept>
 
+#include "output/bake_folder.h"
+
 namespace volskin {
 
 namespace fs = std::filesystem;
@@ -13,10 +15,10 @@ VatTextureWriter::VatTextureWriter(const std::string& dir, const VatLayout& layo
     : layout_(layout),
       encoder_(layout, rest_positions, encoding, precision),
       band_(layout.band_texels() * 4) {
-  positions_ = std::make_unique<ExrStreamWriter>((fs::path(dir) / "positions.exr").string(), int(layout.width),
+  positions_ = std::make_unique<ExrStreamWriter>((fs::path(dir) / kVatPositionsFileName).string(), int(layout.width),
                                                  int(layout.height), precision);
   if (normals)
-    normals_ = std::make_unique<ExrStreamWriter>((fs::path(dir) / "normals.exr").string(), int(layout.width),
+    normals_ = std::make_unique<ExrStreamWriter>((fs::path(dir) / kVatNormalsFileName).string(), int(layout.width),
                                                  int(layout.height), precision);
 }
 
