@@ -33,6 +33,7 @@ struct Progress {
 struct BakeArgs {
   volskin::BakeOptions options;
   std::string input, format = "obj", rig_storage = "sparse", oracle = "on";
+  std::string vat_encoding = "offset", vat_precision = "half", vat_normals = "on";
   std::string correction = "axis", weighting = "joint", reference = "scaled";
   std::string check_golden;
   bool quiet = false;
@@ -48,7 +49,13 @@ void to_options(BakeArgs& a) {
   using volskin::OutputFormat, volskin::MorphStorage, volskin::CorrectionMethod, volskin::Weighting,
       volskin::ReferenceVolume;
   o.format = pick<OutputFormat>(a.format, {{"obj", OutputFormat::Obj}, {"glb", OutputFormat::Glb},
-                                           {"rig", OutputFormat::Rig}, {"none", OutputFormat::None}});
+                                           {"rig", OutputFormat::Rig}, {"none", OutputFormat::None},
+                                           {"vat", OutputFormat::Vat}});
+  o.vat.encoding = pick<volskin::VatEncoding>(
+      a.vat_encoding, {{"offset", volskin::VatEncoding::Offset}, {"absolute", volskin::VatEncoding::Absolute}});
+  o.vat.precision = pick<volskin::ExrPrecision>(
+      a.vat_precision, {{"half", volskin::ExrPrecision::Half}, {"float", volskin::ExrPrecision::Float}});
+  o.vat.normals = a.vat_normals == "on";
   o.rig_storage = pick<MorphStorage>(a.rig_storage, {{"sparse", MorphStorage::Sparse},
                                                      {"dense", MorphStorage::Dense},
                                                      {"smallest", MorphStorage::Smallest}});
@@ -70,8 +77,18 @@ void add_options(CLI::App* bake, BakeArgs& a) {
   bake->add_option("--fps", o.fps, "Frames per second of the sampling (default 30)");
   bake->add_option("--format", a.format,
                    "Output: obj (frame_NNNN.obj, exact doubles), glb (frame_NNNN.glb, float32), rig (one .glb: the input "
-                   "rig with the correction as morph targets) or none (report only); default obj")
-      ->check(CLI::IsMember({"obj", "glb", "rig", "none"}));
+                   "rig with the correction as morph targets), vat (vertex animation textures for game engines: "
+                   "positions.exr, normals.exr, mesh.glb, vat.json) or none (report only); default obj")
+      ->check(CLI::IsMember({"obj", "glb", "rig", "vat", "none"}));
+  bake->add_option("--vat-encoding", a.vat_encoding,
+                   "vat texels: offset (from the rest position in mesh.glb; default) or absolute (the position)")
+      ->check(CLI::IsMember({"offset", "absolute"}));
+  bake->add_option("--vat-precision", a.vat_precision, "vat textures: half (RGBA Half; default) or float")
+      ->check(CLI::IsMember({"half", "float"}));
+  bake->add_option("--vat-normals", a.vat_normals, "vat: write normals.exr (on, default) or leave it out (none)")
+      ->check(CLI::IsMember({"on", "none"}));
+  bake->add_option("--vat-max-width", o.vat.max_width, "vat: texels a row at most (default 4096)");
+  bake->add_flag("--vat-power-of-two", o.vat.power_of_two, "vat: pad the textures' width and height to powers of two");
   bake->add_option("--rig-targets", a.rig_storage, "Rig morph targets: sparse, dense or smallest (default sparse)")
       ->check(CLI::IsMember({"sparse", "dense", "smallest"}));
   bake->add_option("--report", o.report_path, "Volume report CSV (default OUTPUT/volume.csv)");
@@ -139,6 +156,7 @@ std::string flag_for_option(const std::string& option) {
       {"correction.p/q", "--p/--q"},
       {"correction.smooth_iterations", "--smooth"},
       {"correction.max_change", "--max-change"},
+      {"vat.max_width", "--vat-max-width"},
   };
   const auto it = flags.find(option);
   return it == flags.end() ? option : it->second;

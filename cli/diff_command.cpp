@@ -31,7 +31,8 @@ void print_diff(const volskin::DiffResult& r, const volskin::DiffOptions& opt) {
 Command add_diff(CLI::App& app) {
   auto args = std::make_shared<DiffArgs>();
   CLI::App* diff = app.add_subcommand(
-      "diff", "Compare two bakes (folders of OBJ/glb frames with volume.csv), two reports or two frame files.\n"
+      "diff", "Compare two bakes (folders of OBJ/glb frames or VAT textures with volume.csv), two reports or two frame "
+              "files.\n"
               "Exit code as diff(1): 0 within tolerance, 1 differs, 2 trouble");
   diff->add_option("A", args->a, "First bake folder, report (.csv) or frame file")->required();
   diff->add_option("B", args->b, "Second bake folder, report (.csv) or frame file")->required();

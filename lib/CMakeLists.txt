@@ -54,6 +54,8 @@ add_library(volskin STATIC
   volskin/output/rig_weights.cpp
   volskin/output/rig_writer.cpp
   volskin/output/vat_layout.cpp
+  volskin/output/vat_reader.cpp
+  volskin/output/vat_sink.cpp
   volskin/output/vat_writer.cpp
 
   volskin/bake/bake.cpp

@@ -22,6 +22,7 @@ struct BakeOptions {
   double fps = 30;
   OutputFormat format = OutputFormat::Obj;
   MorphStorage rig_storage = MorphStorage::Sparse;
+  VatOptions vat;                  // format Vat: encoding, precision, normals, layout
   std::string report_path;         // empty: output_dir/volume.csv
   std::string component_report_path;  // empty: none; else one row per frame and closed component
   bool force = false;              // write into a non-empty output_dir
@@ -35,7 +36,7 @@ struct BakeOptions {
 };
 
 /// Checks `options` in library terms. Throws OptionError naming the field
-/// ("fps", "output_dir", "correction.p/q", ...).
+/// ("fps", "output_dir", "correction.p/q", "vat.max_width", ...).
 void validate(const BakeOptions& options);
 
 struct BakeSummary {
@@ -55,8 +56,8 @@ struct BakeSummary {
 /// worker threads, one call at a time.
 using ProgressFn = std::function<void(size_t, size_t)>;
 
-/// Checks options and output folder, then bakes. Glb and Rig output need the
-/// character's input document (load_character keeps it). Throws InputError
+/// Checks options and output folder, then bakes. Glb, Rig and Vat output need
+/// the character's input document (load_character keeps it). Throws InputError
 /// (bad options or input; OptionError for an option), OutputError (cannot
 /// write), Interrupted (cancelled).
 BakeSummary bake(const Character& ch, const BakeOptions& options, const ProgressFn& progress = {});

@@ -1,5 +1,6 @@
-// Regression diffs of bakes: two output folders (OBJ or glb frames, with or
-// without their volume.csv), two volume reports, or two single frame files.
+// Regression diffs of bakes: two output folders (OBJ or glb frames, or a
+// vertex animation texture bake, with or without their volume.csv), two
+// volume reports, or two single frame files.
 #pragma once
 
 #include <cmath>

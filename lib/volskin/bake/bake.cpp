@@ -74,9 +74,13 @@ void run_all_frames(const FrameSetup& s, const ProgressFn& progress, FrameResult
   };
   unsigned threads = s.opt.threads ? s.opt.threads : std::max(1u, std::thread::hardware_concurrency());
   threads = unsigned(std::min<size_t>(threads, frames));
-  run_frames(frames, threads, make_job, s.opt.cancel, [&](size_t done) {
-    if (progress) progress(done, frames);
-  });
+  // A sink that writes in frame order buffers what runs ahead: at most 2 frames a thread.
+  run_frames(
+      frames, threads, make_job, s.opt.cancel,
+      [&](size_t done) {
+        if (progress) progress(done, frames);
+      },
+      needs.in_order ? 2 * size_t(threads) : 0);
 }
 
 void summarise(const std::vector<FrameRow>& rows, BakeSummary& s) {
@@ -95,13 +99,16 @@ void validate(const BakeOptions& opt) {
   validate(opt.correction);
   if (opt.output_dir.empty() && (opt.format != OutputFormat::None || opt.report_path.empty()))
     throw OptionError("output_dir", "an output folder is required");
+  if (opt.format == OutputFormat::Vat && opt.vat.max_width == 0)
+    throw OptionError("vat.max_width", "must be at least 1");
 }
 
 BakeSummary bake(const Character& ch, const BakeOptions& opt, const ProgressFn& progress) {
   const auto start = std::chrono::steady_clock::now();
   validate(opt);
-  if ((opt.format == OutputFormat::Glb || opt.format == OutputFormat::Rig) && !ch.document)
-    throw std::invalid_argument("bake: glb and rig output need the character's input document (load_character)");
+  if ((opt.format == OutputFormat::Glb || opt.format == OutputFormat::Rig || opt.format == OutputFormat::Vat) &&
+      !ch.document)
+    throw std::invalid_argument("bake: glb, rig and vat output need the character's input document (load_character)");
 
   BakeSummary summary;
   const Clip* clip = find_clip(ch, opt.animation);
@@ -135,7 +142,8 @@ BakeSummary bake(const Character& ch, const BakeOptions& opt, const ProgressFn& 
                             : opt.report_path;
   const int clip_index = clip ? int(clip - ch.clips.data()) : -1;
   const std::unique_ptr<FrameSink> sink =
-      make_frame_sink({opt.format, opt.output_dir, &ch, times, clip_index, opt.rig_storage});
+      make_frame_sink({opt.format, opt.output_dir, &ch, times, clip_index, opt.rig_storage, opt.vat, &topo, opt.fps});
+  const size_t setup_warnings = sink->warnings().size();
   for (const std::string& w : sink->warnings()) summary.warnings.push_back(w);
   if (sink->needs().quantized_positions) eo.quantize = [&sink](double* p) { sink->quantize(p); };
   eo.bind_deltas = sink->needs().bind_deltas;
@@ -145,6 +153,8 @@ BakeSummary bake(const Character& ch, const BakeOptions& opt, const ProgressFn& 
   if (out.damped) summary.warnings.push_back(damped_warning(out.damped));
   sink->finish();
   summary.output = sink->output();
+  const std::vector<std::string> sink_warnings = sink->warnings();  // and those the frames raised
+  summary.warnings.insert(summary.warnings.end(), sink_warnings.begin() + ptrdiff_t(setup_warnings), sink_warnings.end());
 
   add_skip_warnings(topo, out.skips, times.size(), summary.warnings);
   summarise(out.rows, summary);

@@ -3,12 +3,14 @@
 #include <algorithm>
 #include <filesystem>
 #include <map>
+#include <memory>
 
 #include "core/file_util.h"
 #include "core/float_format.h"
 #include "core/strings.h"
 #include "output/bake_folder.h"
 #include "output/frame_reader.h"
+#include "output/vat_reader.h"
 #include "volskin/errors.h"
 #include "volskin/report.h"
 
@@ -22,6 +24,8 @@ struct Side {
   std::map<size_t, std::string> frames;
   std::map<size_t, FrameRow> report;  // by frame index
   bool has_report = false;
+  std::shared_ptr<const VatBake> vat;  // a VAT folder: frames come from its texture (`frames` lists the folder)
+  ObjMesh frame(size_t k) const { return vat ? read_vat_frame(*vat, k) : read_frame(frames.at(k)); }
 };
 
 std::map<size_t, FrameRow> index_rows(const std::vector<FrameRow>& rows) {
@@ -35,6 +39,11 @@ Side open_side(const std::string& path) {
   std::error_code ec;
   if (fs::is_directory(path, ec)) {
     side.frames = list_frame_files(path, {".obj", ".glb"});
+    if (is_vat_folder(path)) {
+      if (!side.frames.empty()) throw InputError(path, "", "holds both vat.json and frame files: two bakes in one folder");
+      side.vat = std::make_shared<VatBake>(open_vat_bake(path));
+      for (size_t k = 0; k < side.vat->layout.frames; ++k) side.frames[k] = path;
+    }
     const fs::path csv = fs::path(path) / kReportFileName;
     if (fs::exists(csv, ec)) {
       side.report = index_rows(read_report(csv.string()));
@@ -125,7 +134,7 @@ struct Comparison {
     FrameDiff d;
     d.frame = k;
     if (geometry) {
-      const ObjMesh ma = read_frame(a.frames.at(k)), mb = read_frame(b.frames.at(k));
+      const ObjMesh ma = a.frame(k), mb = b.frame(k);
       compare_geometry(ma, mb, d);
       if (d.problem.empty() && !reports) {
         d.volume_a = frame_volume(ma);

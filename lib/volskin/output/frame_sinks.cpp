@@ -1,4 +1,5 @@
-// The built-in sinks: OBJ frames, glb frames, the rig, and none.
+// The built-in sinks: OBJ frames, glb frames, the rig, and none (the
+// vertex animation textures are in vat_sink.cpp).
 #include <filesystem>
 #include <mutex>
 #include <stdexcept>
@@ -9,6 +10,7 @@
 #include "output/glb_sequence.h"
 #include "output/obj_writer.h"
 #include "output/rig_writer.h"
+#include "output/vat_sink.h"
 #include "volskin/character.h"
 #include "volskin/frame_sink.h"
 
@@ -89,6 +91,7 @@ std::unique_ptr<FrameSink> make_frame_sink(const SinkSpec& spec) {
     case OutputFormat::Obj: return std::make_unique<ObjSequenceSink>(spec);
     case OutputFormat::Glb: return std::make_unique<GlbSequenceSink>(spec);
     case OutputFormat::Rig: return std::make_unique<RigSink>(spec);
+    case OutputFormat::Vat: return make_vat_sink(spec);
     case OutputFormat::None: break;
   }
   return std::make_unique<NoSink>();
