@@ -17,10 +17,13 @@ add_executable(volskin_tests
   output/validator_test.cpp
   output/exr_stream_test.cpp
   output/vat_layout_test.cpp
+  output/vat_sink_test.cpp
   bake/bake_test.cpp
   bake/diff_test.cpp
+  bake/frame_pool_test.cpp
   cli/cli_test.cpp
   cli/cli_gltf_test.cpp
+  cli/cli_vat_test.cpp
 )
 # White-box tests: the library's private headers and dependencies too.
 target_include_directories(volskin_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/lib/volskin)

@@ -16,6 +16,7 @@
 #include "gltf/reader.h"
 #include "mesh/normals.h"
 #include "output/glb_sequence.h"
+#include "volskin/bake.h"
 #include "volskin/gltf.h"
 #include "rig/skinning.h"
 #include "test_support.h"
@@ -331,8 +332,22 @@ std::vector<std::string> write_all(const std::string& dir) {
     files.push_back(write_scratch(dir, name + "_rig_dense.glb", r->writer->finish(MorphStorage::Dense)));
     files.push_back(write_scratch(dir, name + "_rig_smallest.glb", r->writer->finish(MorphStorage::Smallest)));
   };
+  // --format vat's mesh.glb: the rest mesh with TEXCOORD_1 (and a zero
+  // TEXCOORD_0 where the input has none, as in two_skins).
+  auto vat = [&](const std::string& path, const std::string& name) {
+    BakeOptions o;
+    o.output_dir = (fs::path(dir) / (name + "_vat")).string();
+    o.format = OutputFormat::Vat;
+    o.force = true;
+    o.oracle = false;
+    bake(load_character(path), o);
+    files.push_back(o.output_dir + "/mesh.glb");
+  };
   sequence(test::testdata("elbow.gltf"), "elbow", 0);
   sequence(test::testdata("creature.gltf"), "creature", 0);
+  vat(test::testdata("elbow.gltf"), "elbow");
+  vat(test::testdata("creature.gltf"), "creature");
+  vat(test::testdata("features/two_skins.gltf"), "two_skins");
   rig(*load(test::testdata("elbow.gltf")), "elbow", 0, 30, Pick::NearJoints);
   rig(*load(test::testdata("creature.gltf")), "creature", 0, 30, Pick::NearJoints);
   rig(*load(test::testdata("twist.glb")), "twist", 0, 30, Pick::NearJoints);
@@ -352,6 +367,7 @@ std::vector<std::string> write_all(const std::string& dir) {
     sequence(test::asset("CesiumMan/glTF/CesiumMan.gltf"), "CesiumMan", 0);
     sequence(cesium_with_data_uri_image(dir), "CesiumMan_data_uri", 0);
     sequence(test::asset("Fox/glTF-Binary/Fox.glb"), "Fox", 1);
+    vat(test::asset("CesiumMan/glTF-Binary/CesiumMan.glb"), "CesiumMan");
     rig(*load(test::asset("CesiumMan/glTF/CesiumMan.gltf")), "CesiumMan", 0, 30, Pick::NearJoints);
     rig(*load(test::asset("Fox/glTF-Binary/Fox.glb")), "Fox", 1, 30, Pick::NearJoints);
   }
