@@ -26,7 +26,7 @@ int bake(const std::string& dir, const std::string& args, std::string* out = nul
 
 }  // namespace
 
-TEST_CASE("CLI --format vat writes the four files; the vat flags set what vat.json and the textures say") {
+TEST_CASE("CLI --format vat writes the four files, and the vat flags set what vat.json and the textures say") {
   const std::string dir = test::scratch_dir("cli_vat");
   std::string out;
   REQUIRE(bake(dir, "--format vat", &out) == 0);
@@ -54,7 +54,7 @@ TEST_CASE("CLI --format vat writes the four files; the vat flags set what vat.js
   CHECK(info.width == 256);
 }
 
-TEST_CASE("CLI --format vat: bad vat flags exit 2 naming the flag; a tall texture is a warning, not an error") {
+TEST_CASE("CLI --format vat: bad vat flags exit 2 naming the flag, and a tall texture is a warning, not an error") {
   const std::string dir = test::scratch_dir("cli_vat_bad");
   std::string out;
   CHECK(bake(dir, "--format vat --vat-max-width 0", &out) == 2);
@@ -72,7 +72,7 @@ TEST_CASE("CLI --format vat: bad vat flags exit 2 naming the flag; a tall textur
   CHECK(out.find("120 of the 151 frames fit") != std::string::npos);
 }
 
-TEST_CASE("CLI diff: two VAT bakes agree; VAT vs OBJ agrees within the tolerance vat.json documents") {
+TEST_CASE("CLI diff: two VAT bakes agree, and VAT vs OBJ agrees within the tolerance vat.json documents") {
   const std::string a = test::scratch_dir("cli_vat_diff_a"), b = test::scratch_dir("cli_vat_diff_b");
   const std::string obj = test::scratch_dir("cli_vat_diff_obj");
   REQUIRE(bake(a, "-q --format vat") == 0);

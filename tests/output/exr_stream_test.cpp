@@ -60,7 +60,7 @@ size_t resident_bytes() {
 
 }  // namespace
 
-TEST_CASE("exr stream: float round trip in several calls is bit exact; the header says ZIP, scanlines, one level") {
+TEST_CASE("exr stream: float round trip in several calls is bit exact, the header says ZIP, scanlines, one level") {
   const std::string dir = test::scratch_dir("exr_float");
   const int w = 7, h = 10;
   std::vector<float> values = test_values(size_t(w) * h * 4, 1, 1.0f);
@@ -163,7 +163,7 @@ TEST_CASE("exr stream: no file is left behind without finish(), or when finish()
   CHECK(listing(dir) == std::vector<std::string>{"c.exr"});
 }
 
-TEST_CASE("exr stream: half overflow and non-finite values are refused, naming where; nothing is written") {
+TEST_CASE("exr stream: half overflow and non-finite values are refused, naming where, nothing is written") {
   const std::string dir = test::scratch_dir("exr_refuse");
   const std::string path = dir + "/o.exr";
   ExrStreamWriter out(path, 3, 2, ExrPrecision::Half);

@@ -210,7 +210,7 @@ TEST_CASE("vat: rounding to half is correct from the double, also where double r
   CHECK(round_to_precision(0.1, ExrPrecision::Float) == double(0.1f));
 }
 
-TEST_CASE("vat: encode -> write -> read -> decode stays within the stated bound; float is exact") {
+TEST_CASE("vat: encode -> write -> read -> decode stays within the stated bound, float is exact") {
   struct Case {
     uint32_t n, frames, max_width;
     bool pot;

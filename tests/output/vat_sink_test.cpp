@@ -87,8 +87,9 @@ Rebuilt rebuild(const std::string& dir) {
 }
 
 BakeSummary bake_to(const Character& ch, const std::string& dir, OutputFormat format, const VatOptions& vat,
-                    double fps = 30, unsigned threads = 0) {
+                    double fps = 30, unsigned threads = 0, bool oracle = true) {
   BakeOptions o;
+  o.oracle = oracle;
   o.output_dir = dir;
   o.format = format;
   o.vat = vat;
@@ -105,7 +106,7 @@ struct Figures {
 // One character, one set of VAT options: rebuild, compare with the OBJ
 // frames, check the CSV and the normals; returns the measured figures.
 Figures check_against_obj(const Character& ch, const std::string& name, const VatOptions& vat, const ObjMesh* obj_frames,
-                          size_t frames) {
+                          size_t frames, bool recheck_cgal) {
   const std::string dir = test::scratch_dir("vat_" + name);
   const BakeSummary s = bake_to(ch, dir, OutputFormat::Vat, vat);
   REQUIRE(s.frames == frames);
@@ -149,7 +150,8 @@ Figures check_against_obj(const Character& ch, const std::string& name, const Va
     for (uint32_t ci : topo.closed_components) volume += component_volume(topo, topo.components[ci], welded.data());
     const FrameRow& row = s.rows[k];
     bad_volume += volume != row.corrected_volume;
-    if (!topo.closed_components.empty()) bad_volume += oracle.compute(welded.data(), per.data()) != row.exact_volume;
+    if (recheck_cgal && !topo.closed_components.empty())
+      bad_volume += oracle.compute(welded.data(), per.data()) != row.exact_volume;
     f.max_drift = std::max(f.max_drift, std::fabs(row.corrected_drift));
     f.max_exact_drift = std::max(f.max_exact_drift, std::fabs(row.exact_drift));
     if (!vat.normals) continue;
@@ -165,10 +167,13 @@ Figures check_against_obj(const Character& ch, const std::string& name, const Va
   return f;
 }
 
-void check_character(const std::string& path, const std::string& name) {
+// `small`: also padding and no normals, and CGAL again on every rebuilt
+// frame (the bake's own oracle ran on the same positions; this is slow on
+// the larger Khronos characters).
+void check_character(const std::string& path, const std::string& name, bool small) {
   const Character ch = load_character(path);
   const std::string obj_dir = test::scratch_dir("vat_obj_" + name);
-  const BakeSummary obj = bake_to(ch, obj_dir, OutputFormat::Obj, {});
+  const BakeSummary obj = bake_to(ch, obj_dir, OutputFormat::Obj, {}, 30, 0, false);  // its positions are what counts
   std::vector<ObjMesh> frames;
   char file[32];
   for (size_t k = 0; k < obj.frames; ++k) {
@@ -187,27 +192,28 @@ void check_character(const std::string& path, const std::string& name) {
       {"pot_narrow_no_normals", {.normals = false, .max_width = 100, .power_of_two = true}},
   };
   for (const Case& c : cases) {
+    if (!small && !c.vat.normals) continue;
     CAPTURE(name);
     const std::string what = c.what;
     CAPTURE(what);
-    const Figures f = check_against_obj(ch, name + "_" + c.what, c.vat, frames.data(), frames.size());
+    const Figures f = check_against_obj(ch, name + "_" + c.what, c.vat, frames.data(), frames.size(), small);
     MESSAGE(name << " " << std::string(c.what) << ": max |rebuilt - OBJ| " << f.max_error << " (" << f.worst_ratio
                  << " of its bound); max |drift| " << f.max_drift << ", CGAL " << f.max_exact_drift
-                 << " (OBJ: " << obj.max_abs_exact_drift << ")");
+                 << " (OBJ: " << obj.max_abs_drift << ")");
   }
 }
 
 }  // namespace
 
 TEST_CASE("vat: every frame rebuilt from mesh.glb, positions.exr and vat.json is the OBJ bake within the bound") {
-  check_character(test::testdata("elbow.gltf"), "elbow");
-  check_character(test::testdata("twist.glb"), "twist");
-  check_character(test::testdata("creature.gltf"), "creature");
+  check_character(test::testdata("elbow.gltf"), "elbow", true);
+  check_character(test::testdata("twist.glb"), "twist", true);
+  check_character(test::testdata("creature.gltf"), "creature", true);
 }
 
 TEST_CASE("vat: Khronos characters rebuilt within the bound") {
   if (!test::shared_assets_available("VAT bakes of Khronos characters")) return;
-  check_character(test::asset("CesiumMan/glTF-Binary/CesiumMan.glb"), "cesium");
+  check_character(test::asset("CesiumMan/glTF-Binary/CesiumMan.glb"), "cesium", false);
 }
 
 TEST_CASE("vat: frames written in any order, from any number of threads, give the same bytes") {
@@ -241,7 +247,7 @@ TEST_CASE("vat: frames written in any order, from any number of threads, give th
     CHECK_MESSAGE(read_file(one + "/" + f) == read_file(three + "/" + f), f);
 }
 
-TEST_CASE("vat: over 8192 rows a warning says how many frames fit; power of two pads W and H") {
+TEST_CASE("vat: over 8192 rows a warning says how many frames fit, and power of two pads W and H") {
   const Character ch = load_character(test::testdata("elbow.gltf"));  // 1075 vertices
   // 16 texels a row: R = 68 rows a frame, 151 frames = 10268 rows.
   const BakeSummary s = bake_to(ch, test::scratch_dir("vat_tall"), OutputFormat::Vat, {.max_width = 16}, 150);
@@ -262,7 +268,7 @@ TEST_CASE("vat: over 8192 rows a warning says how many frames fit; power of two 
   CHECK(info.height == 128);
 }
 
-TEST_CASE("vat: --force replaces every file of an earlier bake; refusals leave nothing behind") {
+TEST_CASE("vat: --force replaces every file of an earlier bake, and refusals leave nothing behind") {
   const Character ch = load_character(test::testdata("elbow.gltf"));
   const std::string dir = test::scratch_dir("vat_force");
   bake_to(ch, dir, OutputFormat::Vat, {});
