@@ -14,7 +14,7 @@ status=0
 for input in "$root/testdata/elbow.gltf" "$root/testdata/creature.gltf" \
              "$root/../shared/assets/CesiumMan/glTF-Binary/CesiumMan.glb"; do
   [ -f "$input" ] || { echo "SKIPPED: $input is absent"; continue; }
-  for format in obj glb rig; do
+  for format in obj glb rig vat; do
     for correction in axis normal; do
       if ! TSAN_OPTIONS=halt_on_error=1 "$build/bin/volskin" bake "$input" -o "$out/x" --force -q --threads 2 \
            --fps 10 --format "$format" --correction "$correction" --close-holes; then

@@ -109,6 +109,11 @@ TEST_CASE("CLI diff: two VAT bakes agree, and VAT vs OBJ agrees within the toler
   CHECK(bake(again, "-q --format vat --check \"" + a + "\"") == 0);
   CHECK(bake(again, "-q --format vat --vat-precision float --check \"" + a + "\"") == 1);
 
+  // Two bakes in one folder are trouble: which frames would be compared?
+  fs::copy_file(obj + "/frame_0000.obj", again + "/frame_0000.obj");
+  CHECK(test::run_cli("diff \"" + a + "\" \"" + again + "\"", &out) == 2);
+  CHECK(out.find("both vat.json and frame files") != std::string::npos);
+
   // A damaged description is trouble, named.
   std::ofstream(b + "/vat.json") << "{\"format\": \"volskin-vat\", \"version\": 1, \"vertex_count\": 1075}";
   CHECK(test::run_cli("diff \"" + a + "\" \"" + b + "\"", &out) == 2);
