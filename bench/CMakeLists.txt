@@ -18,3 +18,8 @@ add_executable(volskin_bench_exact_volume bench_exact_volume.cpp)
 target_link_libraries(volskin_bench_exact_volume PRIVATE volskin CGAL::CGAL)
 target_include_directories(volskin_bench_exact_volume PRIVATE ${PROJECT_SOURCE_DIR}/lib/volskin)
 target_compile_options(volskin_bench_exact_volume PRIVATE -Wall -Wextra)
+
+add_executable(volskin_make_character make_character.cpp)
+target_link_libraries(volskin_make_character PRIVATE volskin)
+target_include_directories(volskin_make_character PRIVATE ${PROJECT_SOURCE_DIR}/lib/volskin)
+target_compile_options(volskin_make_character PRIVATE -Wall -Wextra)

@@ -32,7 +32,7 @@ struct Progress {
 
 struct BakeArgs {
   volskin::BakeOptions options;
-  std::string input, format = "obj", rig_storage = "sparse", oracle = "on";
+  std::string input, format = "obj", rig_storage = "sparse", oracle = "fast";
   std::string correction = "axis", weighting = "joint", reference = "scaled";
   std::string check_golden;
   bool quiet = false;
@@ -52,7 +52,10 @@ void to_options(BakeArgs& a) {
   o.rig_storage = pick<MorphStorage>(a.rig_storage, {{"sparse", MorphStorage::Sparse},
                                                      {"dense", MorphStorage::Dense},
                                                      {"smallest", MorphStorage::Smallest}});
-  o.oracle = a.oracle == "on";
+  o.exact_check = pick<volskin::ExactCheck>(a.oracle, {{"fast", volskin::ExactCheck::Fast},
+                                                       {"on", volskin::ExactCheck::Fast},
+                                                       {"cgal", volskin::ExactCheck::Cgal},
+                                                       {"off", volskin::ExactCheck::Off}});
   o.correction.method = pick<CorrectionMethod>(
       a.correction, {{"axis", CorrectionMethod::Axis}, {"normal", CorrectionMethod::Normal}, {"none", CorrectionMethod::None}});
   o.correction.weighting = pick<Weighting>(a.weighting, {{"joint", Weighting::Joint}, {"uniform", Weighting::Uniform}});
@@ -75,8 +78,10 @@ void add_options(CLI::App* bake, BakeArgs& a) {
   bake->add_option("--rig-targets", a.rig_storage, "Rig morph targets: sparse, dense or smallest (default sparse)")
       ->check(CLI::IsMember({"sparse", "dense", "smallest"}));
   bake->add_option("--report", o.report_path, "Volume report CSV (default OUTPUT/volume.csv)");
-  bake->add_option("--oracle", a.oracle, "CGAL exact volume of every frame: on or off (default on)")
-      ->check(CLI::IsMember({"on", "off"}));
+  bake->add_option("--oracle", a.oracle,
+                   "Exact volume of every frame: fast (default; CGAL re-checks the first, last and worst frames), "
+                   "cgal (CGAL on every frame, slow), off; on = fast")
+      ->check(CLI::IsMember({"fast", "on", "cgal", "off"}));
   bake->add_option("--threads", o.threads, "Worker threads (default: one per core)");
   bake->add_option("--correction", a.correction, "Volume correction: axis, normal or none (default axis)")
       ->check(CLI::IsMember({"axis", "normal", "none"}));
@@ -103,14 +108,28 @@ void add_options(CLI::App* bake, BakeArgs& a) {
 
 void print_summary(const BakeArgs& a, const volskin::BakeSummary& s) {
   for (const auto& w : s.warnings) std::cerr << "warning: " << w << "\n";
-  char exact[64] = "";
-  if (a.options.oracle) std::snprintf(exact, sizeof exact, " (CGAL exact: %.3g)", s.max_abs_exact_drift);
+  std::string exact;
+  char num[96];
+  if (a.options.exact_check != volskin::ExactCheck::Off) {
+    std::snprintf(num, sizeof num, " (exact: %.3g", s.max_abs_exact_drift);
+    exact = num;
+    if (a.options.exact_check == volskin::ExactCheck::Cgal) exact += ", by CGAL";
+    for (size_t i = 0; i < s.cgal_checked_frames.size(); ++i)
+      exact += (i ? ", " : "; CGAL agrees on frames ") + std::to_string(s.cgal_checked_frames[i]);
+    exact += ")";
+  }
+  // Worth saying when it is a noticeable share of the run.
+  std::string took;
+  if (s.exact_seconds > 0.2 * s.seconds) {
+    std::snprintf(num, sizeof num, "; the exact check took %.2f s of it", s.exact_seconds);
+    took = num;
+  }
   const std::string clip = s.clip_name.empty() ? "" : " of '" + s.clip_name + "'";
   const bool rig = a.options.format == volskin::OutputFormat::Rig;
   const bool frames = a.options.format != volskin::OutputFormat::None;
-  std::printf("baked %zu frames%s in %.2f s: max |drift| skinned %.3g, corrected %.3g%s; report %s%s%s\n", s.frames,
-              clip.c_str(), s.seconds, s.max_abs_skinned_drift, s.max_abs_drift, exact, s.report_path.c_str(),
-              rig ? ", rig " : frames ? ", frames in " : "", frames ? s.output.c_str() : "");
+  std::printf("baked %zu frames%s in %.2f s: max |drift| skinned %.3g, corrected %.3g%s; report %s%s%s%s\n", s.frames,
+              clip.c_str(), s.seconds, s.max_abs_skinned_drift, s.max_abs_drift, exact.c_str(), s.report_path.c_str(),
+              rig ? ", rig " : frames ? ", frames in " : "", frames ? s.output.c_str() : "", took.c_str());
 }
 
 int run_bake(BakeArgs& a, const std::atomic<bool>& cancel) {

@@ -19,6 +19,7 @@ add_executable(volskin_tests
   output/exr_stream_test.cpp
   output/vat_layout_test.cpp
   bake/bake_test.cpp
+  bake/exact_check_test.cpp
   bake/diff_test.cpp
   cli/cli_test.cpp
   cli/cli_gltf_test.cpp

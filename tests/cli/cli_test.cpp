@@ -79,11 +79,40 @@ TEST_CASE("CLI: --oracle off leaves the exact columns empty, --format none write
   const auto rows = read_report(dir + "/volume.csv");
   REQUIRE(rows.size() == 31);
   for (const auto& r : rows) CHECK(std::isnan(r.exact_volume));
+  for (const auto& r : rows) CHECK(r.exact_method == ExactMethod::None);
   CHECK_FALSE(fs::exists(frame_path(dir, 0)));
   std::ifstream csv(dir + "/volume.csv");
   std::string header;
   std::getline(csv, header);
   CHECK(header == report_header());
+}
+
+TEST_CASE("CLI: --oracle fast (the default, also 'on'), cgal and off, and the exact_method column") {
+  std::vector<std::vector<FrameRow>> reports;
+  for (const char* mode : {"", "--oracle on", "--oracle fast", "--oracle cgal"}) {
+    CAPTURE(mode);
+    const std::string dir = test::scratch_dir("cli_oracle");
+    std::string out;
+    REQUIRE(test::run_cli("bake \"" + test::testdata("elbow.gltf") + "\" -o \"" + dir + "\" --format none " + mode, &out) == 0);
+    const bool cgal = std::string(mode) == "--oracle cgal";
+    CHECK(out.find(cgal ? "by CGAL" : "CGAL agrees on frames 0, 30") != std::string::npos);
+    reports.push_back(read_report(dir + "/volume.csv"));
+    REQUIRE(reports.back().size() == 31);
+    // Fast: frames 0 and 30 checked by CGAL, and the worst one (wherever it is).
+    size_t checked = 0;
+    for (const FrameRow& r : reports.back()) {
+      if (cgal) CHECK(r.exact_method == ExactMethod::Cgal);
+      else if (r.frame == 0 || r.frame == 30) CHECK(r.exact_method == ExactMethod::FastCgal);
+      else CHECK((r.exact_method == ExactMethod::Fast || r.exact_method == ExactMethod::FastCgal));
+      checked += r.exact_method == ExactMethod::FastCgal;
+    }
+    CHECK(checked <= (cgal ? 0u : 3u));
+  }
+  for (size_t m = 1; m < reports.size(); ++m)
+    for (size_t k = 0; k < reports[0].size(); ++k) CHECK(reports[m][k].exact_volume == reports[0][k].exact_volume);
+  std::string out;
+  CHECK(test::run_cli("bake \"" + test::testdata("elbow.gltf") + "\" -o \"" + test::scratch_dir("cli_oracle_bad") +
+                          "\" --oracle sometimes", &out) == 2);
 }
 
 TEST_CASE("CLI: refuses a non-empty output folder unless --force") {

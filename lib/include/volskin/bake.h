@@ -16,6 +16,15 @@
 
 namespace volskin {
 
+/// How the exact volume of the written frames (the report's exact_volume) is
+/// computed and checked.
+enum class ExactCheck {
+  Fast,  // the fast exact volume on every frame, and CGAL on the first, the last and the
+         // worst (largest |exact_drift|) frames, which must give the same doubles
+  Cgal,  // CGAL's exact volume on every frame (the oracle itself; about 1,000x slower)
+  Off,   // none: exact_volume and exact_drift are empty
+};
+
 struct BakeOptions {
   std::string output_dir;          // required unless format == None and report_path is set
   std::string animation;           // name or index; empty: the first clip
@@ -25,7 +34,7 @@ struct BakeOptions {
   std::string report_path;         // empty: output_dir/volume.csv
   std::string component_report_path;  // empty: none; else one row per frame and closed component
   bool force = false;              // write into a non-empty output_dir
-  bool oracle = true;              // CGAL exact volume of every written frame
+  ExactCheck exact_check = ExactCheck::Fast;  // exact volume of every written frame
   unsigned threads = 0;            // 0: one per hardware thread
   CorrectionOptions correction;    // method None: plain skinning, bit for bit
   ReferenceVolume reference = ReferenceVolume::Scaled;
@@ -43,8 +52,12 @@ struct BakeSummary {
   size_t frames = 0;
   double max_abs_skinned_drift = 0;  // over frames, of skinned_drift
   double max_abs_drift = 0;        // over frames, of corrected_drift
-  double max_abs_exact_drift = 0;  // over frames, of exact_drift (oracle on)
+  double max_abs_exact_drift = 0;  // over frames, of exact_drift (exact check on)
   double seconds = 0;
+  // Time in exact volumes: the per-frame ones (summed over the workers, divided
+  // by their number) plus the CGAL check after the frames (wall clock).
+  double exact_seconds = 0;
+  std::vector<size_t> cgal_checked_frames;  // ExactCheck::Fast: the frames CGAL re-checked
   std::string report_path;
   std::string output;              // the sink's output: the frame folder, the rig file, or empty
   std::vector<FrameRow> rows;
@@ -58,7 +71,8 @@ using ProgressFn = std::function<void(size_t, size_t)>;
 /// Checks options and output folder, then bakes. Glb and Rig output need the
 /// character's input document (load_character keeps it). Throws InputError
 /// (bad options or input; OptionError for an option), OutputError (cannot
-/// write), Interrupted (cancelled).
+/// write), Interrupted (cancelled), std::logic_error (an internal error: CGAL
+/// and the fast exact volume disagree on a checked frame).
 BakeSummary bake(const Character& ch, const BakeOptions& options, const ProgressFn& progress = {});
 
 }  // namespace volskin

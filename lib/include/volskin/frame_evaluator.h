@@ -16,10 +16,13 @@
 namespace volskin {
 
 class ExactVolume;
+class FastExactVolume;
 class TargetVolumes;
+struct TriangleRange;
 
 struct EvaluatorOptions {
-  bool oracle = false;  // CGAL exact volume of the positions as written
+  bool oracle = false;  // exact volume of the positions as written (the fast exact path)
+  bool cgal = false;    // with oracle: computed by CGAL instead (the oracle of the fast path; slow)
   ReferenceVolume reference = ReferenceVolume::Scaled;
   std::vector<double> first_frame_volumes;  // FirstFrame: one per closed component
   // What the output file makes of the positions (e.g. float32 rounding for
@@ -49,6 +52,8 @@ public:
   /// near-singular, so that a damped inverse was used for their delta.
   size_t damped_deltas() const { return damped_; }
   const Pose& pose() const { return pose_; }
+  /// Seconds spent in exact volumes, over all frames this evaluator evaluated.
+  double exact_seconds() const { return exact_seconds_; }
   /// Per closed component (topo.closed_components order).
   const std::vector<ComponentRow>& components() const { return components_; }
 
@@ -70,6 +75,9 @@ private:
   std::unique_ptr<TargetScratch> target_scratch_;
   std::unique_ptr<VolumeCorrector::Workspace> workspace_;
   std::unique_ptr<ExactVolume> oracle_;
+  std::unique_ptr<FastExactVolume> fast_exact_;
+  std::vector<TriangleRange> exact_ranges_;  // per closed component: its triangles in topo.component_triangles
+  double exact_seconds_ = 0;
   bool normals_valid_ = false;
   std::vector<double> deltas_;
   std::vector<uint32_t> delta_vertices_;  // vertices whose delta is non-zero this frame

@@ -11,6 +11,14 @@
 
 namespace volskin {
 
+/// What produced a row's exact_volume (the CSV's exact_method column).
+enum class ExactMethod : uint8_t {
+  None,       // not computed (--oracle off): empty
+  Fast,       // "fast": the fast exact volume (FastExactVolume, truncated as CGAL's to_double)
+  FastCgal,   // "fast+cgal": the fast exact volume, and CGAL gave the same double
+  Cgal,       // "cgal": CGAL's exact volume (Epeck)
+};
+
 /// One frame. Volumes are summed over the closed components; drifts are
 /// V / V_target - 1. NaN means "not computed" and is written as an empty field.
 struct FrameRow {
@@ -26,6 +34,7 @@ struct FrameRow {
   double exact_drift = NAN;
   double max_displacement = 0;
   double rms_displacement = 0;
+  ExactMethod exact_method = ExactMethod::None;
 };
 
 /// One frame of one closed component (Topology::closed_components order).
@@ -47,8 +56,10 @@ std::string format_report(const std::vector<FrameRow>& rows);
 std::string format_component_report(const std::vector<double>& times, const Topology& topo,
                                     const std::vector<ComponentRow>& rows);
 
-/// Parses a report written by format_report. Throws InputError on a bad header
-/// or row, naming the file and line.
+/// Parses a report written by format_report, or by a volskin without the
+/// exact_method column (then Cgal where exact_volume is present: only CGAL
+/// wrote it then). Throws InputError on a bad header or row,
+/// naming the file and line.
 std::vector<FrameRow> read_report(const std::string& path);
 
 }  // namespace volskin

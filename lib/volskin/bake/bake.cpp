@@ -1,14 +1,17 @@
 #include "volskin/bake.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <filesystem>
 #include <memory>
+#include <stdexcept>
 #include <thread>
 
 #include "bake/bake_warnings.h"
 #include "bake/frame_pool.h"
 #include "core/file_util.h"
+#include "core/float_format.h"
 #include "output/bake_folder.h"
 #include "volskin/errors.h"
 #include "volskin/frame_evaluator.h"
@@ -23,7 +26,9 @@ struct FrameResults {
   std::vector<FrameRow> rows;
   std::vector<ComponentRow> components;  // k * closed + i, only with a component report
   std::vector<CorrectionSkip> skips;     // k * closed + i
+  std::vector<double> exact_seconds;     // per frame: time in its exact volume
   std::atomic<size_t> damped{0};
+  unsigned threads = 1;
 };
 
 std::vector<double> probe_first_frame(const Character& ch, const Topology& topo, const Clip* clip, double t0) {
@@ -53,6 +58,7 @@ void run_all_frames(const FrameSetup& s, const ProgressFn& progress, FrameResult
   out.rows.resize(frames);
   out.components.resize(s.opt.component_report_path.empty() ? 0 : frames * nc);
   out.skips.assign(frames * nc, CorrectionSkip::None);
+  out.exact_seconds.assign(frames, 0.0);
   const SinkNeeds needs = s.sink.needs();
   auto make_job = [&]() -> FrameJob {
     auto eval = std::make_shared<FrameEvaluator>(s.ch, s.topo, s.corrector, s.eo);
@@ -60,7 +66,9 @@ void run_all_frames(const FrameSetup& s, const ProgressFn& progress, FrameResult
     return [&, eval, buffer](size_t k) {
       FrameRow& row = out.rows[k];
       row.frame = k;
+      const double exact_before = eval->exact_seconds();
       eval->evaluate(s.clip, s.times[k], row);
+      out.exact_seconds[k] = eval->exact_seconds() - exact_before;
       for (size_t i = 0; i < nc; ++i) {
         out.skips[k * nc + i] = eval->components()[i].skip;
         if (!out.components.empty()) out.components[k * nc + i] = eval->components()[i];
@@ -74,9 +82,64 @@ void run_all_frames(const FrameSetup& s, const ProgressFn& progress, FrameResult
   };
   unsigned threads = s.opt.threads ? s.opt.threads : std::max(1u, std::thread::hardware_concurrency());
   threads = unsigned(std::min<size_t>(threads, frames));
+  out.threads = threads;
   run_frames(frames, threads, make_job, s.opt.cancel, [&](size_t done) {
     if (progress) progress(done, frames);
   });
+}
+
+// The frames CGAL re-checks: the first, the last and the worst (largest
+// |exact_drift|), those with a finite exact volume (CGAL takes no infinities).
+std::vector<size_t> frames_to_check(const std::vector<FrameRow>& rows) {
+  std::vector<size_t> check;
+  size_t worst = 0;
+  for (size_t k = 0; k < rows.size(); ++k)
+    if (std::abs(rows[k].exact_drift) > std::abs(rows[worst].exact_drift) || std::isnan(rows[worst].exact_drift))
+      worst = k;
+  for (size_t k : {size_t(0), rows.size() - 1, worst})
+    if (std::isfinite(rows[k].exact_volume) && std::find(check.begin(), check.end(), k) == check.end())
+      check.push_back(k);
+  std::sort(check.begin(), check.end());
+  return check;
+}
+
+std::string mismatch(size_t frame, const char* what, double fast, double cgal) {
+  std::string m = "internal error: exact check of frame " + std::to_string(frame) + ": the fast exact volume" +
+                  what + " is ";
+  append_double(m, fast);
+  m += ", CGAL's is ";
+  append_double(m, cgal);
+  return m + " (they must be the same double); please report this with the input file";
+}
+
+// ExactCheck::Fast, after the frames: the check frames evaluated again (the
+// same doubles: frames are deterministic) with CGAL as the oracle, on the
+// worker threads. Its doubles must be the fast path's, bit for bit.
+double cgal_check(const FrameSetup& s, FrameResults& out, std::vector<size_t>& checked) {
+  const auto start = std::chrono::steady_clock::now();
+  checked = frames_to_check(out.rows);
+  if (checked.empty()) return 0;
+  EvaluatorOptions eo = s.eo;
+  eo.oracle = eo.cgal = true;
+  eo.bind_deltas = false;
+  const size_t nc = s.topo.closed_components.size();
+  auto make_job = [&]() -> FrameJob {
+    auto eval = std::make_shared<FrameEvaluator>(s.ch, s.topo, s.corrector, eo);
+    return [&, eval](size_t i) {
+      const size_t k = checked[i];
+      FrameRow row;
+      eval->evaluate(s.clip, s.times[k], row);
+      if (row.exact_volume != out.rows[k].exact_volume)
+        throw std::logic_error(mismatch(k, "", out.rows[k].exact_volume, row.exact_volume));
+      for (size_t c = 0; c < nc && !out.components.empty(); ++c)
+        if (const double fast = out.components[k * nc + c].exact, cgal = eval->components()[c].exact; fast != cgal)
+          throw std::logic_error(
+              mismatch(k, (" of " + s.topo.components[s.topo.closed_components[c]].label).c_str(), fast, cgal));
+      out.rows[k].exact_method = ExactMethod::FastCgal;
+    };
+  };
+  run_frames(checked.size(), unsigned(std::min<size_t>(out.threads, checked.size())), make_job, s.opt.cancel, {});
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 
 void summarise(const std::vector<FrameRow>& rows, BakeSummary& s) {
@@ -125,7 +188,8 @@ BakeSummary bake(const Character& ch, const BakeOptions& opt, const ProgressFn& 
     for (const std::string& w : corrector->warnings()) summary.warnings.push_back(w);
   }
   EvaluatorOptions eo;
-  eo.oracle = opt.oracle;
+  eo.oracle = opt.exact_check != ExactCheck::Off;
+  eo.cgal = opt.exact_check == ExactCheck::Cgal;
   eo.reference = opt.reference;
   if (opt.reference == ReferenceVolume::FirstFrame) eo.first_frame_volumes = probe_first_frame(ch, topo, clip, times.front());
 
@@ -141,7 +205,11 @@ BakeSummary bake(const Character& ch, const BakeOptions& opt, const ProgressFn& 
   eo.bind_deltas = sink->needs().bind_deltas;
 
   FrameResults out;
-  run_all_frames({ch, topo, corrector.get(), eo, clip, times, *sink, opt}, progress, out);
+  const FrameSetup setup{ch, topo, corrector.get(), eo, clip, times, *sink, opt};
+  run_all_frames(setup, progress, out);
+  for (double t : out.exact_seconds) summary.exact_seconds += t / out.threads;
+  if (opt.exact_check == ExactCheck::Fast && !topo.closed_components.empty())
+    summary.exact_seconds += cgal_check(setup, out, summary.cgal_checked_frames);
   if (out.damped) summary.warnings.push_back(damped_warning(out.damped));
   sink->finish();
   summary.output = sink->output();

@@ -1,9 +1,11 @@
 #include "volskin/frame_evaluator.h"
 
+#include <chrono>
 #include <cmath>
 
 #include "correction/target_volume.h"
 #include "mesh/exact_volume.h"
+#include "mesh/fast_exact_volume.h"
 #include "mesh/normals.h"
 #include "rig/skinning.h"
 
@@ -30,7 +32,13 @@ FrameEvaluator::FrameEvaluator(const Character& ch, const Topology& topo, const 
   targets_ = std::make_unique<TargetVolumes>(ch, topo, options.reference, options.first_frame_volumes);
   target_scratch_ = std::make_unique<TargetScratch>(TargetScratch{targets_->make_workspace()});
   if (corrector) workspace_ = std::make_unique<VolumeCorrector::Workspace>(corrector->make_workspace());
-  if (options.oracle) oracle_ = std::make_unique<ExactVolume>(topo);
+  if (options.oracle && options.cgal) oracle_ = std::make_unique<ExactVolume>(topo);
+  if (options.oracle && !options.cgal) {
+    // Truncated like CGAL's to_double, so that both give the same doubles.
+    fast_exact_ = std::make_unique<FastExactVolume>(Rounding::TowardZero);
+    for (uint32_t ci : topo.closed_components)
+      exact_ranges_.push_back({topo.components[ci].first_triangle, topo.components[ci].triangle_count});
+  }
   deltas_.assign(options.bind_deltas ? positions_.size() : 0, 0.0);
 }
 
@@ -126,14 +134,21 @@ void FrameEvaluator::fill_row(double time, double max_sq, double sum_sq, FrameRo
   const bool measurable = row.target_volume != 0 && nc > 0;
   row.skinned_drift = measurable ? row.skinned_volume / row.target_volume - 1 : NAN;
   row.corrected_drift = measurable ? row.corrected_volume / row.target_volume - 1 : NAN;
-  if (oracle_) {
+  if (oracle_ || fast_exact_) {
     // The written coordinates are these numbers exactly: shortest round-trip
     // text for OBJ, float32 (rounded above) for glb.
-    row.exact_volume = oracle_->compute(welded_.data(), exact_.data());
+    const auto start = std::chrono::steady_clock::now();
+    row.exact_volume = oracle_ ? oracle_->compute(welded_.data(), exact_.data())
+                               : fast_exact_->compute(topo_.component_triangles.data(), exact_ranges_.data(),
+                                                      exact_ranges_.size(), welded_.data(), topo_.welded_count(),
+                                                      exact_.data());
+    exact_seconds_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    row.exact_method = oracle_ ? ExactMethod::Cgal : ExactMethod::Fast;
     row.exact_drift = measurable ? row.exact_volume / row.target_volume - 1 : NAN;
     for (size_t i = 0; i < nc; ++i) components_[i].exact = exact_[i];
   } else {
     row.exact_volume = row.exact_drift = NAN;
+    row.exact_method = ExactMethod::None;
   }
 }
 

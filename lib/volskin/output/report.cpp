@@ -1,6 +1,8 @@
 #include "volskin/report.h"
 
 #include <charconv>
+#include <cmath>
+#include <iterator>
 #include <sstream>
 
 #include "core/strings.h"
@@ -10,9 +12,19 @@
 
 namespace volskin {
 
+namespace {
+
+// The columns before exact_method, which reports of earlier versions end with.
+constexpr const char* kNumericColumns =
+    "frame,time,rest_volume,target_volume,skinned_volume,corrected_volume,skinned_drift,"
+    "corrected_drift,exact_volume,exact_drift,max_displacement,rms_displacement";
+constexpr const char* kMethodNames[] = {"", "fast", "fast+cgal", "cgal"};  // ExactMethod order
+
+}  // namespace
+
 const char* report_header() {
-  return "frame,time,rest_volume,target_volume,skinned_volume,corrected_volume,skinned_drift,"
-         "corrected_drift,exact_volume,exact_drift,max_displacement,rms_displacement";
+  static const std::string header = std::string(kNumericColumns) + ",exact_method";
+  return header.c_str();
 }
 
 std::string format_report(const std::vector<FrameRow>& rows) {
@@ -26,6 +38,8 @@ std::string format_report(const std::vector<FrameRow>& rows) {
       s += ',';
       append_optional(s, x);
     }
+    s += ',';
+    s += kMethodNames[size_t(r.exact_method)];
     s += '\n';
   }
   return s;
@@ -70,43 +84,70 @@ std::string format_component_report(const std::vector<double>& times, const Topo
   return s;
 }
 
+namespace {
+
+// Parses the 12 numeric fields at the start of `line` (empty: NaN); returns
+// what follows the 12th field (npos-like nullptr when the line ends there).
+const char* parse_numbers(const std::string& line, const std::string& path, size_t n, double* f) {
+  size_t field = 0;
+  const char* p = line.data();
+  const char* end = p + line.size();
+  const char* rest = nullptr;
+  while (field < 12) {
+    const char* comma = p;
+    while (comma < end && *comma != ',') ++comma;
+    if (comma == p) f[field] = NAN;
+    else {
+      const auto r = std::from_chars(p, comma, f[field]);
+      if (r.ec != std::errc() || r.ptr != comma)
+        throw InputError(path, "line " + std::to_string(n), "field " + std::to_string(field + 1) + " is not a number");
+    }
+    ++field;
+    if (comma == end) break;
+    p = comma + 1;
+    if (field == 12) rest = p;
+  }
+  if (field != 12) throw InputError(path, "line " + std::to_string(n), "expected 12 fields");
+  return rest;
+}
+
+ExactMethod parse_method(const char* rest, const std::string& line, const std::string& path, size_t n) {
+  const std::string name = rest ? std::string(rest, line.data() + line.size()) : "(missing)";
+  for (size_t i = 0; i < std::size(kMethodNames); ++i)
+    if (rest && name == kMethodNames[i]) return ExactMethod(i);
+  throw InputError(path, "line " + std::to_string(n), "field 13 (exact_method) is '" + name +
+                                                          "', not one of fast, fast+cgal, cgal or empty");
+}
+
+}  // namespace
+
 std::vector<FrameRow> read_report(const std::string& path) {
   const std::string text = read_file(path);
   std::istringstream in(text);
   std::string line;
   size_t n = 0;
+  bool with_method = true;  // false: a report of a volskin before the exact_method column
   std::vector<FrameRow> rows;
   while (std::getline(in, line)) {
     ++n;
     if (!line.empty() && line.back() == '\r') line.pop_back();
     if (n == 1) {
-      if (line != report_header()) throw InputError(path, "line 1", "not a volskin volume report header");
+      with_method = line == report_header();
+      if (!with_method && line != kNumericColumns)
+        throw InputError(path, "line 1", "not a volskin volume report header");
       continue;
     }
     if (line.empty()) continue;
     double f[12];
-    size_t field = 0;
-    const char* p = line.data();
-    const char* end = p + line.size();
-    while (field < 12) {
-      const char* comma = p;
-      while (comma < end && *comma != ',') ++comma;
-      if (comma == p) f[field] = NAN;
-      else {
-        const auto r = std::from_chars(p, comma, f[field]);
-        if (r.ec != std::errc() || r.ptr != comma)
-          throw InputError(path, "line " + std::to_string(n), "field " + std::to_string(field + 1) + " is not a number");
-      }
-      ++field;
-      if (comma == end) break;
-      p = comma + 1;
-    }
-    if (field != 12) throw InputError(path, "line " + std::to_string(n), "expected 12 fields");
+    const char* rest = parse_numbers(line, path, n, f);
     FrameRow r;
     r.frame = size_t(f[0]);
     r.time = f[1], r.rest_volume = f[2], r.target_volume = f[3], r.skinned_volume = f[4];
     r.corrected_volume = f[5], r.skinned_drift = f[6], r.corrected_drift = f[7];
     r.exact_volume = f[8], r.exact_drift = f[9], r.max_displacement = f[10], r.rms_displacement = f[11];
+    if (with_method) r.exact_method = parse_method(rest, line, path, n);
+    else if (rest) throw InputError(path, "line " + std::to_string(n), "expected 12 fields");
+    else r.exact_method = std::isnan(r.exact_volume) ? ExactMethod::None : ExactMethod::Cgal;
     rows.push_back(r);
   }
   return rows;
