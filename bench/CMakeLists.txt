@@ -23,3 +23,13 @@ add_executable(volskin_make_character make_character.cpp)
 target_link_libraries(volskin_make_character PRIVATE volskin)
 target_include_directories(volskin_make_character PRIVATE ${PROJECT_SOURCE_DIR}/lib/volskin)
 target_compile_options(volskin_make_character PRIVATE -Wall -Wextra)
+
+add_executable(volskin_bench_writers bench_writers.cpp)
+target_link_libraries(volskin_bench_writers PRIVATE volskin)
+target_include_directories(volskin_bench_writers PRIVATE ${PROJECT_SOURCE_DIR}/lib/volskin)
+target_compile_options(volskin_bench_writers PRIVATE -Wall -Wextra -Wno-missing-field-initializers)
+
+add_executable(volskin_bench_frame bench_frame.cpp)
+target_link_libraries(volskin_bench_frame PRIVATE volskin)
+target_include_directories(volskin_bench_frame PRIVATE ${PROJECT_SOURCE_DIR}/lib/volskin)
+target_compile_options(volskin_bench_frame PRIVATE -Wall -Wextra -Wno-missing-field-initializers)

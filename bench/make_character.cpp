@@ -1,11 +1,14 @@
 // Writes a generated rigged, animated character (.glb) for benchmarks, so that
 // volskin bakes and Blender evaluate the same file:
-//   PARTS closed tubes along +X (each one primitive of one mesh, with a UV seam,
-//   normals and uvs), ~VERTICES vertices in all, bound to a chain of JOINTS
+//   PARTS closed tubes along +X (each one primitive of one mesh, with a UV seam
+//   and uvs), ~VERTICES vertices in all, bound to a chain of JOINTS
 //   joints (two influences blended around each joint, four slots), every inner
 //   joint bending about Z over SECONDS seconds (LINEAR keys every 0.1 s).
 // Usage: volskin_make_character OUT.glb VERTICES [PARTS [SECONDS [JOINTS]]]
-//   (defaults: 1 part, 2 s, 4 joints). Prints the vertex, triangle and frame counts.
+//   (defaults: 1 part, 2 s, 4 joints). Prints the vertex and triangle counts.
+// No NORMAL attribute: volskin recomputes normals anyway, and Blender's importer
+// would turn input normals into custom split normals, which Blender 3.4
+// recomputes every frame at ~15x the cost of the armature deform itself.
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -22,7 +25,7 @@ using json = nlohmann::json;
 namespace {
 
 struct Part {
-  std::vector<float> pos, nrm, uv, weights;
+  std::vector<float> pos, uv, weights;
   std::vector<uint8_t> joints;
   std::vector<uint32_t> tris;
 };
@@ -32,9 +35,8 @@ struct Part {
 Part tube(int rings, int segments, double r, double y0, double z0, int joint_count) {
   Part p;
   const int cols = segments + 1;
-  auto add = [&](double x, double y, double z, double nx, double ny, double nz, double u, double v) {
+  auto add = [&](double x, double y, double z, double u, double v) {
     p.pos.insert(p.pos.end(), {float(x), float(y), float(z)});
-    p.nrm.insert(p.nrm.end(), {float(nx), float(ny), float(nz)});
     p.uv.insert(p.uv.end(), {float(u), float(v)});
     // Joint j sits at x_j = 2 j / J; around each inner joint the weight blends
     // from j - 1 to j over a fifth of a segment on either side.
@@ -52,13 +54,15 @@ Part tube(int rings, int segments, double r, double y0, double z0, int joint_cou
   };
   for (int i = 0; i < rings; ++i)
     for (int s = 0; s < cols; ++s) {
-      const double x = 2.0 * i / (rings - 1), phi = 2 * M_PI * (s % segments) / segments;
-      add(x, y0 + r * std::cos(phi), z0 + r * std::sin(phi), 0, std::cos(phi), std::sin(phi), double(s) / segments,
-          double(i) / (rings - 1));
+      // Trigonometry in float, as the modelling tools that write float32 glTF do
+      // (in double, cos(pi / 2) = 6e-17 would give slivers of tiny coordinates).
+      const double x = 2.0 * i / (rings - 1);
+      const float phi = float(2 * M_PI * (s % segments) / segments);
+      add(x, y0 + r * std::cos(phi), z0 + r * std::sin(phi), double(s) / segments, double(i) / (rings - 1));
     }
   const uint32_t c0 = uint32_t(rings * cols), c1 = c0 + 1;
-  add(0, y0, z0, -1, 0, 0, 0.5, 0);
-  add(2, y0, z0, 1, 0, 0, 0.5, 1);
+  add(0, y0, z0, 0.5, 0);
+  add(2, y0, z0, 0.5, 1);
   auto id = [&](int i, int s) { return uint32_t(i * cols + s); };
   for (int i = 0; i + 1 < rings; ++i)
     for (int s = 0; s < segments; ++s)
@@ -87,7 +91,6 @@ void add_primitive(json& doc, volskin::GlbBuilder& b, const Part& p) {
   doc["accessors"][pos]["min"] = lo;
   doc["accessors"][pos]["max"] = hi;
   prim["attributes"]["POSITION"] = pos;
-  prim["attributes"]["NORMAL"] = accessor(doc, b, p.nrm.data(), p.nrm.size() * 4, 5126, n, "VEC3", 34962);
   prim["attributes"]["TEXCOORD_0"] = accessor(doc, b, p.uv.data(), p.uv.size() * 4, 5126, n, "VEC2", 34962);
   prim["attributes"]["JOINTS_0"] = accessor(doc, b, p.joints.data(), p.joints.size(), 5121, n, "VEC4", 34962);
   prim["attributes"]["WEIGHTS_0"] = accessor(doc, b, p.weights.data(), p.weights.size() * 4, 5126, n, "VEC4", 34962);

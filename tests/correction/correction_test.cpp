@@ -65,7 +65,7 @@ double check_every_configuration(const Character& ch, bool allow_refusals = fals
             probe.evaluate(clip, times.front(), row);
             for (const auto& c : probe.components()) first.push_back(c.skinned);
           }
-          FrameEvaluator eval(ch, topo, &corrector, {.oracle = true, .reference = r, .first_frame_volumes = first});
+          FrameEvaluator eval(ch, topo, &corrector, {.oracle = true, .cgal = true, .reference = r, .first_frame_volumes = first});
           for (size_t k = 0; k < times.size(); ++k) {
             FrameRow row;
             eval.evaluate(clip, times[k], row);

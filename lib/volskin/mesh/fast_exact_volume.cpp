@@ -45,7 +45,11 @@ namespace {
 // 2^(e-158). Smaller products (a factor ~30 binades below the largest
 // coordinate) leave bits, and their block is redone with the spill.
 constexpr int kBins = 6, kMaxLanes = 8;
-constexpr int kBlockVectors = 32;  // a vector of triangles: 6 deposits into bins 0, 1, 4, 5 and 12 into 2, 3
+// A vector of triangles: 6 deposits into bins 0, 1, 4, 5 and 12 into 2, 3. The
+// bins hold 32 vectors (the table); blocks are 8, so that a sliver of tiny
+// coordinates (e.g. 1e-17 from double trigonometry) sends fewer triangles down
+// the careful path: 1.7x faster on such a mesh, the same elsewhere (measured).
+constexpr int kBlockVectors = 8;
 constexpr int kBinExp[kBins] = {9, -35, -43, -86, -97, -141};
 // 1.5 * 2^s and 2^(52 - s), written out (no constexpr ldexp in C++17).
 constexpr double kSigma[kBins] = {0x1.8p+9, 0x1.8p-35, 0x1.8p-43, 0x1.8p-86, 0x1.8p-97, 0x1.8p-141};
