@@ -18,6 +18,7 @@ add_executable(volskin_tests
   output/validator_test.cpp
   output/exr_stream_test.cpp
   output/vat_layout_test.cpp
+  output/obj_writer_test.cpp
   bake/bake_test.cpp
   bake/exact_check_test.cpp
   bake/diff_test.cpp

@@ -1,5 +1,8 @@
 #include "output/obj_writer.h"
 
+#include <charconv>
+#include <cstring>
+
 #include "core/float_format.h"
 
 namespace volskin {
@@ -34,28 +37,63 @@ ObjWriter::ObjWriter(const Character& ch) : vertex_count_(ch.vertex_count()) {
   }
 }
 
+namespace {
+
+// Lines are formatted into a stack block and appended 64 KB at a time: one
+// memcpy per block instead of a capacity check and a small copy per number.
+class BlockWriter {
+public:
+  explicit BlockWriter(std::string& out) : out_(out) {}
+  ~BlockWriter() { flush(); }
+  // Room for one line of three numbers (at most 24 characters each).
+  char* line() {
+    if (end_ - p_ < 96) flush();
+    return p_;
+  }
+  void done(char* p) { p_ = p; }
+
+private:
+  void flush() {
+    out_.append(block_, size_t(p_ - block_));
+    p_ = block_;
+  }
+  std::string& out_;
+  char block_[65536];
+  char* p_ = block_;
+  char* const end_ = block_ + sizeof block_;
+};
+
+template <class T>
+char* put_line(char* p, const char* tag, size_t tag_len, T x, T y, T z) {
+  std::memcpy(p, tag, tag_len);
+  p += tag_len;
+  p = std::to_chars(p, p + 24, x).ptr;
+  *p++ = ' ';
+  p = std::to_chars(p, p + 24, y).ptr;
+  *p++ = ' ';
+  p = std::to_chars(p, p + 24, z).ptr;
+  *p++ = '\n';
+  return p;
+}
+
+}  // namespace
+
 void ObjWriter::format(const double* positions, const double* normals, const std::string& header,
                        std::string& out) const {
   out.clear();
   out += header;
-  for (uint32_t v = 0; v < vertex_count_; ++v) {
-    out += "v ";
-    append_double(out, positions[v * 3]);
-    out += ' ';
-    append_double(out, positions[v * 3 + 1]);
-    out += ' ';
-    append_double(out, positions[v * 3 + 2]);
-    out += '\n';
-  }
-  for (uint32_t v = 0; v < vertex_count_; ++v) {
+  {
+    BlockWriter w(out);
+    // Shortest round trip (std::to_chars), as append_double writes them.
+    for (uint32_t v = 0; v < vertex_count_; ++v) {
+      const double* p = positions + size_t(v) * 3;
+      w.done(put_line(w.line(), "v ", 2, p[0], p[1], p[2]));
+    }
     // Normals need no round trip; float precision keeps the files small.
-    out += "vn ";
-    append_float(out, float(normals[v * 3]));
-    out += ' ';
-    append_float(out, float(normals[v * 3 + 1]));
-    out += ' ';
-    append_float(out, float(normals[v * 3 + 2]));
-    out += '\n';
+    for (uint32_t v = 0; v < vertex_count_; ++v) {
+      const double* n = normals + size_t(v) * 3;
+      w.done(put_line(w.line(), "vn ", 3, float(n[0]), float(n[1]), float(n[2])));
+    }
   }
   out += shared_;
 }
