@@ -3,7 +3,7 @@
 //     100k-vertex elbow (ratios measured in one run);
 //  2. how the joint weighting exponents (p, q) localise the displacement on the
 //     bundled elbow (share of |u| on vertices with w_max < 0.9, max and RMS |u|).
-// Usage: volskin_bench [ELBOW_GLTF] [RINGS SEGMENTS [CHARACTER]]
+// Usage: volskin_bench [ELBOW_GLTF] [RINGS SEGMENTS [CHARACTER]] (RINGS 0: localisation only)
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -228,7 +228,7 @@ void localisation(const std::string& elbow) {
 int main(int argc, char** argv) {
   const std::string elbow = argc > 1 ? argv[1] : "testdata/elbow.gltf";
   const int rings = argc > 3 ? std::atoi(argv[2]) : 500, segments = argc > 3 ? std::atoi(argv[3]) : 200;
-  cost(rings, segments);
+  if (rings > 0) cost(rings, segments);  // 0: the localisation table only
   if (argc > 4) evaluator_cost(argv[4], load_character(argv[4]), 3);
   localisation(elbow);
   return 0;

@@ -123,6 +123,11 @@ void print_summary(const BakeArgs& a, const volskin::BakeSummary& s) {
   if (s.exact_seconds > 0.2 * s.seconds) {
     std::snprintf(num, sizeof num, "; the exact check took %.2f s of it", s.exact_seconds);
     took = num;
+    if (!s.cgal_checked_frames.empty()) {
+      std::snprintf(num, sizeof num, " (CGAL's check of %zu frames %.2f s)", s.cgal_checked_frames.size(),
+                    s.cgal_check_seconds);
+      took += num;
+    }
   }
   const std::string clip = s.clip_name.empty() ? "" : " of '" + s.clip_name + "'";
   const bool rig = a.options.format == volskin::OutputFormat::Rig;

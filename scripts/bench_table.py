@@ -54,17 +54,25 @@ class Bench:
         out, cpu, wall, rss = run(cmd)
         m = re.search(r"baked (\d+) frames", out)
         took = re.search(r"the exact check took ([0-9.]+) s", out)
+        cgal = re.search(r"CGAL's check of \d+ frames ([0-9.]+) s", out)
         shutil.rmtree(self.out, ignore_errors=True)
         return {"frames": int(m.group(1)), "cpu": cpu, "wall": wall, "rss": rss,
-                "exact_s": float(took.group(1)) if took else 0.0, "text": out}
+                "exact_s": float(took.group(1)) if took else 0.0,
+                "cgal_check_s": float(cgal.group(1)) if cgal else 0.0, "text": out}
 
     def per_frame(self, path, lo, hi, modes, threads=1, key="cpu"):
-        """Per-frame seconds of each mode (name -> CLI args), interleaved, median of repeats."""
+        """Per-frame seconds of each mode (name -> CLI args), interleaved, median of repeats.
+        key "wall-check": wall clock less the CGAL check's (a fixed cost per bake, whose noise
+        would swamp the difference on large meshes)."""
         diffs = {name: [] for name in modes}
         for _ in range(self.repeats):
             for name, args in modes.items():
                 a, b = self.bake(path, lo, args, threads), self.bake(path, hi, args, threads)
-                diffs[name].append((b[key] - a[key]) / (b["frames"] - a["frames"]))
+                if key == "wall-check":
+                    d = (b["wall"] - b["cgal_check_s"]) - (a["wall"] - a["cgal_check_s"])
+                else:
+                    d = b[key] - a[key]
+                diffs[name].append(d / (b["frames"] - a["frames"]))
         return {name: statistics.median(v) for name, v in diffs.items()}
 
 
@@ -95,7 +103,7 @@ def characters(build, quick):
     sizes = [("gen_10k", 10000, (100, 2000), (10, 100), (1, 5)),
              ("gen_100k", 100000, (10, 300), (5, 30), (0.5, 2))]
     if not quick:
-        sizes.append(("gen_1m", 1000000, (1, 30), (1, 5), None))
+        sizes.append(("gen_1m", 1000000, (1, 30), (1, 10), None))
     for name, n, compute, writers, cgal in sizes:
         path = data / f"{name}.glb"
         if not path.exists():
@@ -153,6 +161,7 @@ def measure_character(bench, name, path, compute, writers, cgal, quick):
     r = {}
     r["kernels"], r["vertices"] = kernels(bench.build, path)
     r.update(bench.per_frame(path, *compute, COMPUTE))
+    r["plain_wall"] = bench.per_frame(path, *compute, {"plain": COMPUTE["plain"]}, key="wall")["plain"]
     w = bench.per_frame(path, *writers, WRITERS)
     r["obj"], r["glb"] = w["obj"] - w["plain"], w["glb"] - w["plain"]
     r["obj_bytes"] = frame_bytes(bench, path, *writers, ["--format", "obj", "--oracle", "off", "--correction", "none"])
@@ -160,7 +169,7 @@ def measure_character(bench, name, path, compute, writers, cgal, quick):
     if cgal and not quick:
         c = bench.per_frame(path, *cgal, CGAL)
         r["cgal"] = c["cgal"] - c["plain"]
-    r["default_wall"] = bench.per_frame(path, *writers, DEFAULT, threads=0, key="wall")["default"]
+    r["default_wall"] = bench.per_frame(path, *writers, DEFAULT, threads=0, key="wall-check")["default"]
     r["blender"] = blender(path)
     print(f"bench_table: {name} done", file=sys.stderr, flush=True)
     return r
@@ -177,8 +186,12 @@ def memory_and_threads(bench, quick):
         r["rss_100"] = bench.bake(path, 3, [], threads=0)
         r["rss_1000"] = bench.bake(path, 30, [], threads=0)
     ratios, walls = [], {1: [], 2: []}
-    for _ in range(max(3, bench.repeats)):
-        one, two = bench.bake(path, 6, [], threads=1), bench.bake(path, 6, [], threads=2)
+    for i in range(max(5, bench.repeats)):
+        # Alternating which goes first, so that a load change between them hits both ways.
+        if i % 2:
+            two, one = bench.bake(path, 6, [], threads=2), bench.bake(path, 6, [], threads=1)
+        else:
+            one, two = bench.bake(path, 6, [], threads=1), bench.bake(path, 6, [], threads=2)
         walls[1].append(one["wall"])
         walls[2].append(two["wall"])
         ratios.append(one["wall"] / two["wall"])
@@ -219,6 +232,7 @@ def table(chars, res, mem):
     row("glb writer (normals, float32, file)", lambda r: ms * r["glb"])
     row("glb writer, MB/s", lambda r: r["glb_bytes"] / r["glb"] / 1e6, 4)
     row("default bake (OBJ + axis + exact check), default threads, wall", lambda r: ms * r["default_wall"])
+    row("plain LBS + its volume, wall", lambda r: ms * r["plain_wall"])
     row("kernel: LBS (skin_positions)", lambda r: r["kernels"]["lbs"])
     row("kernel: Skinner LBS", lambda r: r["kernels"]["skinner_lbs"])
     row("kernel: Skinner DQS", lambda r: r["kernels"]["skinner_dqs"])
@@ -238,6 +252,7 @@ def table(chars, res, mem):
     row("DQS / LBS (Skinner kernels)", lambda r: r["kernels"]["skinner_dqs"] / r["kernels"]["skinner_lbs"])
     row("CoR / LBS (Skinner kernels)", lambda r: r["kernels"]["skinner_cor"] / r["kernels"]["skinner_lbs"])
     row("Blender / plain (bar >= 40)", lambda r: r["blender"][1] / (ms * r["plain"]))
+    row("Blender / plain, wall clock both", lambda r: r["blender"][0] / (ms * r["plain_wall"]))
     row("Blender / axis (bar >= 10)", lambda r: r["blender"][1] / (ms * r["axis"]))
     row("Blender / default bake at default threads (bar >= 2)", lambda r: r["blender"][1] / (ms * r["default_wall"]))
     if "gen_1m" in res and "gen_100k" in res:

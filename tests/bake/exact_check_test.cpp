@@ -80,6 +80,9 @@ TEST_CASE("exact check: the fast exact volume is CGAL's, bit for bit, on every f
     }
     CHECK(fast.exact_seconds > 0);
     CHECK(fast.exact_seconds <= fast.seconds);
+    CHECK(fast.cgal_check_seconds > 0);
+    CHECK(fast.cgal_check_seconds <= fast.exact_seconds);
+    CHECK(cgal.cgal_check_seconds == 0);
   }
 }
 

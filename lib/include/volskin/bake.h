@@ -57,6 +57,7 @@ struct BakeSummary {
   // Time in exact volumes: the per-frame ones (summed over the workers, divided
   // by their number) plus the CGAL check after the frames (wall clock).
   double exact_seconds = 0;
+  double cgal_check_seconds = 0;            // of which the CGAL check (wall clock)
   std::vector<size_t> cgal_checked_frames;  // ExactCheck::Fast: the frames CGAL re-checked
   std::string report_path;
   std::string output;              // the sink's output: the frame folder, the rig file, or empty

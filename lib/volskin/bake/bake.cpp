@@ -208,8 +208,10 @@ BakeSummary bake(const Character& ch, const BakeOptions& opt, const ProgressFn& 
   const FrameSetup setup{ch, topo, corrector.get(), eo, clip, times, *sink, opt};
   run_all_frames(setup, progress, out);
   for (double t : out.exact_seconds) summary.exact_seconds += t / out.threads;
-  if (opt.exact_check == ExactCheck::Fast && !topo.closed_components.empty())
-    summary.exact_seconds += cgal_check(setup, out, summary.cgal_checked_frames);
+  if (opt.exact_check == ExactCheck::Fast && !topo.closed_components.empty()) {
+    summary.cgal_check_seconds = cgal_check(setup, out, summary.cgal_checked_frames);
+    summary.exact_seconds += summary.cgal_check_seconds;
+  }
   if (out.damped) summary.warnings.push_back(damped_warning(out.damped));
   sink->finish();
   summary.output = sink->output();
