@@ -21,6 +21,7 @@
 #include <string>
 #include <vector>
 
+#include "bench_util.h"
 #include "mesh/exact_volume.h"
 #include "volskin/gltf.h"
 #include "mesh/fast_exact_volume.h"
@@ -31,11 +32,7 @@ using namespace volskin;
 
 namespace {
 
-double thread_cpu_seconds() {
-  timespec t;
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
-  return double(t.tv_sec) + 1e-9 * double(t.tv_nsec);
-}
+using bench::thread_cpu_seconds;
 
 struct Timing {
   std::vector<double> wall, cpu;

@@ -7,8 +7,6 @@
 // Prints one line per character and kernel, "bench_frame NAME KERNEL cpu_min_ms
 // cpu_median_ms wall_min_ms", for scripts/bench_table.py.
 // Usage: volskin_bench_frame [--rounds N] CHARACTER...
-#include <time.h>
-
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -19,6 +17,7 @@
 #include <string>
 #include <vector>
 
+#include "bench_util.h"
 #include "mesh/exact_volume.h"
 #include "mesh/fast_exact_volume.h"
 #include "mesh/normals.h"
@@ -32,12 +31,6 @@ using namespace volskin;
 
 namespace {
 
-double thread_cpu_seconds() {
-  timespec ts;
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
-  return double(ts.tv_sec) + 1e-9 * double(ts.tv_nsec);
-}
-
 struct Kernel {
   std::string name;
   std::function<void(const Pose&)> run;  // one frame
@@ -45,30 +38,10 @@ struct Kernel {
   std::vector<double> cpu, wall;         // per frame
 };
 
-double min_of(const std::vector<double>& v) { return *std::min_element(v.begin(), v.end()); }
-double median_of(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  return v[v.size() / 2];
-}
-
-std::vector<Pose> sample_frames(const Character& ch) {
-  const Clip* clip = ch.clips.empty() ? nullptr : &ch.clips[0];
-  std::vector<double> times = clip ? frame_times(clip->start, clip->end, 30) : std::vector<double>{0.0};
-  if (times.size() > 30) times.resize(30);
-  std::vector<Pose> frames;
-  for (double t : times) {
-    Pose p = make_pose(ch);
-    sample_clip(ch, clip, t, p);
-    evaluate_skeleton(ch, p);
-    frames.push_back(std::move(p));
-  }
-  return frames;
-}
-
 void bench_character(const std::string& path, int rounds) {
   const Character ch = load_character(path);
   const Topology topo = build_topology(ch);
-  const std::vector<Pose> frames = sample_frames(ch);
+  const std::vector<Pose> frames = bench::clip_poses(ch, 30);
   const std::string name = std::filesystem::path(path).stem().string();
   std::vector<double> pos(ch.rest_positions.size()), welded(size_t(topo.welded_count()) * 3), normals(pos.size());
   std::vector<double> per(topo.closed_components.size()), scratch;
@@ -110,9 +83,9 @@ void bench_character(const std::string& path, int rounds) {
       if (one && r != 0 && r != rounds / 2) continue;
       const size_t n = one ? 1 : frames.size();
       const auto w0 = std::chrono::steady_clock::now();
-      const double c0 = thread_cpu_seconds();
+      const double c0 = bench::thread_cpu_seconds();
       for (size_t f = 0; f < n; ++f) k.run(frames[f]);
-      k.cpu.push_back((thread_cpu_seconds() - c0) / double(n));
+      k.cpu.push_back((bench::thread_cpu_seconds() - c0) / double(n));
       k.wall.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - w0).count() / double(n));
     }
   std::printf("bench_frame %s vertices %u triangles %u closed %zu frames %zu (%g)\n", name.c_str(), ch.vertex_count(),
@@ -121,8 +94,8 @@ void bench_character(const std::string& path, int rounds) {
   std::printf("bench_frame %s fast_exact_blocks binned %zu rescaled %zu careful %zu integer %zu\n", name.c_str(),
               st.fast_blocks, st.rescaled_blocks, st.careful_blocks, st.integer_blocks);
   for (const Kernel& k : ks)
-    std::printf("bench_frame %s %s %.6f %.6f %.6f\n", name.c_str(), k.name.c_str(), 1e3 * min_of(k.cpu),
-                1e3 * median_of(k.cpu), 1e3 * min_of(k.wall));
+    std::printf("bench_frame %s %s %.6f %.6f %.6f\n", name.c_str(), k.name.c_str(), 1e3 * bench::min_of(k.cpu),
+                1e3 * bench::median_of(k.cpu), 1e3 * bench::min_of(k.wall));
   std::fflush(stdout);
 }
 

@@ -14,6 +14,7 @@
 #include <thread>
 #include <vector>
 
+#include "bench_util.h"
 #include "volskin/gltf.h"
 #include "rig/skinner.h"
 
@@ -97,25 +98,9 @@ std::vector<Pose> limb_frames(int count) {
 }
 
 // Poses of a loaded character's first clip at 30 fps (at most 60 frames).
-std::vector<Pose> clip_frames(const Character& ch) {
-  std::vector<Pose> frames;
-  const Clip* clip = ch.clips.empty() ? nullptr : &ch.clips[0];
-  std::vector<double> times = clip ? frame_times(clip->start, clip->end, 30) : std::vector<double>{0.0};
-  if (times.size() > 60) times.resize(60);
-  for (double t : times) {
-    Pose pose = make_pose(ch);
-    sample_clip(ch, clip, t, pose);
-    evaluate_skeleton(ch, pose);
-    frames.push_back(std::move(pose));
-  }
-  return frames;
-}
+std::vector<Pose> clip_frames(const Character& ch) { return bench::clip_poses(ch, 60); }
 
-double median(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  const size_t n = v.size();
-  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
-}
+using bench::median_of;
 
 void measure(const Character& ch, const std::vector<Pose>& frames, int rounds) {
   std::printf("\n%s: %u vertices, %u triangles, %d joints, %d influences per vertex, %zu frames\n",
@@ -150,10 +135,10 @@ void measure(const Character& ch, const std::vector<Pose>& frames, int rounds) {
         for (const Pose& p : frames) skinners[size_t(m)].skin(p, ws[size_t(m)], out.data());
       per_frame[m].push_back(seconds_since(start) / double(reps * frames.size()));
     }
-  const double lbs_min = *std::min_element(per_frame[0].begin(), per_frame[0].end()), lbs_med = median(per_frame[0]);
+  const double lbs_min = *std::min_element(per_frame[0].begin(), per_frame[0].end()), lbs_med = median_of(per_frame[0]);
   std::printf("  per frame (%d rounds x %d reps):   min ms   median ms   min/LBS  median/LBS\n", rounds, reps);
   for (int m = 0; m < 3; ++m) {
-    const double mn = *std::min_element(per_frame[m].begin(), per_frame[m].end()), md = median(per_frame[m]);
+    const double mn = *std::min_element(per_frame[m].begin(), per_frame[m].end()), md = median_of(per_frame[m]);
     std::printf("    %s                       %9.4f  %9.4f   %7.2f  %7.2f\n", names[m], 1e3 * mn, 1e3 * md,
                 mn / lbs_min, md / lbs_med);
   }

@@ -4,8 +4,6 @@
 // Rounds interleave the pieces; min and median over the rounds, thread CPU
 // time besides wall clock, and MB/s of the bytes produced.
 // Usage: volskin_bench_writers CHARACTER.glb OUT_DIR [ROUNDS]
-#include <time.h>
-
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -15,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "bench_util.h"
 #include "core/file_util.h"
 #include "mesh/normals.h"
 #include "output/glb_sequence.h"
@@ -26,24 +25,12 @@ using namespace volskin;
 
 namespace {
 
-double thread_cpu_seconds() {
-  timespec ts;
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
-  return double(ts.tv_sec) + 1e-9 * double(ts.tv_nsec);
-}
-
 struct Piece {
   std::string name;
   std::function<size_t()> run;  // returns the bytes produced
   std::vector<double> wall, cpu;
   size_t bytes = 0;
 };
-
-double min_of(std::vector<double> v) { return *std::min_element(v.begin(), v.end()); }
-double median_of(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  return v[v.size() / 2];
-}
 
 }  // namespace
 
@@ -93,18 +80,18 @@ int main(int argc, char** argv) {
   for (int r = 0; r < rounds; ++r)
     for (Piece& p : pieces) {
       const auto w0 = std::chrono::steady_clock::now();
-      const double c0 = thread_cpu_seconds();
+      const double c0 = bench::thread_cpu_seconds();
       p.bytes = p.run();
-      p.cpu.push_back(thread_cpu_seconds() - c0);
+      p.cpu.push_back(bench::thread_cpu_seconds() - c0);
       p.wall.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - w0).count());
     }
   std::printf("%s: %u vertices, %u triangles, %d rounds\n", argv[1], ch.vertex_count(), ch.triangle_count(), rounds);
   for (const Piece& p : pieces) {
-    std::printf("  %-11s min %8.3f ms  median %8.3f ms  cpu min %8.3f ms", p.name.c_str(), 1e3 * min_of(p.wall),
-                1e3 * median_of(p.wall), 1e3 * min_of(p.cpu));
+    std::printf("  %-11s min %8.3f ms  median %8.3f ms  cpu min %8.3f ms", p.name.c_str(), 1e3 * bench::min_of(p.wall),
+                1e3 * bench::median_of(p.wall), 1e3 * bench::min_of(p.cpu));
     if (p.bytes)
-      std::printf("  %9zu bytes  %6.0f MB/s (min; cpu %.0f MB/s)", p.bytes, 1e-6 * double(p.bytes) / min_of(p.wall),
-                  1e-6 * double(p.bytes) / min_of(p.cpu));
+      std::printf("  %9zu bytes  %6.0f MB/s (min; cpu %.0f MB/s)", p.bytes, 1e-6 * double(p.bytes) / bench::min_of(p.wall),
+                  1e-6 * double(p.bytes) / bench::min_of(p.cpu));
     std::printf("\n");
   }
   return 0;

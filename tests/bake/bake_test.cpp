@@ -182,13 +182,20 @@ TEST_CASE("thread count does not change a single bit of the output") {
   opt.output_dir = test::scratch_dir("threads1");
   opt.threads = 1;
   const BakeSummary one = bake(ch, opt);
+  opt.output_dir = test::scratch_dir("threads2");
+  opt.threads = 2;
+  const BakeSummary two = bake(ch, opt);
   opt.output_dir = test::scratch_dir("threads3");
   opt.threads = 3;
   const BakeSummary three = bake(ch, opt);
+  CHECK(format_report(one.rows) == format_report(two.rows));
   CHECK(format_report(one.rows) == format_report(three.rows));
+  CHECK(one.cgal_checked_frames == three.cgal_checked_frames);
   for (size_t k = 0; k < one.frames; ++k) {
     char name[32];
     std::snprintf(name, sizeof name, "/frame_%04zu.obj", k);
-    CHECK(read_file(test::scratch_path("threads1") + name) == read_file(test::scratch_path("threads3") + name));
+    const std::string first = read_file(test::scratch_path("threads1") + name);
+    CHECK(first == read_file(test::scratch_path("threads2") + name));
+    CHECK(first == read_file(test::scratch_path("threads3") + name));
   }
 }

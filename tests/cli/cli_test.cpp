@@ -75,7 +75,10 @@ TEST_CASE("CLI bake of the Khronos characters reads back exactly") {
 
 TEST_CASE("CLI: --oracle off leaves the exact columns empty, --format none writes no frames") {
   const std::string dir = test::scratch_dir("cli_fast");
-  REQUIRE(test::run_cli("bake \"" + test::testdata("elbow.gltf") + "\" -o \"" + dir + "\" -q --oracle off --format none") == 0);
+  std::string summary;
+  REQUIRE(test::run_cli("bake \"" + test::testdata("elbow.gltf") + "\" -o \"" + dir + "\" --oracle off --format none",
+                        &summary) == 0);
+  CHECK(summary.find("exact") == std::string::npos);
   const auto rows = read_report(dir + "/volume.csv");
   REQUIRE(rows.size() == 31);
   for (const auto& r : rows) CHECK(std::isnan(r.exact_volume));
@@ -96,6 +99,10 @@ TEST_CASE("CLI: --oracle fast (the default, also 'on'), cgal and off, and the ex
     REQUIRE(test::run_cli("bake \"" + test::testdata("elbow.gltf") + "\" -o \"" + dir + "\" --format none " + mode, &out) == 0);
     const bool cgal = std::string(mode) == "--oracle cgal";
     CHECK(out.find(cgal ? "by CGAL" : "CGAL agrees on frames 0, 30") != std::string::npos);
+    // CGAL's check of 2 or 3 frames costs ~1,000 fast frames: far more than 20 % of
+    // this 31-frame bake, so the summary says how long it took.
+    if (!cgal) CHECK(out.find("the exact check took") != std::string::npos);
+    if (!cgal) CHECK(out.find("CGAL's check of") != std::string::npos);
     reports.push_back(read_report(dir + "/volume.csv"));
     REQUIRE(reports.back().size() == 31);
     // Fast: frames 0 and 30 checked by CGAL, and the worst one (wherever it is).
