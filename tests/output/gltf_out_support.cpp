@@ -339,7 +339,7 @@ std::vector<std::string> write_all(const std::string& dir) {
     o.output_dir = (fs::path(dir) / (name + "_vat")).string();
     o.format = OutputFormat::Vat;
     o.force = true;
-    o.oracle = false;
+    o.exact_check = ExactCheck::Off;
     bake(load_character(path), o);
     files.push_back(o.output_dir + "/mesh.glb");
   };

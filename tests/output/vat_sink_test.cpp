@@ -89,7 +89,7 @@ Rebuilt rebuild(const std::string& dir) {
 BakeSummary bake_to(const Character& ch, const std::string& dir, OutputFormat format, const VatOptions& vat,
                     double fps = 30, unsigned threads = 0, bool oracle = true) {
   BakeOptions o;
-  o.oracle = oracle;
+  o.exact_check = oracle ? ExactCheck::Fast : ExactCheck::Off;
   o.output_dir = dir;
   o.format = format;
   o.vat = vat;
