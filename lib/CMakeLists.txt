@@ -31,6 +31,8 @@ add_library(volskin STATIC
   volskin/gltf/build_skeleton.cpp
   volskin/gltf/diagnose.cpp
   volskin/gltf/images.cpp
+  volskin/gltf/json_check.cpp
+  volskin/gltf/json_parse.cpp
   volskin/gltf/reader.cpp
 
   volskin/correction/corrector.cpp

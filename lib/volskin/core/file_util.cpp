@@ -1,12 +1,13 @@
 #include "core/file_util.h"
 
+#include <fcntl.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
-#include <fstream>
 
 #include "volskin/errors.h"
 
@@ -34,10 +35,63 @@ void write_file_atomic(const std::string& path, const std::string& data) {
   }
 }
 
+namespace {
+
+std::string kind_problem(mode_t mode) {
+  if (S_ISDIR(mode)) return "is a directory, not a file";
+  if (S_ISFIFO(mode)) return "is a FIFO (named pipe), not a regular file";
+  if (S_ISCHR(mode) || S_ISBLK(mode)) return "is a device, not a regular file";
+  if (S_ISSOCK(mode)) return "is a socket, not a regular file";
+  return "is not a regular file";
+}
+
+std::string size_problem(uint64_t size) {
+  return "is " + std::to_string(size) + " bytes, more than volskin reads (" + std::to_string(kMaxInputFileBytes) +
+         " bytes, 2 GiB)";
+}
+
+}  // namespace
+
+std::string input_file_problem(const std::string& path, uint64_t& size) {
+  struct stat st;
+  size = 0;
+  if (::stat(path.c_str(), &st) != 0) return errno == ENOENT ? "does not exist" : std::string("cannot open: ") + std::strerror(errno);
+  if (!S_ISREG(st.st_mode)) return kind_problem(st.st_mode);
+  size = uint64_t(st.st_size);
+  return size > kMaxInputFileBytes ? size_problem(size) : "";
+}
+
 std::string read_file(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path, "", std::string("cannot open: ") + std::strerror(errno));
-  std::string s((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  // O_NONBLOCK: opening a FIFO without a writer would otherwise wait forever;
+  // the kind of file is checked on the descriptor, so a file swapped after a
+  // stat() cannot slip through.
+  const int fd = ::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC);
+  if (fd < 0) throw InputError(path, "", std::string("cannot open: ") + std::strerror(errno));
+  struct stat st;
+  std::string problem;
+  if (::fstat(fd, &st) != 0) problem = std::string("cannot read: ") + std::strerror(errno);
+  else if (!S_ISREG(st.st_mode)) problem = kind_problem(st.st_mode);
+  else if (uint64_t(st.st_size) > kMaxInputFileBytes) problem = size_problem(uint64_t(st.st_size));
+  if (!problem.empty()) {
+    ::close(fd);
+    throw InputError(path, "", problem);
+  }
+  // The size fstat gave: a file that grows meanwhile is read as it was.
+  std::string s(size_t(st.st_size), '\0');
+  size_t have = 0;
+  while (have < s.size()) {
+    const ssize_t n = ::read(fd, s.data() + have, s.size() - have);
+    if (n < 0 && errno == EINTR) continue;
+    if (n < 0) {
+      const int e = errno;
+      ::close(fd);
+      throw InputError(path, "", std::string("cannot read: ") + std::strerror(e));
+    }
+    if (n == 0) break;
+    have += size_t(n);
+  }
+  ::close(fd);
+  s.resize(have);
   return s;
 }
 

@@ -2,6 +2,7 @@
 // same folder, then renamed.
 #pragma once
 
+#include <cstdint>
 #include <string>
 
 namespace volskin {
@@ -10,7 +11,19 @@ namespace volskin {
 /// rename. Throws OutputError naming the path (unwritable folder, full disk).
 void write_file_atomic(const std::string& path, const std::string& data);
 
-/// Reads a whole file. Throws InputError naming the path.
+/// The largest file volskin reads (an input .gltf/.glb, an external buffer or
+/// image, a report): 2 GiB. Beyond it the parsers' own sizes (tinygltf's are
+/// 32-bit) and memory would run out first.
+constexpr uint64_t kMaxInputFileBytes = uint64_t(1) << 31;
+
+/// Reads a whole regular file of at most kMaxInputFileBytes. A directory, FIFO,
+/// device or socket is refused before anything is read (a FIFO with no writer
+/// would block, /dev/zero never ends). Throws InputError naming the path.
 std::string read_file(const std::string& path);
+
+/// The same checks without reading: "" when `path` names a regular file of at
+/// most kMaxInputFileBytes (its size in `size`), else the problem ("does not
+/// exist", "is a directory, not a file", ...).
+std::string input_file_problem(const std::string& path, uint64_t& size);
 
 }  // namespace volskin

@@ -2,6 +2,7 @@
 
 #include <tiny_gltf.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
@@ -164,12 +165,27 @@ void apply_sparse(const tinygltf::Model& model, const tinygltf::Accessor& acc, s
 
 }  // namespace
 
-AccessorData read_accessor(const tinygltf::Model& model, int index, const std::string& file,
-                           const std::string& usage) {
+AccessorShape accessor_shape(const tinygltf::Model& model, int index, const std::string& file,
+                             const std::string& usage) {
   if (index < 0 || size_t(index) >= model.accessors.size())
     throw InputError(file, usage,
                      "accessor " + std::to_string(index) + " does not exist (" +
                          std::to_string(model.accessors.size()) + " accessors)");
+  const auto& acc = model.accessors[size_t(index)];
+  const int components = component_count(acc.type);
+  const std::string where = "accessors[" + std::to_string(index) + "] (" + usage + ")";
+  if (acc.count == 0) throw InputError(file, where + ".count", "must be at least 1");
+  if (components && acc.count > kMaxAccessorElements / size_t(components))
+    throw InputError(file, where + ".count",
+                     std::to_string(acc.count) + " elements is beyond the supported limit of " +
+                         std::to_string(kMaxAccessorElements / size_t(components)) + " for this type");
+  const size_t sparse = acc.sparse.isSparse && acc.sparse.count > 0 ? size_t(acc.sparse.count) : 0;
+  return {acc.count, acc.bufferView >= 0 ? acc.count : std::min(sparse, acc.count), components};
+}
+
+AccessorData read_accessor(const tinygltf::Model& model, int index, const std::string& file,
+                           const std::string& usage) {
+  accessor_shape(model, index, file, usage);  // exists, count within the limit
   const auto& acc = model.accessors[size_t(index)];
   const std::string field = "accessors[" + std::to_string(index) + "]";
   const std::string where = field + " (" + usage + ")";
@@ -182,11 +198,6 @@ AccessorData read_accessor(const tinygltf::Model& model, int index, const std::s
   if (csize == 0)
     throw InputError(file, where + ".componentType",
                      "invalid componentType " + std::to_string(acc.componentType));
-  if (acc.count == 0) throw InputError(file, where + ".count", "must be at least 1");
-  if (acc.count > kMaxAccessorElements / size_t(out.components))
-    throw InputError(file, where + ".count",
-                     std::to_string(acc.count) + " elements is beyond the supported limit of " +
-                         std::to_string(kMaxAccessorElements / size_t(out.components)) + " for this type");
   out.count = acc.count;
   out.component_type = acc.componentType;
   out.normalized = acc.normalized;

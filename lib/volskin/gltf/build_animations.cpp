@@ -73,6 +73,13 @@ bool CharacterBuilder::read_channel(size_t a, size_t c, Channel& out) {
   else if (smp.interpolation == "CUBICSPLINE") out.interpolation = Interpolation::CubicSpline;
   else fail(sf + ".interpolation", "'" + smp.interpolation + "' is not LINEAR, STEP or CUBICSPLINE");
 
+  // Counts from the metadata first: implicit zeros (no bufferView) cannot be
+  // increasing times, and the output's size follows from the input's.
+  const AccessorShape in_shape = accessor_shape(model, smp.input, file, sf + ".input");
+  if (in_shape.count - in_shape.held > 1)
+    fail(sf + ".input", "accessors[" + std::to_string(smp.input) + "] has no bufferView: " +
+                            std::to_string(in_shape.count - in_shape.held) +
+                            " of its key times would all be 0 s, which cannot strictly increase");
   const AccessorData in = read_accessor(model, smp.input, file, sf + ".input");
   if (in.components != 1 || in.component_type != TINYGLTF_COMPONENT_TYPE_FLOAT)
     fail(sf + ".input", "must be a SCALAR float accessor");
@@ -83,19 +90,20 @@ bool CharacterBuilder::read_channel(size_t a, size_t c, Channel& out) {
                               std::to_string(k - 1) + " (" + std::to_string(in.values[k - 1]) + " s)");
   if (out.interpolation == Interpolation::CubicSpline && in.count < 2)
     fail(sf + ".input", "CUBICSPLINE needs at least 2 keys");
-  const AccessorData val = read_accessor(model, smp.output, file, sf + ".output");
   const size_t per_key = out.interpolation == Interpolation::CubicSpline ? 3 : 1;
   const size_t expected = in.count * per_key * size_t(out.width);
-  const bool type_ok = out.path == ChannelPath::Weights ? val.components == 1
-                                                        : val.components == out.width;
+  // Type and count from the metadata, before the output is expanded.
+  const AccessorShape val_shape = accessor_shape(model, smp.output, file, sf + ".output");
+  const bool type_ok = out.path == ChannelPath::Weights ? val_shape.components == 1
+                                                        : val_shape.components == out.width;
   if (!type_ok)
     fail(sf + ".output", std::string("must be ") +
                              (out.path == ChannelPath::Weights ? "SCALAR" : out.width == 4 ? "VEC4" : "VEC3") +
                              " for a " + chn.target_path + " channel");
-  if (val.values.size() != expected)
-    fail(sf + ".output", "has " + std::to_string(val.values.size() / size_t(val.components)) +
-                             " elements; " + std::to_string(in.count) + " keys need " +
-                             std::to_string(expected / size_t(val.components)));
+  if (val_shape.count != expected / size_t(val_shape.components))
+    fail(sf + ".output", "has " + std::to_string(val_shape.count) + " elements; " + std::to_string(in.count) +
+                             " keys need " + std::to_string(expected / size_t(val_shape.components)));
+  const AccessorData val = read_accessor(model, smp.output, file, sf + ".output");
   out.times = in.values;
   out.values = val.values;
   return true;

@@ -75,6 +75,30 @@ AccessorData CharacterBuilder::attribute(const tinygltf::Primitive& prim, const 
   return a;
 }
 
+// Every count of a primitive, from the accessors' metadata, before anything is
+// expanded: a 2 KB file may declare 2^25 elements that it does not hold.
+void CharacterBuilder::check_primitive_counts(const tinygltf::Primitive& prim, const std::string& pf) {
+  const std::string posf = pf + ".attributes.POSITION";
+  const int pi = prim.attributes.at("POSITION");
+  const AccessorShape pos = accessor_shape(model, pi, file, posf);
+  if (pos.held < pos.count)
+    fail(posf, "accessors[" + std::to_string(pi) + "] has no bufferView: the file holds " + std::to_string(pos.held) +
+                   " of its " + std::to_string(pos.count) + " positions (the rest would all be at the origin)");
+  for (const auto& [name, index] : prim.attributes) {
+    const AccessorShape a = accessor_shape(model, index, file, pf + ".attributes." + name);
+    if (a.count != pos.count)
+      fail(pf + ".attributes." + name, "has " + std::to_string(a.count) + " elements but POSITION has " +
+                                           std::to_string(pos.count));
+  }
+  for (size_t t = 0; t < prim.targets.size(); ++t)
+    for (const auto& [name, index] : prim.targets[t]) {
+      const std::string tf = pf + "." + idx("targets", t) + "." + name;
+      const AccessorShape a = accessor_shape(model, index, file, tf);
+      if (a.count != pos.count)
+        fail(tf, "must be VEC3 with " + std::to_string(pos.count) + " elements (has " + std::to_string(a.count) + ")");
+    }
+}
+
 void CharacterBuilder::read_mesh(Instance& inst, std::vector<std::vector<Influence>>& influences, size_t& unnormalized) {
   const auto& mesh = model.meshes[size_t(inst.mesh)];
   const Skin& skin = ch.skins[size_t(inst.skin)];
@@ -97,6 +121,7 @@ void CharacterBuilder::read_mesh(Instance& inst, std::vector<std::vector<Influen
                              " is not supported: volskin needs triangles (4, 5 or 6)");
     }
     if (!prim.attributes.count("POSITION")) fail(pf + ".attributes", "has no POSITION");
+    check_primitive_counts(prim, pf);
     const AccessorData pos = attribute(prim, "POSITION", pf, 0);
     if (pos.components != 3) fail(pf + ".attributes.POSITION", "must be VEC3");
     const size_t n = pos.count;

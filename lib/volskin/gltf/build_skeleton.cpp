@@ -141,6 +141,12 @@ void CharacterBuilder::read_inverse_bind_matrices(size_t s, Skin& skin) {
   const std::string f = idx("skins", s);
   skin.inverse_bind.assign(skin.joints.size(), identity4());
   if (src.inverseBindMatrices < 0) return;
+  // Implicit zero matrices (no bufferView) are not invertible: refused before
+  // they are expanded.
+  const AccessorShape shape = accessor_shape(model, src.inverseBindMatrices, file, f + ".inverseBindMatrices");
+  if (shape.held < std::min(shape.count, skin.joints.size()))
+    fail(f + ".inverseBindMatrices", "accessors[" + std::to_string(src.inverseBindMatrices) +
+                                         "] has no bufferView: its matrices would be zero, which is not invertible");
   const AccessorData ibm = read_accessor(model, src.inverseBindMatrices, file, f + ".inverseBindMatrices");
   if (ibm.components != 16 || ibm.component_type != TINYGLTF_COMPONENT_TYPE_FLOAT)
     fail(f + ".inverseBindMatrices", "must be a MAT4 float accessor");

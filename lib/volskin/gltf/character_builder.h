@@ -45,6 +45,7 @@ struct CharacterBuilder {
   void read_instances();
   AccessorData attribute(const tinygltf::Primitive& prim, const std::string& name, const std::string& pf,
                          size_t expected_count);
+  void check_primitive_counts(const tinygltf::Primitive& prim, const std::string& pf);
   void read_mesh(Instance& inst, std::vector<std::vector<Influence>>& influences, size_t& unnormalized);
   void read_vertex_attributes(const tinygltf::Primitive& prim, const std::string& pf, const AccessorData& pos,
                               PrimitiveRange& range);

@@ -10,6 +10,8 @@
 #include "gltf/character_builder.h"
 #include "gltf/diagnose.h"
 #include "gltf/document.h"
+#include "gltf/json_check.h"
+#include "gltf/json_parse.h"
 #include "volskin/gltf.h"
 
 namespace volskin {
@@ -31,6 +33,33 @@ bool extension_is_harmless(const std::string& name) {
   return false;
 }
 
+// tinygltf reads external buffers and images through these: a regular file of
+// at most kMaxInputFileBytes, never a FIFO or device (check_sources has
+// refused those with the field's name already; this also covers a file
+// swapped in between).
+bool file_exists(const std::string& path, void*) {
+  uint64_t size;
+  return input_file_problem(path, size).empty();
+}
+
+std::string expand_file_path(const std::string& path, void*) { return path; }  // no ~ or $VAR expansion
+
+bool read_whole_file(std::vector<unsigned char>* out, std::string* err, const std::string& path, void*) {
+  try {
+    const std::string bytes = read_file(path);
+    out->assign(bytes.begin(), bytes.end());
+    return true;
+  } catch (const InputError& e) {
+    if (err) *err = e.problem();
+    return false;
+  }
+}
+
+bool refuse_write(std::string* err, const std::string&, const std::vector<unsigned char>&, void*) {
+  if (err) *err = "volskin's loader writes nothing";
+  return false;
+}
+
 Character load(std::shared_ptr<GltfDocument> doc) {
   Character ch = character_from_model(doc->model, doc->path);
   ch.document = std::move(doc);
@@ -44,27 +73,33 @@ void read_gltf_model(const std::string& path, tinygltf::Model& model) {
 }
 
 void read_gltf_model_from_memory(const std::string& bytes, const std::string& path, tinygltf::Model& model) {
-  if (bytes.size() > size_t(UINT32_MAX)) throw InputError(path, "", "files over 4 GiB are not supported");
+  if (bytes.size() > kMaxInputFileBytes)
+    throw InputError(path, "", "is " + std::to_string(bytes.size()) + " bytes, more than volskin reads (2 GiB)");
   const bool binary = bytes.size() >= 4 && std::memcmp(bytes.data(), "glTF", 4) == 0;
-  std::string json = bytes;
-  if (binary) {
-    check_glb_container(path, bytes);
-    uint32_t json_length;
-    std::memcpy(&json_length, bytes.data() + 12, 4);
-    json = bytes.substr(20, json_length);
+  size_t json_at = 0, json_size = bytes.size(), bin_size = 0;
+  if (binary) check_glb_container(path, bytes, json_at, json_size, bin_size);
+  // Our own parse and checks first: tinygltf never sees a file it would crash
+  // on (deep nesting), half-read (it drops what it cannot parse) or refuse
+  // without naming the field.
+  {
+    const nlohmann::json doc = parse_gltf_json(path, bytes.data() + json_at, json_size);
+    check_gltf_structure(path, doc);
+    check_sources(path, doc, binary, bin_size);
   }
   tinygltf::TinyGLTF loader;
   loader.SetImageLoader(skip_image, nullptr);
+  loader.SetFsCallbacks({file_exists, expand_file_path, read_whole_file, refuse_write, nullptr});
   std::string err, warn;
   const std::string base = std::filesystem::path(path).parent_path().string();
-  const bool ok = binary ? loader.LoadBinaryFromMemory(&model, &err, &warn, reinterpret_cast<const unsigned char*>(bytes.data()),
-                                                       unsigned(bytes.size()), base)
-                         : loader.LoadASCIIFromString(&model, &err, &warn, bytes.data(), unsigned(bytes.size()), base);
-  if (!ok) {
-    explain_load_failure(path, json);
-    while (!err.empty() && (err.back() == '\n' || err.back() == ' ')) err.pop_back();
-    throw InputError(path, "", "cannot parse glTF: " + (err.empty() ? std::string("unknown error") : err));
+  bool ok = false;
+  try {
+    ok = binary ? loader.LoadBinaryFromMemory(&model, &err, &warn, reinterpret_cast<const unsigned char*>(bytes.data()),
+                                              unsigned(bytes.size()), base)
+                : loader.LoadASCIIFromString(&model, &err, &warn, bytes.data(), unsigned(bytes.size()), base);
+  } catch (const std::exception& e) {
+    err = e.what();
   }
+  if (!ok) throw InputError(path, "", "cannot parse glTF: " + (err.empty() ? std::string("tinygltf gave no reason") : err));
 }
 
 Character character_from_model(const tinygltf::Model& model, const std::string& path) {
