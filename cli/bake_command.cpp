@@ -10,6 +10,7 @@
 
 #include "commands.h"
 #include "volskin/bake.h"
+#include "volskin/errors.h"
 #include "volskin/gltf.h"
 
 namespace cli {
@@ -62,6 +63,19 @@ void to_options(BakeArgs& a) {
                                                     {"first-frame", ReferenceVolume::FirstFrame}});
 }
 
+// Work limits: far beyond real characters, they stop a small file from asking
+// for hours, gigabytes or terabytes; beyond one the bake is refused (exit 2).
+void add_limit_options(CLI::App* bake, volskin::BakeOptions& o) {
+  bake->add_option("--max-frames", o.max_frames, "Refuse to sample more frames than this (default 100000)");
+  bake->add_option("--max-vertex-frames", o.max_vertex_frames,
+                   "Refuse more vertices x frames than this (default 4294967296 = 2^32)");
+  bake->add_option("--max-output-bytes", o.max_output_bytes,
+                   "Refuse a bake whose files would take more bytes than this, as estimated first (default 2^40 = 1 TiB)");
+  bake->add_option("--max-oracle-part-frames", o.max_oracle_part_frames,
+                   "Refuse more closed parts x frames for the CGAL oracle than this, ~0.1 ms each (default 32768; "
+                   "or --oracle off)");
+}
+
 void add_options(CLI::App* bake, BakeArgs& a) {
   volskin::BakeOptions& o = a.options;
   bake->add_option("INPUT", a.input, "Rigged glTF 2.0 character (.gltf or .glb)")->required();
@@ -99,23 +113,33 @@ void add_options(CLI::App* bake, BakeArgs& a) {
   bake->add_flag("--force", o.force, "Write into a non-empty output folder, replacing earlier frames");
   bake->add_flag("-q,--quiet", a.quiet, "No progress or summary");
   bake->add_option("--check", a.check_golden, "After baking, diff the output against this golden bake (exit 1 if it differs)");
+  add_limit_options(bake, o);
 }
 
 void print_summary(const BakeArgs& a, const volskin::BakeSummary& s) {
   for (const auto& w : s.warnings) std::cerr << "warning: " << w << "\n";
+  // Open or zero-volume parts only: no drift is defined, and 0 would mislead.
+  auto drift = [&](double d) {
+    char buf[32] = "undefined";
+    if (s.drift_defined) std::snprintf(buf, sizeof buf, "%.3g", d);
+    return std::string(buf);
+  };
   char exact[64] = "";
-  if (a.options.oracle) std::snprintf(exact, sizeof exact, " (CGAL exact: %.3g)", s.max_abs_exact_drift);
+  if (a.options.oracle) std::snprintf(exact, sizeof exact, " (CGAL exact: %s)", drift(s.max_abs_exact_drift).c_str());
   const std::string clip = s.clip_name.empty() ? "" : " of '" + s.clip_name + "'";
   const bool rig = a.options.format == volskin::OutputFormat::Rig;
   const bool frames = a.options.format != volskin::OutputFormat::None;
-  std::printf("baked %zu frames%s in %.2f s: max |drift| skinned %.3g, corrected %.3g%s; report %s%s%s\n", s.frames,
-              clip.c_str(), s.seconds, s.max_abs_skinned_drift, s.max_abs_drift, exact, s.report_path.c_str(),
+  std::printf("baked %zu frames%s in %.2f s: max |drift| skinned %s, corrected %s%s; report %s%s%s\n", s.frames,
+              clip.c_str(), s.seconds, drift(s.max_abs_skinned_drift).c_str(), drift(s.max_abs_drift).c_str(), exact,
+              s.report_path.c_str(),
               rig ? ", rig " : frames ? ", frames in " : "", frames ? s.output.c_str() : "");
 }
 
 int run_bake(BakeArgs& a, const std::atomic<bool>& cancel) {
   to_options(a);
   const volskin::Character ch = volskin::load_character(a.input);
+  // A signal during loading is seen here at the latest (bake() looks again).
+  if (cancel) throw volskin::Interrupted("interrupted");
   a.options.cancel = &cancel;
   Progress progress;
   progress.enabled = !a.quiet && ::isatty(STDERR_FILENO);
@@ -139,6 +163,10 @@ std::string flag_for_option(const std::string& option) {
       {"correction.p/q", "--p/--q"},
       {"correction.smooth_iterations", "--smooth"},
       {"correction.max_change", "--max-change"},
+      {"max_frames", "--max-frames"},
+      {"max_vertex_frames", "--max-vertex-frames"},
+      {"max_output_bytes", "--max-output-bytes"},
+      {"max_oracle_part_frames", "--max-oracle-part-frames"},
   };
   const auto it = flags.find(option);
   return it == flags.end() ? option : it->second;

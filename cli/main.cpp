@@ -1,6 +1,7 @@
 // volskin command line: parses arguments, calls the library, prints.
 // Exit codes: 0 success, 2 bad input or usage, 1 internal error, 130 interrupted.
 #include <CLI/CLI.hpp>
+#include <unistd.h>
 
 #include <atomic>
 #include <csignal>
@@ -12,7 +13,31 @@
 namespace {
 
 std::atomic<bool> g_cancel{false};
-extern "C" void on_signal(int) { g_cancel = true; }
+// Set while `bake` runs: it stops at its next check (between loading steps and
+// frames), so every frame file left is complete. Any other time a signal ends
+// the process at once, with the same exit code.
+std::atomic<bool> g_bake_stops_itself{false};
+
+extern "C" void on_signal(int) {
+  g_cancel = true;
+  if (g_bake_stops_itself) return;
+  static const char message[] = "\nvolskin: interrupted\n";
+  ssize_t ignored = ::write(STDERR_FILENO, message, sizeof message - 1);
+  (void)ignored;
+  ::_exit(130);
+}
+
+// Installed before main() (after the libraries' own initialisers), so that
+// SIGINT/SIGTERM exit 130 from as early as volskin's own code runs: only the
+// dynamic loader's first milliseconds are not covered.
+__attribute__((constructor)) void install_signal_handlers() {
+  struct sigaction sa {};
+  sa.sa_handler = on_signal;
+  sigemptyset(&sa.sa_mask);
+  sa.sa_flags = SA_RESTART;  // reads and writes carry on; the bake checks g_cancel
+  sigaction(SIGINT, &sa, nullptr);
+  sigaction(SIGTERM, &sa, nullptr);
+}
 
 int run(int argc, char** argv) {
   CLI::App app{"volskin: constant-volume baking of skinned glTF 2.0 characters"};
@@ -30,8 +55,8 @@ int run(int argc, char** argv) {
   if (app.got_subcommand("diff")) return diff();
   if (app.got_subcommand("info")) return info();
   // Ctrl-C stops between frames: every frame file is complete or absent.
-  std::signal(SIGINT, on_signal);
-  std::signal(SIGTERM, on_signal);
+  g_bake_stops_itself = true;
+  if (g_cancel) throw volskin::Interrupted("interrupted");
   return bake();
 }
 
@@ -42,6 +67,9 @@ int main(int argc, char** argv) {
   const bool diffing = argc > 1 && std::string(argv[1]) == "diff";
   try {
     return run(argc, argv);
+  } catch (const volskin::LimitError& e) {
+    std::cerr << "volskin: error: " << e.what() << " (" << cli::flag_for_option(e.option()) << " raises the limit)\n";
+    return 2;
   } catch (const volskin::OptionError& e) {
     std::cerr << "volskin: error: " << cli::flag_for_option(e.option()) << ": " << e.problem() << "\n";
     return 2;

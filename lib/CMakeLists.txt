@@ -61,6 +61,7 @@ add_library(volskin STATIC
   volskin/bake/bake.cpp
   volskin/bake/bake_warnings.cpp
   volskin/bake/diff.cpp
+  volskin/bake/frame_checks.cpp
   volskin/bake/frame_evaluator.cpp
   volskin/bake/frame_pool.cpp
   volskin/bake/info.cpp

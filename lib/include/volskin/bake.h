@@ -32,6 +32,17 @@ struct BakeOptions {
   bool strict = false;             // an open component is an error
   bool close_holes = false;        // cap nearly-closed parts (virtual triangles, never written)
   const std::atomic<bool>* cancel = nullptr;  // set (e.g. from a signal handler) to stop: throws Interrupted
+  // Work limits, checked before the output folder is touched (LimitError).
+  // Far beyond a real character -- a 1M-vertex, 1,000-frame bake is 1e9
+  // vertex-frames and ~200 GB of OBJ -- they stop a small file from asking for
+  // hours, gigabytes of memory or terabytes of output.
+  size_t max_frames = 100000;                      // frames sampled (at most 1e9)
+  uint64_t max_vertex_frames = uint64_t(1) << 32;  // vertices x frames
+  uint64_t max_output_bytes = uint64_t(1) << 40;   // the sink's estimate of the bytes it writes (1 TiB)
+  // Closed parts x frames measured by the CGAL oracle: it costs ~0.1 ms per
+  // part per frame whatever the part's size, so 1,536 instances of a cube over
+  // 91 frames take 20 s.
+  uint64_t max_oracle_part_frames = uint64_t(1) << 15;
 };
 
 /// Checks `options` in library terms. Throws OptionError naming the field
@@ -44,6 +55,7 @@ struct BakeSummary {
   double max_abs_skinned_drift = 0;  // over frames, of skinned_drift
   double max_abs_drift = 0;        // over frames, of corrected_drift
   double max_abs_exact_drift = 0;  // over frames, of exact_drift (oracle on)
+  bool drift_defined = false;      // some frame has a drift (a closed part with a target): else the maxima mean nothing
   double seconds = 0;
   std::string report_path;
   std::string output;              // the sink's output: the frame folder, the rig file, or empty
@@ -55,10 +67,13 @@ struct BakeSummary {
 /// worker threads, one call at a time.
 using ProgressFn = std::function<void(size_t, size_t)>;
 
-/// Checks options and output folder, then bakes. Glb and Rig output need the
-/// character's input document (load_character keeps it). Throws InputError
-/// (bad options or input; OptionError for an option), OutputError (cannot
-/// write), Interrupted (cancelled).
+/// Checks options, work limits and output folder (locked for the whole bake:
+/// a second bake into it gets OutputError), then bakes. Glb and Rig output
+/// need the character's input document (load_character keeps it). Throws
+/// InputError (bad options or input; OptionError for an option, LimitError
+/// beyond a work limit), OutputError (cannot write), Interrupted (cancelled).
+/// After a failure the frame files left are a prefix of complete frames
+/// (frames 0..k-1); after bad input found in a frame, none.
 BakeSummary bake(const Character& ch, const BakeOptions& options, const ProgressFn& progress = {});
 
 }  // namespace volskin

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstddef>
+#include <cstdint>
 #include <memory>
 #include <string>
 #include <vector>
@@ -58,6 +59,16 @@ public:
   virtual void quantize(double* positions) const { (void)positions; }
   /// After every frame was written, from one thread: what needs all frames.
   virtual void finish() {}
+  /// After a failure, from one thread once every write() has returned: removes
+  /// what write() left for frames `first` and later, so that a partial bake is
+  /// a prefix of complete frames (0: nothing of this bake is left).
+  virtual void discard_from(size_t first) { (void)first; }
+  /// The bytes the sink will write for `frames` frames, estimated before the
+  /// bake starts (BakeOptions::max_output_bytes); 0 for nothing.
+  virtual uint64_t estimated_bytes(size_t frames) const {
+    (void)frames;
+    return 0;
+  }
   /// The file or folder written, for the summary ("" for none).
   virtual std::string output() const = 0;
   /// Notes from setting the sink up (e.g. an image that could not be embedded).

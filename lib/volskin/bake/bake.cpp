@@ -2,6 +2,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <memory>
 #include <thread>
@@ -16,10 +17,9 @@
 namespace volskin {
 namespace {
 
-constexpr double kMaxFrames = 1000000;
-
 // Frame k's results gathered from the workers, in frame order.
 struct FrameResults {
+  std::vector<char> written;             // frame k is complete in the sink
   std::vector<FrameRow> rows;
   std::vector<ComponentRow> components;  // k * closed + i, only with a component report
   std::vector<CorrectionSkip> skips;     // k * closed + i
@@ -50,6 +50,7 @@ struct FrameSetup {
 // Every frame on the worker threads: evaluate, keep its rows, hand it to the sink.
 void run_all_frames(const FrameSetup& s, const ProgressFn& progress, FrameResults& out) {
   const size_t nc = s.topo.closed_components.size(), frames = s.times.size();
+  out.written.assign(frames, 0);
   out.rows.resize(frames);
   out.components.resize(s.opt.component_report_path.empty() ? 0 : frames * nc);
   out.skips.assign(frames * nc, CorrectionSkip::None);
@@ -60,7 +61,11 @@ void run_all_frames(const FrameSetup& s, const ProgressFn& progress, FrameResult
     return [&, eval, buffer](size_t k) {
       FrameRow& row = out.rows[k];
       row.frame = k;
-      eval->evaluate(s.clip, s.times[k], row);
+      try {
+        eval->evaluate(s.clip, s.times[k], row);
+      } catch (const InputError& e) {
+        throw InputError(e.file(), e.field(), "frame " + std::to_string(k) + ": " + e.problem());
+      }
       for (size_t i = 0; i < nc; ++i) {
         out.skips[k * nc + i] = eval->components()[i].skip;
         if (!out.components.empty()) out.components[k * nc + i] = eval->components()[i];
@@ -68,7 +73,12 @@ void run_all_frames(const FrameSetup& s, const ProgressFn& progress, FrameResult
       FrameView view{k, s.times[k], eval->positions().data(), nullptr, nullptr};
       if (needs.normals) view.normals = eval->normals().data();
       if (needs.bind_deltas) view.bind_deltas = eval->bind_deltas().data();
-      s.sink.write(view, *buffer);
+      try {
+        s.sink.write(view, *buffer);
+      } catch (const InputError& e) {
+        throw InputError(e.file(), e.field(), "frame " + std::to_string(k) + ": " + e.problem());
+      }
+      out.written[k] = 1;
       out.damped += eval->damped_deltas();
     };
   };
@@ -81,9 +91,80 @@ void run_all_frames(const FrameSetup& s, const ProgressFn& progress, FrameResult
 
 void summarise(const std::vector<FrameRow>& rows, BakeSummary& s) {
   for (const FrameRow& r : rows) {
+    s.drift_defined |= !std::isnan(r.skinned_drift);
     if (!std::isnan(r.skinned_drift)) s.max_abs_skinned_drift = std::max(s.max_abs_skinned_drift, std::abs(r.skinned_drift));
     if (!std::isnan(r.corrected_drift)) s.max_abs_drift = std::max(s.max_abs_drift, std::abs(r.corrected_drift));
     if (!std::isnan(r.exact_drift)) s.max_abs_exact_drift = std::max(s.max_abs_exact_drift, std::abs(r.exact_drift));
+  }
+}
+
+std::string count_text(double n) {
+  char buf[48];
+  std::snprintf(buf, sizeof buf, n < 1e15 ? "%.0f" : "%.3g", n);
+  return buf;
+}
+
+std::string fps_text(double fps) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%g", fps);
+  return buf;
+}
+
+void check_cancel(const BakeOptions& opt) {
+  if (opt.cancel && opt.cancel->load()) throw Interrupted("interrupted");
+}
+
+// The frame times, refused before they are allocated when there are more than
+// max_frames of them (a clip may span 1e30 s).
+std::vector<double> sample_times(const Character& ch, const Clip* clip, const BakeOptions& opt) {
+  const double frame_count = clip ? (clip->end - clip->start) * opt.fps + 1 : 1;
+  if (!(frame_count <= double(opt.max_frames)))
+    throw LimitError(ch.source, "animations", "max_frames",
+                     "'" + (clip ? clip->name : std::string()) + "' at " + fps_text(opt.fps) + " fps is " +
+                         count_text(frame_count) + " frames, more than volskin bakes in one go (" +
+                         count_text(double(opt.max_frames)) + ")");
+  return clip ? frame_times(clip->start, clip->end, opt.fps) : std::vector<double>{0.0};
+}
+
+// Work the bake would do, from counts alone: refused before any of it starts.
+void check_work_limits(const Character& ch, const Topology& topo, const BakeOptions& opt, size_t frames) {
+  const double vertex_frames = double(ch.vertex_count()) * double(frames);
+  if (vertex_frames > double(opt.max_vertex_frames))
+    throw LimitError(ch.source, "", "max_vertex_frames",
+                     count_text(double(frames)) + " frames of " + count_text(ch.vertex_count()) + " vertices are " +
+                         count_text(vertex_frames) + " vertex-frames, more than the limit of " +
+                         count_text(double(opt.max_vertex_frames)));
+  const double part_frames = double(topo.closed_components.size()) * double(frames);
+  if (opt.oracle && part_frames > double(opt.max_oracle_part_frames))
+    throw LimitError(ch.source, "", "max_oracle_part_frames",
+                     "the CGAL oracle would measure " + count_text(double(topo.closed_components.size())) +
+                         " closed parts in " + count_text(double(frames)) + " frames, " + count_text(part_frames) +
+                         " part-frames, more than the limit of " + count_text(double(opt.max_oracle_part_frames)) +
+                         " (the oracle can be turned off)");
+}
+
+void check_output_limit(const Character& ch, const FrameSink& sink, const BakeOptions& opt, size_t frames) {
+  const uint64_t bytes = sink.estimated_bytes(frames);
+  if (bytes > opt.max_output_bytes)
+    throw LimitError(ch.source, "", "max_output_bytes",
+                     count_text(double(frames)) + " frames would write about " + count_text(double(bytes)) +
+                         " bytes, more than the limit of " + count_text(double(opt.max_output_bytes)));
+}
+
+// The frames, and after a failure the frame files cut back to a prefix of
+// complete frames (threads finish out of order: frame 7 may fail after 8 was
+// written); after bad input found in a frame, none are kept.
+void run_and_clean_up(const FrameSetup& s, const ProgressFn& progress, FrameResults& out) {
+  try {
+    run_all_frames(s, progress, out);
+  } catch (const InputError&) {
+    s.sink.discard_from(0);
+    throw;
+  } catch (...) {
+    size_t prefix = 0;
+    while (prefix < out.written.size() && out.written[prefix]) ++prefix;
+    s.sink.discard_from(prefix);
+    throw;
   }
 }
 
@@ -95,6 +176,10 @@ void validate(const BakeOptions& opt) {
   validate(opt.correction);
   if (opt.output_dir.empty() && (opt.format != OutputFormat::None || opt.report_path.empty()))
     throw OptionError("output_dir", "an output folder is required");
+  if (opt.max_frames < 1 || opt.max_frames > 1000000000) throw OptionError("max_frames", "must be in [1, 1e9]");
+  if (opt.max_vertex_frames < 1) throw OptionError("max_vertex_frames", "must be at least 1");
+  if (opt.max_output_bytes < 1) throw OptionError("max_output_bytes", "must be at least 1");
+  if (opt.max_oracle_part_frames < 1) throw OptionError("max_oracle_part_frames", "must be at least 1");
 }
 
 BakeSummary bake(const Character& ch, const BakeOptions& opt, const ProgressFn& progress) {
@@ -102,21 +187,17 @@ BakeSummary bake(const Character& ch, const BakeOptions& opt, const ProgressFn& 
   validate(opt);
   if ((opt.format == OutputFormat::Glb || opt.format == OutputFormat::Rig) && !ch.document)
     throw std::invalid_argument("bake: glb and rig output need the character's input document (load_character)");
+  check_cancel(opt);
 
   BakeSummary summary;
   const Clip* clip = find_clip(ch, opt.animation);
   summary.clip_name = clip ? clip->name : "";
-  // Checked before anything is allocated: a clip may span 1e30 s.
-  const double frame_count = clip ? (clip->end - clip->start) * opt.fps + 1 : 1;
-  if (!(frame_count <= kMaxFrames))
-    throw InputError(ch.source, "animations", "'" + (clip ? clip->name : std::string()) + "' at " +
-                                                  std::to_string(opt.fps) + " fps is " + std::to_string(frame_count) +
-                                                  " frames, more than volskin bakes in one go (1000000)");
-  const std::vector<double> times = clip ? frame_times(clip->start, clip->end, opt.fps) : std::vector<double>{0.0};
+  const std::vector<double> times = sample_times(ch, clip, opt);
   summary.frames = times.size();
   if (!clip) summary.warnings.push_back("the file has no animation: baking the rest pose (one frame)");
 
   const Topology topo = build_topology(ch, {.close_holes = opt.close_holes});
+  check_work_limits(ch, topo, opt, times.size());
   const bool correcting = opt.correction.method != CorrectionMethod::None;
   add_topology_warnings(ch, topo, correcting, opt.strict, summary.warnings);
   std::unique_ptr<VolumeCorrector> corrector;
@@ -129,19 +210,24 @@ BakeSummary bake(const Character& ch, const BakeOptions& opt, const ProgressFn& 
   eo.reference = opt.reference;
   if (opt.reference == ReferenceVolume::FirstFrame) eo.first_frame_volumes = probe_first_frame(ch, topo, clip, times.front());
 
-  if (!opt.output_dir.empty()) prepare_output_dir(opt.output_dir, opt.force);
-  summary.report_path = opt.report_path.empty()
-                            ? (std::filesystem::path(opt.output_dir) / kReportFileName).string()
-                            : opt.report_path;
+  // The sink only keeps the folder's name until it writes: made first, so that
+  // its size estimate is checked before the folder is touched.
   const int clip_index = clip ? int(clip - ch.clips.data()) : -1;
   const std::unique_ptr<FrameSink> sink =
       make_frame_sink({opt.format, opt.output_dir, &ch, times, clip_index, opt.rig_storage});
+  check_output_limit(ch, *sink, opt, times.size());
   for (const std::string& w : sink->warnings()) summary.warnings.push_back(w);
   if (sink->needs().quantized_positions) eo.quantize = [&sink](double* p) { sink->quantize(p); };
   eo.bind_deltas = sink->needs().bind_deltas;
+  check_cancel(opt);
+  // Held until the report is written: a second bake into the folder is refused.
+  const std::unique_ptr<OutputDirLock> lock = opt.output_dir.empty() ? nullptr : prepare_output_dir(opt.output_dir, opt.force);
+  summary.report_path = opt.report_path.empty()
+                            ? (std::filesystem::path(opt.output_dir) / kReportFileName).string()
+                            : opt.report_path;
 
   FrameResults out;
-  run_all_frames({ch, topo, corrector.get(), eo, clip, times, *sink, opt}, progress, out);
+  run_and_clean_up({ch, topo, corrector.get(), eo, clip, times, *sink, opt}, progress, out);
   if (out.damped) summary.warnings.push_back(damped_warning(out.damped));
   sink->finish();
   summary.output = sink->output();

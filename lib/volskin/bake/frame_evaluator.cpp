@@ -2,15 +2,18 @@
 
 #include <cmath>
 
+#include "bake/frame_checks.h"
 #include "correction/target_volume.h"
 #include "mesh/exact_volume.h"
 #include "mesh/normals.h"
 #include "rig/skinning.h"
+#include "volskin/errors.h"
 
 namespace volskin {
 
 struct FrameEvaluator::TargetScratch {
   TargetVolumes::Workspace ws;
+  JointUse joints;  // for check_joint_transforms
 };
 
 FrameEvaluator::FrameEvaluator(const Character& ch, const Topology& topo, const VolumeCorrector* corrector,
@@ -28,7 +31,7 @@ FrameEvaluator::FrameEvaluator(const Character& ch, const Topology& topo, const 
     if (c != UINT32_MAX && closed_index_[c] != UINT32_MAX) ++components_[closed_index_[c]].vertices;
   }
   targets_ = std::make_unique<TargetVolumes>(ch, topo, options.reference, options.first_frame_volumes);
-  target_scratch_ = std::make_unique<TargetScratch>(TargetScratch{targets_->make_workspace()});
+  target_scratch_ = std::make_unique<TargetScratch>(TargetScratch{targets_->make_workspace(), joint_use(ch)});
   if (corrector) workspace_ = std::make_unique<VolumeCorrector::Workspace>(corrector->make_workspace());
   if (options.oracle) oracle_ = std::make_unique<ExactVolume>(topo);
   deltas_.assign(options.bind_deltas ? positions_.size() : 0, 0.0);
@@ -48,7 +51,12 @@ void FrameEvaluator::evaluate(const Clip* clip, double time, FrameRow& row) {
   normals_valid_ = false;
   sample_clip(ch_, clip, time, pose_);
   evaluate_skeleton(ch_, pose_);
+  // Bad input, never numbers for CGAL or the file: a transform or coordinate
+  // that is not finite or would make the volumes overflow.
+  check_joint_transforms(ch_, pose_, target_scratch_->joints, time);
   skin_positions(ch_, pose_, positions_.data());
+  check_coordinates(ch_, positions_.data(), kMaxMagnitude, time, "skins to",
+                    "beyond 1e+60: its joints' transforms or morph weights are too large");
   gather_welded(topo_, positions_.data(), welded_.data());
   joint_determinants(ch_, pose_, target_scratch_->ws.dets.data());
   set_targets_and_correct();
@@ -57,6 +65,8 @@ void FrameEvaluator::evaluate(const Clip* clip, double time, FrameRow& row) {
   if (options_.quantize) {
     // What the file holds (float32 for glb): measure that, not the doubles.
     options_.quantize(positions_.data());
+    check_coordinates(ch_, positions_.data(), kMaxMagnitude, time, "is written as",
+                      "the output's number format cannot hold it: float32 ends at 3.4e+38");
     gather_welded(topo_, positions_.data(), welded_.data());
   }
   // The written frame's volume, once: unchanged from the skinned one when
@@ -121,6 +131,12 @@ void FrameEvaluator::fill_row(double time, double max_sq, double sum_sq, FrameRo
     row.skinned_volume += components_[i].skinned;
     row.corrected_volume += components_[i].corrected;
   }
+  // Bounded coordinates keep these finite; a morph weight of 1e300 on a joint
+  // scaled by 1e-300 could still overflow the reference volume.
+  for (double v : {row.target_volume, row.skinned_volume, row.corrected_volume})
+    if (!std::isfinite(v))
+      throw InputError(ch_.source, "", "the volumes at t = " + std::to_string(time) +
+                                           " s overflow (a morph weight or joint transform is too large)");
   row.max_displacement = std::sqrt(max_sq);
   row.rms_displacement = ch_.vertex_count() ? std::sqrt(sum_sq / ch_.vertex_count()) : 0;
   const bool measurable = row.target_volume != 0 && nc > 0;

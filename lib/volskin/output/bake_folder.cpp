@@ -1,6 +1,13 @@
 #include "output/bake_folder.h"
 
+#include <fcntl.h>
+#include <sys/file.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <cerrno>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 
 #include "volskin/errors.h"
@@ -44,26 +51,60 @@ std::map<size_t, std::string> list_frame_files(const std::string& dir, std::init
   return frames;
 }
 
-void prepare_output_dir(const std::string& dir, bool force) {
-  std::error_code ec;
-  if (fs::exists(dir, ec)) {
-    if (!fs::is_directory(dir, ec)) throw OutputError(dir + ": exists and is not a folder");
-    bool empty = fs::is_empty(dir, ec);
-    if (ec) throw OutputError(dir + ": cannot read folder: " + ec.message());
-    if (!empty && !force)
-      throw OutputError(dir + ": folder is not empty; use --force to write into it");
-    if (!empty) {
-      for (const auto& e : fs::directory_iterator(dir, ec)) {
-        const std::string name = e.path().filename().string();
-        const bool frame = name.rfind("frame_", 0) == 0;
-        const bool temp = name.size() > 1 && name[0] == '.' && name.find(".tmp") != std::string::npos;
-        if ((frame || temp) && e.is_regular_file()) fs::remove(e.path(), ec);
-      }
+OutputDirLock::OutputDirLock(const std::string& dir) : path_((fs::path(dir) / kLockFileName).string()) {
+  for (;;) {
+    fd_ = ::open(path_.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
+    if (fd_ < 0) throw OutputError(dir + ": cannot create the lock file " + kLockFileName + ": " + std::strerror(errno));
+    if (::flock(fd_, LOCK_EX | LOCK_NB) != 0) {
+      const int e = errno;
+      char pid[32] = {0};
+      const ssize_t n = ::pread(fd_, pid, sizeof pid - 1, 0);
+      ::close(fd_);
+      fd_ = -1;
+      if (e == EWOULDBLOCK)
+        throw OutputError(dir + ": is being written by another volskin" +
+                          (n > 0 ? " (pid " + std::string(pid, size_t(n)) + ")" : std::string()));
+      throw OutputError(dir + ": cannot lock " + kLockFileName + ": " + std::strerror(e));
     }
-    return;
+    // Locked: but the holder before us may have removed the name meanwhile.
+    struct stat held, named;
+    if (::fstat(fd_, &held) == 0 && ::stat(path_.c_str(), &named) == 0 && held.st_dev == named.st_dev &&
+        held.st_ino == named.st_ino)
+      break;
+    ::close(fd_);
   }
-  fs::create_directories(dir, ec);
-  if (ec) throw OutputError(dir + ": cannot create folder: " + ec.message());
+  const std::string pid = std::to_string(::getpid());
+  if (::ftruncate(fd_, 0) != 0 || ::pwrite(fd_, pid.data(), pid.size(), 0) != ssize_t(pid.size())) {
+    // The lock holds without the pid; only the message of a second bake is poorer.
+  }
+}
+
+OutputDirLock::~OutputDirLock() {
+  ::unlink(path_.c_str());  // while still locked: see the class comment
+  ::close(fd_);
+}
+
+std::unique_ptr<OutputDirLock> prepare_output_dir(const std::string& dir, bool force) {
+  std::error_code ec;
+  if (fs::exists(dir, ec) && !fs::is_directory(dir, ec)) throw OutputError(dir + ": exists and is not a folder");
+  if (!fs::exists(dir, ec)) {
+    fs::create_directories(dir, ec);
+    if (ec) throw OutputError(dir + ": cannot create folder: " + ec.message());
+  }
+  auto lock = std::make_unique<OutputDirLock>(dir);
+  bool empty = true;
+  for (const auto& e : fs::directory_iterator(dir, ec)) empty &= e.path().filename() == kLockFileName;
+  if (ec) throw OutputError(dir + ": cannot read folder: " + ec.message());
+  if (!empty && !force) throw OutputError(dir + ": folder is not empty; use --force to write into it");
+  if (!empty) {
+    for (const auto& e : fs::directory_iterator(dir, ec)) {
+      const std::string name = e.path().filename().string();
+      const bool frame = name.rfind("frame_", 0) == 0;
+      const bool temp = name.size() > 1 && name[0] == '.' && name.find(".tmp") != std::string::npos;
+      if ((frame || temp) && e.is_regular_file()) fs::remove(e.path(), ec);
+    }
+  }
+  return lock;
 }
 
 }  // namespace volskin

@@ -4,6 +4,7 @@
 
 #include <cstddef>
 #include <map>
+#include <memory>
 #include <string>
 
 namespace volskin {
@@ -22,8 +23,35 @@ bool parse_frame_file_name(const std::string& name, size_t& k, std::initializer_
 /// when two have the same index.
 std::map<size_t, std::string> list_frame_files(const std::string& dir, std::initializer_list<const char*> extensions);
 
-/// Creates `dir` if needed. Throws OutputError when it exists and is not empty
-/// unless `force`; with `force`, removes earlier frame files and temporaries.
-void prepare_output_dir(const std::string& dir, bool force);
+/// The lock file in a bake folder while a bake writes into it.
+constexpr const char* kLockFileName = ".volskin.lock";
+
+/// An exclusive lock on a bake folder for the whole bake: flock() on
+/// DIR/.volskin.lock (which holds the owner's pid). On release the file is
+/// removed while still locked; a bake that opened it just before checks, once
+/// it holds its lock, that the name still refers to the file it locked, and
+/// starts over if not, so two bakes can never both hold a lock on the folder.
+/// After a crash the kernel drops the lock and the file stays: the next bake
+/// takes it over.
+class OutputDirLock {
+public:
+  /// Throws OutputError "DIR: is being written by another volskin (pid N)"
+  /// when another process holds the lock, or when the lock file cannot be made.
+  explicit OutputDirLock(const std::string& dir);
+  ~OutputDirLock();
+  OutputDirLock(const OutputDirLock&) = delete;
+  OutputDirLock& operator=(const OutputDirLock&) = delete;
+
+private:
+  std::string path_;
+  int fd_ = -1;
+};
+
+/// Creates `dir` if needed and locks it (OutputDirLock). Then, under the lock:
+/// throws OutputError when `dir` is not empty (the lock file aside) unless
+/// `force`; with `force`, removes earlier frame files and temporaries (no other
+/// volskin can be writing them now). The lock is held until the returned
+/// object is destroyed.
+std::unique_ptr<OutputDirLock> prepare_output_dir(const std::string& dir, bool force);
 
 }  // namespace volskin
