@@ -71,9 +71,9 @@ void add_limit_options(CLI::App* bake, volskin::BakeOptions& o) {
                    "Refuse more vertices x frames than this (default 4294967296 = 2^32)");
   bake->add_option("--max-output-bytes", o.max_output_bytes,
                    "Refuse a bake whose files would take more bytes than this, as estimated first (default 2^40 = 1 TiB)");
-  bake->add_option("--max-oracle-part-frames", o.max_oracle_part_frames,
-                   "Refuse more closed parts x frames for the CGAL oracle than this, ~0.1 ms each (default 32768; "
-                   "or --oracle off)");
+  bake->add_option("--max-instancing", o.max_instancing,
+                   "Refuse to skin more than this many vertices per vertex the file holds (a mesh shared by several "
+                   "skinned nodes is skinned once per node; default 16)");
 }
 
 void add_options(CLI::App* bake, BakeArgs& a) {
@@ -166,7 +166,7 @@ std::string flag_for_option(const std::string& option) {
       {"max_frames", "--max-frames"},
       {"max_vertex_frames", "--max-vertex-frames"},
       {"max_output_bytes", "--max-output-bytes"},
-      {"max_oracle_part_frames", "--max-oracle-part-frames"},
+      {"max_instancing", "--max-instancing"},
   };
   const auto it = flags.find(option);
   return it == flags.end() ? option : it->second;

@@ -905,7 +905,10 @@ def mutate(doc, rng):
     doc.post_rng = random.Random(rng.random())
     for f in chosen:
         for _ in range(5):
-            d = f(doc, rng)
+            try:
+                d = f(doc, rng)
+            except (TypeError, AttributeError, KeyError, IndexError, ValueError):
+                d = None  # an earlier mutation replaced the structure this one edits
             if d:
                 doc.notes.append(d)
                 break
@@ -921,6 +924,18 @@ class Run:
     def __init__(self, argv, code, signal_no, timed_out, seconds, rss_kb, stdout, stderr, sent=None):
         self.argv, self.code, self.signal, self.timed_out = argv, code, signal_no, timed_out
         self.seconds, self.rss_kb, self.stdout, self.stderr, self.sent = seconds, rss_kb, stdout, stderr, sent
+
+
+def handler_installed(pid, sig):
+    """Whether process pid catches sig now (/proc/PID/status SigCgt); None when unknown."""
+    try:
+        with open("/proc/%d/status" % pid) as f:
+            for line in f:
+                if line.startswith("SigCgt:"):
+                    return bool((int(line.split()[1], 16) >> (sig - 1)) & 1)
+    except (OSError, ValueError):
+        pass
+    return None
 
 
 def run_cmd(argv, cwd, opts, log_prefix, send=None, fsize=None):
@@ -965,8 +980,9 @@ def run_cmd(argv, cwd, opts, log_prefix, send=None, fsize=None):
             break
         now = time.monotonic() - t0
         if send and sent is None and now >= send[1]:
+            installed = handler_installed(p.pid, send[0])
             os.kill(p.pid, send[0])
-            sent = (send[0], now)
+            sent = (send[0], now, installed)
         if now > opts.timeout and not timed_out:
             timed_out = True
             try:
@@ -1329,8 +1345,13 @@ class Case:
         if run.sent:
             self.notes.append("sent at %.4f s" % run.sent[1])
         if run.sent and sig != signal.SIGKILL and run.signal == sig:
-            self.fail("signal-not-handled", "%s at %.4f s killed the process instead of exit 130"
-                      % (signal.Signals(sig).name, run.sent[1]))
+            if run.sent[2] is False and run.sent[1] < self.opts.handler_grace:
+                # Sent while the dynamic loader ran, before any of volskin's code: nothing can catch it.
+                self.notes.append("sent before volskin installed its handler (process start-up)")
+            else:
+                self.fail("signal-not-handled", "%s at %.4f s killed the process instead of exit 130%s"
+                          % (signal.Signals(sig).name, run.sent[1],
+                             " (no handler installed yet)" if run.sent[2] is False else ""))
             run.signal = None  # already classified
             run.code = 130
         self.check_run(run, out, signalled=True)
@@ -1380,9 +1401,10 @@ class Case:
             err = check_csv(csv, len(frames))
             if err:
                 self.fail("concurrent-mixed-output", "exit codes %s; volume.csv: %s" % (codes, err))
-        if codes == [0, 0]:
-            self.fail("concurrent-no-lock" + ("-force" if force else ""),
-                      "both bakes exited 0 writing into the same folder")
+        # With --force both may succeed one after the other (the second replaces the first's frames, which the
+        # report check above sees if they mix); without it the second must find the folder locked or not empty.
+        if codes == [0, 0] and not force:
+            self.fail("concurrent-no-lock", "both bakes exited 0 writing into the same folder")
         self.notes.append("exit codes %s" % codes)
 
     def write_failure_case(self):
@@ -1865,6 +1887,9 @@ def main():
     ap.add_argument("--max-seconds", type=float, default=10.0,
                     help="seconds above which a small input is a 'slow' failure (default 10)")
     ap.add_argument("--max-message", type=int, default=400, help="longest error message accepted, bytes")
+    ap.add_argument("--handler-grace", type=float, default=0.2,
+                    help="a signal sent this soon after the start, before the process installed its handler, may kill "
+                         "it (the dynamic loader runs first); later it is a failure (default 0.2 s)")
     ap.add_argument("--big-file-mb", type=int, default=1100, help="size of the (sparse) huge-file case")
     ap.add_argument("--no-diff", action="store_true", help="no volskin diff cases")
     ap.add_argument("--replay", metavar="DIR", help="run the reproducers listed in DIR/cases.json instead of fuzzing")

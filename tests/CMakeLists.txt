@@ -10,6 +10,7 @@ add_executable(volskin_tests
   rig/skinner_test.cpp
   gltf/errors_test.cpp
   gltf/loader_test.cpp
+  gltf/hardening_test.cpp
   correction/correction_test.cpp
   output/gltf_out_support.cpp
   output/glb_sequence_test.cpp
@@ -19,14 +20,17 @@ add_executable(volskin_tests
   output/vat_layout_test.cpp
   bake/bake_test.cpp
   bake/diff_test.cpp
+  bake/hardening_test.cpp
   cli/cli_test.cpp
   cli/cli_gltf_test.cpp
+  cli/cli_hardening_test.cpp
 )
 # White-box tests: the library's private headers and dependencies too.
 target_include_directories(volskin_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/lib/volskin)
 target_link_libraries(volskin_tests PRIVATE volskin doctest::doctest TinyGLTF::TinyGLTF CGAL::CGAL)
 target_compile_definitions(volskin_tests PRIVATE
   VOLSKIN_TESTDATA="${PROJECT_SOURCE_DIR}/testdata"
+  VOLSKIN_FUZZ_CASES="${PROJECT_SOURCE_DIR}/tests/fuzz_cases"
   VOLSKIN_SHARED_ASSETS="${PROJECT_SOURCE_DIR}/../shared/assets"
   VOLSKIN_CLI="$<TARGET_FILE:volskin_cli>"
   VOLSKIN_SCRATCH="${CMAKE_CURRENT_BINARY_DIR}/scratch")

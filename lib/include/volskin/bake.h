@@ -39,10 +39,10 @@ struct BakeOptions {
   size_t max_frames = 100000;                      // frames sampled (at most 1e9)
   uint64_t max_vertex_frames = uint64_t(1) << 32;  // vertices x frames
   uint64_t max_output_bytes = uint64_t(1) << 40;   // the sink's estimate of the bytes it writes (1 TiB)
-  // Closed parts x frames measured by the CGAL oracle: it costs ~0.1 ms per
-  // part per frame whatever the part's size, so 1,536 instances of a cube over
-  // 91 frames take 20 s.
-  uint64_t max_oracle_part_frames = uint64_t(1) << 15;
+  // Vertices skinned per vertex the file holds: a mesh shared by several
+  // skinned nodes is skinned (and written, and measured) once per node, so a
+  // 40 KB file instancing a cube 1,536 times asks for 1,536 times the work.
+  uint32_t max_instancing = 16;
 };
 
 /// Checks `options` in library terms. Throws OptionError naming the field

@@ -105,6 +105,10 @@ struct Character {
   std::vector<double> influence_weights;   // normalised to sum 1
 
   std::vector<std::string> warnings;
+  // Vertices the file holds: the counts of the distinct POSITION accessors of
+  // the skinned primitives, so that a mesh instanced by many skinned nodes
+  // counts once (BakeOptions::max_instancing); 0 for a character built in code.
+  uint32_t file_vertex_count = 0;
 
   uint32_t vertex_count() const { return uint32_t(rest_positions.size() / 3); }
   uint32_t triangle_count() const { return uint32_t(triangles.size() / 3); }

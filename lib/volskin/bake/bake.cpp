@@ -127,20 +127,19 @@ std::vector<double> sample_times(const Character& ch, const Clip* clip, const Ba
 }
 
 // Work the bake would do, from counts alone: refused before any of it starts.
-void check_work_limits(const Character& ch, const Topology& topo, const BakeOptions& opt, size_t frames) {
+void check_work_limits(const Character& ch, const BakeOptions& opt, size_t frames) {
   const double vertex_frames = double(ch.vertex_count()) * double(frames);
   if (vertex_frames > double(opt.max_vertex_frames))
     throw LimitError(ch.source, "", "max_vertex_frames",
                      count_text(double(frames)) + " frames of " + count_text(ch.vertex_count()) + " vertices are " +
                          count_text(vertex_frames) + " vertex-frames, more than the limit of " +
                          count_text(double(opt.max_vertex_frames)));
-  const double part_frames = double(topo.closed_components.size()) * double(frames);
-  if (opt.oracle && part_frames > double(opt.max_oracle_part_frames))
-    throw LimitError(ch.source, "", "max_oracle_part_frames",
-                     "the CGAL oracle would measure " + count_text(double(topo.closed_components.size())) +
-                         " closed parts in " + count_text(double(frames)) + " frames, " + count_text(part_frames) +
-                         " part-frames, more than the limit of " + count_text(double(opt.max_oracle_part_frames)) +
-                         " (the oracle can be turned off)");
+  if (ch.file_vertex_count && double(ch.vertex_count()) > double(opt.max_instancing) * ch.file_vertex_count)
+    throw LimitError(ch.source, "nodes", "max_instancing",
+                     "its skinned nodes instance the " + count_text(ch.file_vertex_count) + " vertices the file holds " +
+                         count_text(double(ch.vertex_count()) / ch.file_vertex_count) + " times over (" +
+                         count_text(ch.vertex_count()) + " vertices), more than the limit of " +
+                         count_text(opt.max_instancing));
 }
 
 void check_output_limit(const Character& ch, const FrameSink& sink, const BakeOptions& opt, size_t frames) {
@@ -179,7 +178,7 @@ void validate(const BakeOptions& opt) {
   if (opt.max_frames < 1 || opt.max_frames > 1000000000) throw OptionError("max_frames", "must be in [1, 1e9]");
   if (opt.max_vertex_frames < 1) throw OptionError("max_vertex_frames", "must be at least 1");
   if (opt.max_output_bytes < 1) throw OptionError("max_output_bytes", "must be at least 1");
-  if (opt.max_oracle_part_frames < 1) throw OptionError("max_oracle_part_frames", "must be at least 1");
+  if (opt.max_instancing < 1) throw OptionError("max_instancing", "must be at least 1");
 }
 
 BakeSummary bake(const Character& ch, const BakeOptions& opt, const ProgressFn& progress) {
@@ -196,8 +195,8 @@ BakeSummary bake(const Character& ch, const BakeOptions& opt, const ProgressFn& 
   summary.frames = times.size();
   if (!clip) summary.warnings.push_back("the file has no animation: baking the rest pose (one frame)");
 
+  check_work_limits(ch, opt, times.size());
   const Topology topo = build_topology(ch, {.close_holes = opt.close_holes});
-  check_work_limits(ch, topo, opt, times.size());
   const bool correcting = opt.correction.method != CorrectionMethod::None;
   add_topology_warnings(ch, topo, correcting, opt.strict, summary.warnings);
   std::unique_ptr<VolumeCorrector> corrector;

@@ -48,6 +48,8 @@ void CharacterBuilder::read_instances() {
   }
   if (ch.instances.empty())
     fail("nodes", "no node in the scene has both a mesh and a skin: nothing to skin");
+  for (size_t a = 0; a < position_read.size(); ++a)
+    if (position_read[a]) ch.file_vertex_count += uint32_t(model.accessors[a].count);
 
   size_t width = 1;
   for (const auto& v : influences) width = std::max(width, v.size());
@@ -122,6 +124,8 @@ void CharacterBuilder::read_mesh(Instance& inst, std::vector<std::vector<Influen
     }
     if (!prim.attributes.count("POSITION")) fail(pf + ".attributes", "has no POSITION");
     check_primitive_counts(prim, pf);
+    position_read.resize(model.accessors.size(), 0);
+    position_read[size_t(prim.attributes.at("POSITION"))] = 1;
     const AccessorData pos = attribute(prim, "POSITION", pf, 0);
     if (pos.components != 3) fail(pf + ".attributes.POSITION", "must be VEC3");
     const size_t n = pos.count;

@@ -23,6 +23,7 @@ struct CharacterBuilder {
   const std::string& file;
   Character ch;
   std::vector<int> node_instance;  // node -> instance index or -1
+  std::vector<char> position_read;  // accessor -> read as a skinned primitive's POSITION
 
   struct Influence {
     uint32_t joint;
