@@ -66,11 +66,12 @@ void to_options(BakeArgs& a) {
 // Work limits: far beyond real characters, they stop a small file from asking
 // for hours, gigabytes or terabytes; beyond one the bake is refused (exit 2).
 void add_limit_options(CLI::App* bake, volskin::BakeOptions& o) {
-  bake->add_option("--max-frames", o.max_frames, "Refuse to sample more frames than this (default 100000)");
+  bake->add_option("--max-frames", o.max_frames, "Refuse to sample more frames than this (default 30000: 16'40\" at 30 fps)");
   bake->add_option("--max-vertex-frames", o.max_vertex_frames,
                    "Refuse more vertices x frames than this (default 4294967296 = 2^32)");
   bake->add_option("--max-output-bytes", o.max_output_bytes,
-                   "Refuse a bake whose files would take more bytes than this, as estimated first (default 2^40 = 1 TiB)");
+                   "Refuse a bake whose files would take more bytes than this, as estimated first (default 2^40 = 1 TiB; "
+                   "they must also fit the free space)");
   bake->add_option("--max-instancing", o.max_instancing,
                    "Refuse to skin more than this many vertices per vertex the file holds (a mesh shared by several "
                    "skinned nodes is skinned once per node; default 16)");

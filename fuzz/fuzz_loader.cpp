@@ -21,8 +21,12 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     volskin::FrameRow row;
     const volskin::Clip* clip = ch.clips.empty() ? nullptr : &ch.clips[0];
     eval.evaluate(clip, clip ? 0.5 * (clip->start + clip->end) : 0.0, row);
-  } catch (const volskin::InputError&) {
-    // A clean refusal is the expected outcome for most inputs.
+  } catch (const volskin::InputError& e) {
+    // A clean refusal is the expected outcome for most inputs: one short line
+    // that starts with the file's name (issue 12), else a finding.
+    const std::string m = e.what();
+    if (m.rfind("/nonexistent/fuzz.glb", 0) != 0 || m.find('\n') != std::string::npos || m.size() > 600)
+      __builtin_trap();
   }
   return 0;
 }

@@ -27,7 +27,8 @@ Failures are saved under OUT/failures/<class>/ with the command line and the rea
   scripts/fuzz_mutate.py [--cases N] [--seconds S] [--seed S] [--jobs J] [--volskin PATH] [--out DIR]
   scripts/fuzz_mutate.py --seed S --case I [--only KIND] --keep   # replay one case, keep its folder
   scripts/fuzz_mutate.py --replay tests/fuzz_cases                # the committed reproducers
-CI (a few minutes on 2 cores): scripts/fuzz_mutate.py --cases 400 --seconds 240 --seed "$RUN_NUMBER"
+CI (.ci/run, a few minutes on 2 cores): the reproducers, then
+  scripts/fuzz_mutate.py --cases 300 --seconds 240 --jobs 2 --no-diff --seed "${VOLSKIN_FUZZ_SEED:-ci}"
 Exit code: 0 no failure, 1 failures found, 2 trouble (no volskin, no seeds, bad arguments).
 """
 import argparse

@@ -198,6 +198,19 @@ TEST_CASE("a GLB buffer of byteLength 0 or beyond its BIN chunk is refused by fi
   }
 }
 
+TEST_CASE("a GLB whose header claims more than the file holds is refused before the file is read") {
+  // 1 GiB, sparse: reading it would take a gigabyte of memory first.
+  const std::string path = test::scratch_dir("big_glb") + "/x.glb";
+  {
+    std::ofstream f(path, std::ios::binary);
+    const uint32_t header[3] = {0x46546C67u, 2, 0xFFFFFFF0u};
+    f.write(reinterpret_cast<const char*>(header), sizeof header);
+  }
+  std::filesystem::resize_file(path, uint64_t(1) << 30);
+  CHECK_THROWS_WITH_AS(load_character(path), doctest::Contains("GLB header: truncated GLB: the header declares 4294967280"),
+                       InputError);
+}
+
 TEST_CASE("inputs that are not regular files are refused before anything is read") {
   const std::string dir = test::scratch_dir("not_regular");
   SUBCASE("a directory") {

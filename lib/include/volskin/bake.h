@@ -33,10 +33,11 @@ struct BakeOptions {
   bool close_holes = false;        // cap nearly-closed parts (virtual triangles, never written)
   const std::atomic<bool>* cancel = nullptr;  // set (e.g. from a signal handler) to stop: throws Interrupted
   // Work limits, checked before the output folder is touched (LimitError).
-  // Far beyond a real character -- a 1M-vertex, 1,000-frame bake is 1e9
+  // Beyond a real character -- a 1M-vertex, 1,000-frame bake is 1e9
   // vertex-frames and ~200 GB of OBJ -- they stop a small file from asking for
-  // hours, gigabytes of memory or terabytes of output.
-  size_t max_frames = 100000;                      // frames sampled (at most 1e9)
+  // hours, gigabytes of memory or terabytes of output. The output must also fit
+  // the free space of its filesystem (OutputError).
+  size_t max_frames = 30000;                       // frames sampled: 16'40" at 30 fps (at most 1e9)
   uint64_t max_vertex_frames = uint64_t(1) << 32;  // vertices x frames
   uint64_t max_output_bytes = uint64_t(1) << 40;   // the sink's estimate of the bytes it writes (1 TiB)
   // Vertices skinned per vertex the file holds: a mesh shared by several

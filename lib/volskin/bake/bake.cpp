@@ -1,5 +1,7 @@
 #include "volskin/bake.h"
 
+#include <sys/statvfs.h>
+
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -142,12 +144,34 @@ void check_work_limits(const Character& ch, const BakeOptions& opt, size_t frame
                          count_text(opt.max_instancing));
 }
 
+// Bytes free for `dir` (or the folder it will be made in), plus what --force
+// would remove there; UINT64_MAX when unknown.
+uint64_t space_for(const std::string& dir, bool force) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  fs::path p = fs::absolute(dir, ec);
+  while (!p.empty() && !fs::exists(p, ec) && p != p.parent_path()) p = p.parent_path();
+  struct statvfs st;
+  if (p.empty() || ::statvfs(p.c_str(), &st) != 0) return UINT64_MAX;
+  uint64_t bytes = uint64_t(st.f_bavail) * uint64_t(st.f_frsize);
+  if (force && fs::is_directory(dir, ec))
+    for (const auto& e : fs::directory_iterator(dir, ec))
+      if (e.path().filename().string().rfind("frame_", 0) == 0 && e.is_regular_file(ec)) bytes += e.file_size(ec);
+  return bytes;
+}
+
 void check_output_limit(const Character& ch, const FrameSink& sink, const BakeOptions& opt, size_t frames) {
   const uint64_t bytes = sink.estimated_bytes(frames);
   if (bytes > opt.max_output_bytes)
     throw LimitError(ch.source, "", "max_output_bytes",
                      count_text(double(frames)) + " frames would write about " + count_text(double(bytes)) +
                          " bytes, more than the limit of " + count_text(double(opt.max_output_bytes)));
+  if (bytes == 0 || opt.output_dir.empty()) return;
+  const uint64_t space = space_for(opt.output_dir, opt.force);
+  if (bytes > space)
+    throw OutputError(opt.output_dir + ": " + count_text(double(frames)) + " frames would write about " +
+                      count_text(double(bytes)) + " bytes, but its filesystem has " + count_text(double(space)) +
+                      " bytes free");
 }
 
 // The frames, and after a failure the frame files cut back to a prefix of

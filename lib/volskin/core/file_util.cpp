@@ -4,7 +4,9 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
+#include <cstdint>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
@@ -61,7 +63,9 @@ std::string input_file_problem(const std::string& path, uint64_t& size) {
   return size > kMaxInputFileBytes ? size_problem(size) : "";
 }
 
-std::string read_file(const std::string& path) {
+std::string read_file(const std::string& path) { return read_file_head(path, SIZE_MAX); }
+
+std::string read_file_head(const std::string& path, size_t max_bytes) {
   // O_NONBLOCK: opening a FIFO without a writer would otherwise wait forever;
   // the kind of file is checked on the descriptor, so a file swapped after a
   // stat() cannot slip through.
@@ -77,7 +81,7 @@ std::string read_file(const std::string& path) {
     throw InputError(path, "", problem);
   }
   // The size fstat gave: a file that grows meanwhile is read as it was.
-  std::string s(size_t(st.st_size), '\0');
+  std::string s(std::min(size_t(st.st_size), max_bytes), '\0');
   size_t have = 0;
   while (have < s.size()) {
     const ssize_t n = ::read(fd, s.data() + have, s.size() - have);

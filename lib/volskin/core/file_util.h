@@ -21,6 +21,10 @@ constexpr uint64_t kMaxInputFileBytes = uint64_t(1) << 31;
 /// would block, /dev/zero never ends). Throws InputError naming the path.
 std::string read_file(const std::string& path);
 
+/// The same checks, then at most the first `max_bytes` bytes (e.g. a GLB
+/// header, to refuse a file that is not what it says before reading it all).
+std::string read_file_head(const std::string& path, size_t max_bytes);
+
 /// The same checks without reading: "" when `path` names a regular file of at
 /// most kMaxInputFileBytes (its size in `size`), else the problem ("does not
 /// exist", "is a directory, not a file", ...).

@@ -120,16 +120,20 @@ std::string resolve_uri(const std::string& base, const std::string& uri) {
   return base.back() == '/' ? base + name : base + "/" + name;
 }
 
-void check_glb_container(const std::string& path, const std::string& b, size_t& json_at, size_t& json_size,
-                         size_t& bin_size) {
-  const size_t size = b.size();
-  if (size < 12) throw InputError(path, "GLB header", "truncated GLB: " + std::to_string(size) + " bytes, the header alone needs 12");
+void check_glb_header(const std::string& path, const std::string& b, uint64_t size) {
+  if (b.size() < 12) throw InputError(path, "GLB header", "truncated GLB: " + std::to_string(size) + " bytes, the header alone needs 12");
   if (u32(b, 4) != 2) throw InputError(path, "GLB header", "version " + std::to_string(u32(b, 4)) + " is not 2");
   const uint32_t length = u32(b, 8);
   if (length > size)
     throw InputError(path, "GLB header", "truncated GLB: the header declares " + std::to_string(length) +
                                              " bytes but the file has " + std::to_string(size));
   if (length < 20) throw InputError(path, "GLB header", "truncated GLB: no room for the JSON chunk");
+}
+
+void check_glb_container(const std::string& path, const std::string& b, size_t& json_at, size_t& json_size,
+                         size_t& bin_size) {
+  check_glb_header(path, b, b.size());
+  const uint32_t length = u32(b, 8);
   bin_size = 0;
   size_t at = 12;
   for (int chunk = 0; at < length; ++chunk) {

@@ -5,10 +5,15 @@
 #pragma once
 
 #include <cstddef>
+#include <cstdint>
 #include <nlohmann/json.hpp>
 #include <string>
 
 namespace volskin {
+
+/// Checks the 12-byte GLB header `head` of a file of `file_size` bytes: version
+/// 2, a declared length within the file. Throws InputError ("GLB header").
+void check_glb_header(const std::string& path, const std::string& head, uint64_t file_size);
 
 /// Checks the GLB container (header, chunk lengths, chunk types as tinygltf
 /// accepts them) of `bytes` read from `path`. Sets `json_at`/`json_size` to the

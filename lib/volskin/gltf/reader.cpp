@@ -69,6 +69,18 @@ Character load(std::shared_ptr<GltfDocument> doc) {
 }  // namespace
 
 void read_gltf_model(const std::string& path, tinygltf::Model& model) {
+  // A GLB is read up to the length its header declares, and refused before
+  // anything else is read when that is more than the file holds (the rest may
+  // be a gigabyte of something else).
+  const std::string head = read_file_head(path, 12);
+  uint64_t size = 0;
+  if (head.size() == 12 && std::memcmp(head.data(), "glTF", 4) == 0 && input_file_problem(path, size).empty()) {
+    check_glb_header(path, head, size);
+    uint32_t length;
+    std::memcpy(&length, head.data() + 8, 4);
+    read_gltf_model_from_memory(read_file_head(path, length), path, model);
+    return;
+  }
   read_gltf_model_from_memory(read_file(path), path, model);
 }
 
