@@ -33,6 +33,8 @@ add_library(volskin STATIC
   volskin/gltf/build_skeleton.cpp
   volskin/gltf/diagnose.cpp
   volskin/gltf/images.cpp
+  volskin/gltf/json_check.cpp
+  volskin/gltf/json_parse.cpp
   volskin/gltf/reader.cpp
   volskin/gltf/vertex_scalar.cpp
 
@@ -68,6 +70,7 @@ add_library(volskin STATIC
   volskin/bake/bake.cpp
   volskin/bake/bake_warnings.cpp
   volskin/bake/diff.cpp
+  volskin/bake/frame_checks.cpp
   volskin/bake/frame_evaluator.cpp
   volskin/bake/frame_pool.cpp
   volskin/bake/info.cpp

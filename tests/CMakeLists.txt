@@ -11,6 +11,7 @@ add_executable(volskin_tests
   rig/skinner_test.cpp
   gltf/errors_test.cpp
   gltf/loader_test.cpp
+  gltf/hardening_test.cpp
   correction/correction_test.cpp
   correction/smooth_test.cpp
   output/gltf_out_support.cpp
@@ -25,8 +26,10 @@ add_executable(volskin_tests
   bake/exact_check_test.cpp
   bake/diff_test.cpp
   bake/frame_pool_test.cpp
+  bake/hardening_test.cpp
   cli/cli_test.cpp
   cli/cli_gltf_test.cpp
+  cli/cli_hardening_test.cpp
   cli/cli_vat_test.cpp
 )
 # White-box tests: the library's private headers and dependencies too.
@@ -34,6 +37,7 @@ target_include_directories(volskin_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${P
 target_link_libraries(volskin_tests PRIVATE volskin doctest::doctest TinyGLTF::TinyGLTF CGAL::CGAL)
 target_compile_definitions(volskin_tests PRIVATE
   VOLSKIN_TESTDATA="${PROJECT_SOURCE_DIR}/testdata"
+  VOLSKIN_FUZZ_CASES="${PROJECT_SOURCE_DIR}/tests/fuzz_cases"
   VOLSKIN_SHARED_ASSETS="${PROJECT_SOURCE_DIR}/../shared/assets"
   VOLSKIN_CLI="$<TARGET_FILE:volskin_cli>"
   VOLSKIN_SCRATCH="${CMAKE_CURRENT_BINARY_DIR}/scratch")

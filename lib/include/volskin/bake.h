@@ -46,6 +46,18 @@ struct BakeOptions {
   bool quality = false;            // shape measures per frame as extra report columns (bake/quality.h);
                                    // evaluates the previous frame again for the pop measure
   const std::atomic<bool>* cancel = nullptr;  // set (e.g. from a signal handler) to stop: throws Interrupted
+  // Work limits, checked before the output folder is touched (LimitError).
+  // Beyond a real character -- a 1M-vertex, 1,000-frame bake is 1e9
+  // vertex-frames and ~200 GB of OBJ -- they stop a small file from asking for
+  // hours, gigabytes of memory or terabytes of output. The output must also fit
+  // the free space of its filesystem (OutputError).
+  size_t max_frames = 30000;                       // frames sampled: 16'40" at 30 fps (at most 1e9)
+  uint64_t max_vertex_frames = uint64_t(1) << 32;  // vertices x frames
+  uint64_t max_output_bytes = uint64_t(1) << 40;   // the sink's estimate of the bytes it writes (1 TiB)
+  // Vertices skinned per vertex the file holds: a mesh shared by several
+  // skinned nodes is skinned (and written, and measured) once per node, so a
+  // 40 KB file instancing a cube 1,536 times asks for 1,536 times the work.
+  uint32_t max_instancing = 16;
 };
 
 /// Checks `options` in library terms. Throws OptionError naming the field
@@ -58,6 +70,7 @@ struct BakeSummary {
   double max_abs_skinned_drift = 0;  // over frames, of skinned_drift
   double max_abs_drift = 0;        // over frames, of corrected_drift
   double max_abs_exact_drift = 0;  // over frames, of exact_drift (exact check on)
+  bool drift_defined = false;      // some frame has a drift (a closed part with a target): else the maxima mean nothing
   double seconds = 0;
   // Time in exact volumes: the per-frame ones (summed over the workers, divided
   // by their number) plus the CGAL check after the frames (wall clock).
@@ -74,11 +87,14 @@ struct BakeSummary {
 /// worker threads, one call at a time.
 using ProgressFn = std::function<void(size_t, size_t)>;
 
-/// Checks options and output folder, then bakes. Glb, Rig and Vat output need
-/// the character's input document (load_character keeps it). Throws InputError
-/// (bad options or input; OptionError for an option), OutputError (cannot
-/// write), Interrupted (cancelled), std::logic_error (an internal error: CGAL
-/// and the fast exact volume disagree on a checked frame).
+/// Checks options, work limits and output folder (locked for the whole bake:
+/// a second bake into it gets OutputError), then bakes. Glb, Rig and Vat output
+/// need the character's input document (load_character keeps it). Throws
+/// InputError (bad options or input; OptionError for an option, LimitError
+/// beyond a work limit), OutputError (cannot write), Interrupted (cancelled),
+/// std::logic_error (an internal error: CGAL and the fast exact volume disagree
+/// on a checked frame). After a failure the frame files left are a prefix of
+/// complete frames (frames 0..k-1); after bad input found in a frame, none.
 BakeSummary bake(const Character& ch, const BakeOptions& options, const ProgressFn& progress = {});
 
 }  // namespace volskin

@@ -51,6 +51,13 @@ public:
   void finish() override;
   std::string output() const override { return dir_; }
   std::vector<std::string> warnings() const override;
+  // Uncompressed RGBA texels (the EXR is at most that, plus its header) and
+  // the mesh. Frames are not separate files: an unfinished bake leaves none.
+  uint64_t estimated_bytes(size_t) const override {
+    const uint64_t texel = options_.precision == ExrPrecision::Half ? 8 : 16;
+    const uint64_t texture = uint64_t(layout_.width) * layout_.height * texel;
+    return texture * (options_.normals ? 2 : 1) + mesh_.size();
+  }
 
 private:
   // A frame that came before the ones ahead of it were written.
