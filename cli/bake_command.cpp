@@ -26,8 +26,9 @@ namespace {
 struct BakeArgs {
   volskin::BakeOptions options;
   std::vector<std::string> inputs;
-  std::string format = "obj", rig_storage = "sparse", oracle = "on", rig_clips = "all";
-  std::string correction = "axis", weighting = "joint", reference = "scaled";
+  std::string format = "obj", rig_storage = "sparse", oracle = "fast", rig_clips = "all";
+  std::string vat_encoding = "offset", vat_precision = "half", vat_normals = "on";
+  std::string correction = "smooth", weighting = "joint", reference = "scaled", skinning = "cor", constraint = "part";
   std::string frames;  // "A:B", "A:", ":B" or "A"
   std::string check_golden;
   volskin::DiffOptions check;
@@ -64,20 +65,52 @@ void to_options(BakeArgs& a) {
   using volskin::OutputFormat, volskin::MorphStorage, volskin::CorrectionMethod, volskin::Weighting,
       volskin::ReferenceVolume;
   o.format = pick<OutputFormat>(a.format, {{"obj", OutputFormat::Obj}, {"glb", OutputFormat::Glb},
-                                           {"rig", OutputFormat::Rig}, {"none", OutputFormat::None}});
+                                           {"rig", OutputFormat::Rig}, {"none", OutputFormat::None},
+                                           {"vat", OutputFormat::Vat}});
+  o.vat.encoding = pick<volskin::VatEncoding>(
+      a.vat_encoding, {{"offset", volskin::VatEncoding::Offset}, {"absolute", volskin::VatEncoding::Absolute}});
+  o.vat.precision = pick<volskin::ExrPrecision>(
+      a.vat_precision, {{"half", volskin::ExrPrecision::Half}, {"float", volskin::ExrPrecision::Float}});
+  o.vat.normals = a.vat_normals == "on";
   o.rig_storage = pick<MorphStorage>(a.rig_storage, {{"sparse", MorphStorage::Sparse},
                                                      {"dense", MorphStorage::Dense},
                                                      {"smallest", MorphStorage::Smallest}});
-  o.oracle = a.oracle == "on";
+  o.exact_check = pick<volskin::ExactCheck>(a.oracle, {{"fast", volskin::ExactCheck::Fast},
+                                                       {"on", volskin::ExactCheck::Fast},
+                                                       {"cgal", volskin::ExactCheck::Cgal},
+                                                       {"off", volskin::ExactCheck::Off}});
   o.correction.method = pick<CorrectionMethod>(
-      a.correction, {{"axis", CorrectionMethod::Axis}, {"normal", CorrectionMethod::Normal}, {"none", CorrectionMethod::None}});
-  o.correction.weighting = pick<Weighting>(a.weighting, {{"joint", Weighting::Joint}, {"uniform", Weighting::Uniform}});
+      a.correction, {{"axis", CorrectionMethod::Axis}, {"normal", CorrectionMethod::Normal},
+                     {"smooth", CorrectionMethod::Smooth}, {"none", CorrectionMethod::None}});
+  o.correction.constraint = pick<volskin::VolumeConstraint>(
+      a.constraint, {{"part", volskin::VolumeConstraint::Part}, {"region", volskin::VolumeConstraint::Region}});
+  o.skinning.method = pick<volskin::SkinningMethod>(a.skinning, {{"lbs", volskin::SkinningMethod::Lbs},
+                                                                 {"dqs", volskin::SkinningMethod::Dqs},
+                                                                 {"cor", volskin::SkinningMethod::Cor}});
+  o.correction.weighting = pick<Weighting>(a.weighting, {{"joint", Weighting::Joint},
+                                                         {"uniform", Weighting::Uniform},
+                                                         {"attribute", Weighting::Attribute},
+                                                         {"joint*attribute", Weighting::JointTimesAttribute}});
   o.reference = pick<ReferenceVolume>(a.reference, {{"scaled", ReferenceVolume::Scaled},
                                                     {"morphed", ReferenceVolume::Morphed},
                                                     {"bind", ReferenceVolume::Bind},
                                                     {"first-frame", ReferenceVolume::FirstFrame}});
   o.rig_baked_clip_only = a.rig_clips == "baked";
   parse_frames(a.frames, o);
+}
+
+// Work limits: far beyond real characters, they stop a small file from asking
+// for hours, gigabytes or terabytes; beyond one the bake is refused (exit 2).
+void add_limit_options(CLI::App* bake, volskin::BakeOptions& o) {
+  bake->add_option("--max-frames", o.max_frames, "Refuse to sample more frames than this (default 30000: 16'40\" at 30 fps)");
+  bake->add_option("--max-vertex-frames", o.max_vertex_frames,
+                   "Refuse more vertices x frames than this (default 4294967296 = 2^32)");
+  bake->add_option("--max-output-bytes", o.max_output_bytes,
+                   "Refuse a bake whose files would take more bytes than this, as estimated first (default 2^40 = 1 TiB; "
+                   "they must also fit the free space)");
+  bake->add_option("--max-instancing", o.max_instancing,
+                   "Refuse to skin more than this many vertices per vertex the file holds (a mesh shared by several "
+                   "skinned nodes is skinned once per node; default 16)");
 }
 
 void add_options(CLI::App* bake, BakeArgs& a) {
@@ -98,21 +131,49 @@ void add_options(CLI::App* bake, BakeArgs& a) {
   bake->add_option("--end", o.end_time, "Bake only the frames at or before this time, seconds");
   bake->add_option("--format", a.format,
                    "Output: obj (frame_NNNN.obj, exact doubles), glb (frame_NNNN.glb, float32), rig (one .glb: the input "
-                   "rig with the correction as morph targets) or none (report only); default obj")
-      ->check(CLI::IsMember({"obj", "glb", "rig", "none"}));
+                   "rig with the correction as morph targets), vat (vertex animation textures for game engines: "
+                   "positions.exr, normals.exr, mesh.glb, vat.json) or none (report only); default obj")
+      ->check(CLI::IsMember({"obj", "glb", "rig", "vat", "none"}));
+  bake->add_option("--vat-encoding", a.vat_encoding,
+                   "vat texels: offset (from the rest position in mesh.glb; default) or absolute (the position)")
+      ->check(CLI::IsMember({"offset", "absolute"}));
+  bake->add_option("--vat-precision", a.vat_precision, "vat textures: half (RGBA Half; default) or float")
+      ->check(CLI::IsMember({"half", "float"}));
+  bake->add_option("--vat-normals", a.vat_normals, "vat: write normals.exr (on, default) or leave it out (none)")
+      ->check(CLI::IsMember({"on", "none"}));
+  bake->add_option("--vat-max-width", o.vat.max_width, "vat: texels a row at most (default 4096)");
+  bake->add_flag("--vat-power-of-two", o.vat.power_of_two, "vat: pad the textures' width and height to powers of two");
   bake->add_option("--rig-targets", a.rig_storage, "Rig morph targets: sparse, dense or smallest (default sparse)")
       ->check(CLI::IsMember({"sparse", "dense", "smallest"}));
   bake->add_option("--rig-clips", a.rig_clips,
                    "Animations the rig keeps: all (default: the input's, only the baked one corrected) or baked")
       ->check(CLI::IsMember({"all", "baked"}));
   bake->add_option("--report", o.report_path, "Volume report CSV (default OUTPUT/volume.csv)");
-  bake->add_option("--oracle", a.oracle, "CGAL exact volume of every frame: on or off (default on)")
-      ->check(CLI::IsMember({"on", "off"}));
+  bake->add_option("--oracle", a.oracle,
+                   "Exact volume of every frame: fast (default; CGAL re-checks the first, last and worst frames), "
+                   "cgal (CGAL on every frame, slow), off; on = fast")
+      ->check(CLI::IsMember({"fast", "on", "cgal", "off"}));
   bake->add_option("--threads", o.threads, "Worker threads (default: one per core)");
-  bake->add_option("--correction", a.correction, "Volume correction: axis, normal or none (default axis)")
-      ->check(CLI::IsMember({"axis", "normal", "none"}));
-  bake->add_option("--weighting", a.weighting, "Who moves: uniform or joint (default joint)")
-      ->check(CLI::IsMember({"uniform", "joint"}));
+  bake->add_option("--skinning", a.skinning,
+                   "Base skinning under the correction: lbs (glTF's linear blend), dqs (dual quaternions) or cor "
+                   "(optimized centres of rotation; default)")
+      ->check(CLI::IsMember({"lbs", "dqs", "cor"}));
+  bake->add_option("--correction", a.correction, "Volume correction: smooth (default), axis, normal or none")
+      ->check(CLI::IsMember({"smooth", "axis", "normal", "none"}));
+  bake->add_option("--mu", o.correction.mu, "Smooth correction: weight of the Laplacian smoothness term (default 10)");
+  bake->add_option("--normal-smoothing", o.correction.normal_smoothing,
+                   "Smooth correction: smoothing iterations of the displacement directions (default 0)");
+  bake->add_option("--constraint", a.constraint,
+                   "Smooth correction: one volume constraint per closed part, or per joint region of a part "
+                   "(region: volume lost at a joint is restored at that joint); default part")
+      ->check(CLI::IsMember({"part", "region"}));
+  bake->add_option("--weighting", a.weighting,
+                   "Who moves: joint (gamma = (1 - w_max^q)^p; default), uniform, attribute (painted per vertex, "
+                   "--gamma-attribute) or joint*attribute (both)")
+      ->check(CLI::IsMember({"uniform", "joint", "attribute", "joint*attribute"}));
+  bake->add_option("--gamma-attribute", o.correction.gamma_attribute,
+                   "The painted weight: a vertex attribute (default _VOLSKIN_GAMMA) or a channel of one (COLOR_0.r); "
+                   "with --weighting attribute or joint*attribute");
   bake->add_option("--p", o.correction.p, "Joint weighting gamma = (1 - w_max^q)^p: exponent p (default 2)");
   bake->add_option("--q", o.correction.q, "Joint weighting exponent q (default 2)");
   bake->add_option("--smooth", o.correction.smooth_iterations,
@@ -126,6 +187,10 @@ void add_options(CLI::App* bake, BakeArgs& a) {
   bake->add_option("--report-components", o.component_report_path, "CSV with one row per frame and closed component");
   bake->add_flag("--close-holes", o.close_holes,
                  "Cap the boundary loops of nearly-closed parts with virtual triangles (CGAL hole filling) so their volume is kept");
+  bake->add_flag("--quality", o.quality,
+                 "Shape measures per frame as extra volume.csv columns: share, idle, roughness, tangential, "
+                 "new_inversions, pop, max_displacement_ratio (README: definitions); costs about a second evaluation "
+                 "per frame");
   bake->add_flag("--strict", o.strict, "Fail when a component is open instead of leaving it uncorrected");
   bake->add_flag("--force", o.force, "Write into a non-empty output folder, replacing earlier frames");
   bake->add_flag("-q,--quiet", a.verbosity.quiet, "No progress or summary (-qq: no warnings either)");
@@ -134,6 +199,7 @@ void add_options(CLI::App* bake, BakeArgs& a) {
                    "Diff the output against this golden bake (checked before baking; exit 1 if it differs); "
                    "the --tolerance-* options apply");
   add_tolerance_options(bake, a.check);
+  add_limit_options(bake, o);
 }
 
 // A folder name for a clip or file name: letters, digits, '.', '-', '_' kept,
@@ -199,6 +265,8 @@ int bake_job(const volskin::Character& ch, const BakeArgs& a, volskin::BakeOptio
 int bake_input(const BakeArgs& a, size_t i, const std::string& subdir, const std::string& input_label,
                const std::atomic<bool>& cancel) {
   const volskin::Character ch = volskin::load_character(a.inputs[i]);
+  // A signal during loading is seen here at the latest (bake() looks again).
+  if (cancel) throw volskin::Interrupted("interrupted");
   const std::vector<Job> jobs = plan_clips(ch, a.options.animation, input_label);
   std::vector<std::string> goldens;
   for (const Job& j : jobs) {
@@ -274,6 +342,14 @@ std::string flag_for_option(const std::string& option) {
       {"frames", "--frames/--start/--end"},
       {"report", "--report"},
       {"check", "--check"},
+      {"correction.mu", "--mu"},
+      {"skinning.cor_sigma", "--cor-sigma"},
+      {"skinning.cor_subdivision", "--cor-subdivision"},
+      {"vat.max_width", "--vat-max-width"},
+      {"max_frames", "--max-frames"},
+      {"max_vertex_frames", "--max-vertex-frames"},
+      {"max_output_bytes", "--max-output-bytes"},
+      {"max_instancing", "--max-instancing"},
   };
   const auto it = flags.find(option);
   return it == flags.end() ? option : it->second;

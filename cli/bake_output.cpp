@@ -20,7 +20,27 @@ std::string drift_text(const volskin::BakeOptions& o, const volskin::BakeSummary
   std::string t = "max |drift| ";
   if (correcting) t += "skinned " + percent(s.max_abs_skinned_drift) + ", corrected " + percent(s.max_abs_drift);
   else t += percent(s.max_abs_skinned_drift) + " (plain skinning)";
-  if (o.oracle) t += " (CGAL exact: " + percent(s.max_abs_exact_drift) + ")";
+  if (o.exact_check != volskin::ExactCheck::Off) {
+    t += " (exact: " + percent(s.max_abs_exact_drift);
+    if (o.exact_check == volskin::ExactCheck::Cgal) t += ", by CGAL";
+    for (size_t i = 0; i < s.cgal_checked_frames.size(); ++i)
+      t += (i ? ", " : "; CGAL agrees on frames ") + std::to_string(s.cgal_checked_frames[i]);
+    t += ")";
+  }
+  return t;
+}
+
+// The exact check's time, worth saying when it is a noticeable share of the run.
+std::string exact_time_text(const volskin::BakeSummary& s) {
+  if (!(s.exact_seconds > 0.2 * s.seconds)) return "";
+  char num[96];
+  std::snprintf(num, sizeof num, "; the exact check took %.2f s of it", s.exact_seconds);
+  std::string t = num;
+  if (!s.cgal_checked_frames.empty()) {
+    std::snprintf(num, sizeof num, " (CGAL's check of %zu frames %.2f s)", s.cgal_checked_frames.size(),
+                  s.cgal_check_seconds);
+    t += num;
+  }
   return t;
 }
 
@@ -60,9 +80,9 @@ void print_end(const volskin::BakeOptions& o, const volskin::BakeSummary& s, con
   if (subset && s.frames) std::snprintf(range, sizeof range, " (frames %zu-%zu)", s.first_frame, s.first_frame + s.frames - 1);
   const bool rig = o.format == volskin::OutputFormat::Rig;
   const bool frames = o.format != volskin::OutputFormat::None;
-  std::printf("%sbaked %zu frames%s%s in %.2f s: %s; report %s%s%s\n", label.c_str(), s.frames, clip.c_str(), range,
+  std::printf("%sbaked %zu frames%s%s in %.2f s: %s; report %s%s%s%s\n", label.c_str(), s.frames, clip.c_str(), range,
               s.seconds, drift_text(o, s).c_str(), s.report_path.c_str(), rig ? ", rig " : frames ? ", frames in " : "",
-              frames ? s.output.c_str() : "");
+              frames ? s.output.c_str() : "", exact_time_text(s).c_str());
 }
 
 }  // namespace cli

@@ -37,9 +37,10 @@ private:
 void print_start(const volskin::BakeSummary& s, const Verbosity& v);
 
 /// The per-frame notes (the warnings after early_warnings), then the summary
-/// line: frames, max |drift| in percent (skinned, corrected, CGAL exact; no
-/// corrected figure with --correction none; "undefined" without a closed
-/// part), seconds, where the output went. `label` names the input and clip
+/// line: frames, max |drift| in percent (skinned, corrected, exact and the
+/// frames CGAL re-checked; no corrected figure with --correction none;
+/// "undefined" without a closed part), seconds, where the output went, and the
+/// exact check's time when it is over a fifth of the run. `label` names the input and clip
 /// when several are baked ("" for one).
 void print_end(const volskin::BakeOptions& o, const volskin::BakeSummary& s, const Verbosity& v,
                const std::string& label);

@@ -50,8 +50,8 @@ void add_tolerance_options(CLI::App* app, volskin::DiffOptions& o) {
 Command add_diff(CLI::App& app) {
   auto args = std::make_shared<DiffArgs>();
   CLI::App* diff = app.add_subcommand(
-      "diff", "Compare two bakes (folders of OBJ/glb frames or a rig, with volume.csv), two reports, two frame files\n"
-              "or two rigs (replayed at the baked frame times).\n"
+      "diff", "Compare two bakes (folders of OBJ/glb frames, a rig or VAT textures, with volume.csv), two reports,\n"
+              "two frame files or two rigs (replayed at the baked frame times).\n"
               "Exit code as diff(1): 0 within tolerance, 1 differs, 2 trouble");
   diff->add_option("A", args->a, "First bake folder, report (.csv) or frame file")->required();
   diff->add_option("B", args->b, "Second bake folder, report (.csv) or frame file")->required();

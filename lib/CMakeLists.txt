@@ -15,6 +15,8 @@ add_library(volskin STATIC
   volskin/core/frame_list.cpp
 
   volskin/mesh/components.cpp
+  volskin/mesh/exact_sum.cpp
+  volskin/mesh/fast_exact_volume.cpp
   volskin/mesh/normals.cpp
   volskin/mesh/topology.cpp
   volskin/mesh/volume.cpp
@@ -32,12 +34,19 @@ add_library(volskin STATIC
   volskin/gltf/build_skeleton.cpp
   volskin/gltf/diagnose.cpp
   volskin/gltf/images.cpp
+  volskin/gltf/json_check.cpp
+  volskin/gltf/json_parse.cpp
   volskin/gltf/reader.cpp
+  volskin/gltf/vertex_scalar.cpp
 
   volskin/correction/corrector.cpp
   volskin/correction/gamma.cpp
+  volskin/correction/joint_regions.cpp
+  volskin/correction/smooth_system.cpp
   volskin/correction/solve_axis.cpp
   volskin/correction/solve_normal.cpp
+  volskin/correction/solve_smooth.cpp
+  volskin/correction/surface_terms.cpp
   volskin/correction/target_volume.cpp
 
   volskin/output/bake_folder.cpp
@@ -57,22 +66,26 @@ add_library(volskin STATIC
   volskin/output/rig_weights.cpp
   volskin/output/rig_writer.cpp
   volskin/output/vat_layout.cpp
+  volskin/output/vat_reader.cpp
+  volskin/output/vat_sink.cpp
   volskin/output/vat_writer.cpp
 
   volskin/bake/bake.cpp
   volskin/bake/bake_warnings.cpp
   volskin/bake/diff.cpp
   volskin/bake/diff_side.cpp
+  volskin/bake/frame_checks.cpp
   volskin/bake/frame_evaluator.cpp
   volskin/bake/frame_selection.cpp
   volskin/bake/frame_pool.cpp
   volskin/bake/info.cpp
   volskin/bake/rig_replay.cpp
+  volskin/bake/quality.cpp
   $<TARGET_OBJECTS:volskin_cgal>
 )
 target_include_directories(volskin PUBLIC include PRIVATE volskin)
 # Static library: its private dependencies still reach the final link.
-target_link_libraries(volskin PRIVATE TinyGLTF::TinyGLTF CGAL::CGAL Threads::Threads)
+target_link_libraries(volskin PRIVATE TinyGLTF::TinyGLTF CGAL::CGAL Eigen3::Eigen Threads::Threads)
 # OpenEXR 3.1 (Debian 12 libopenexr-dev) ships a CMake package config;
 # OpenEXR::OpenEXR brings Imath, Iex, IlmThread and zlib. Its headers stay
 # inside lib/volskin/output/*.cpp.

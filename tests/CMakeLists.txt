@@ -4,34 +4,45 @@ include(${doctest_DIR}/doctest.cmake)
 add_executable(volskin_tests
   main.cpp
   test_support.cpp
+  mesh/fast_exact_volume_test.cpp
   mesh/topology_test.cpp
   mesh/volume_test.cpp
   rig/animation_test.cpp
   rig/skinner_test.cpp
   gltf/errors_test.cpp
   gltf/loader_test.cpp
+  gltf/hardening_test.cpp
   correction/correction_test.cpp
+  correction/smooth_test.cpp
   output/gltf_out_support.cpp
   output/glb_sequence_test.cpp
   output/rig_writer_test.cpp
   output/validator_test.cpp
   output/exr_stream_test.cpp
   output/vat_layout_test.cpp
+  output/obj_writer_test.cpp
+  output/vat_sink_test.cpp
   bake/bake_test.cpp
+  bake/exact_check_test.cpp
   bake/diff_test.cpp
   bake/diff_input_test.cpp
   bake/diff_rig_test.cpp
   bake/bake_warnings_test.cpp
+  bake/frame_pool_test.cpp
   bake/frame_selection_test.cpp
+  bake/hardening_test.cpp
   cli/cli_test.cpp
   cli/cli_gltf_test.cpp
   cli/cli_everyday_test.cpp
+  cli/cli_hardening_test.cpp
+  cli/cli_vat_test.cpp
 )
 # White-box tests: the library's private headers and dependencies too.
 target_include_directories(volskin_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/lib/volskin)
 target_link_libraries(volskin_tests PRIVATE volskin doctest::doctest TinyGLTF::TinyGLTF CGAL::CGAL)
 target_compile_definitions(volskin_tests PRIVATE
   VOLSKIN_TESTDATA="${PROJECT_SOURCE_DIR}/testdata"
+  VOLSKIN_FUZZ_CASES="${PROJECT_SOURCE_DIR}/tests/fuzz_cases"
   VOLSKIN_SHARED_ASSETS="${PROJECT_SOURCE_DIR}/../shared/assets"
   VOLSKIN_CLI="$<TARGET_FILE:volskin_cli>"
   VOLSKIN_SCRATCH="${CMAKE_CURRENT_BINARY_DIR}/scratch")
@@ -53,3 +64,8 @@ add_test(NAME make_testdata_check_names_changed_missing_extra_files
 # Picture script (scripts/render_compare.py): skipped where matplotlib is missing.
 add_test(NAME render_compare COMMAND "${PROJECT_SOURCE_DIR}/scripts/test_render_compare.sh")
 set_tests_properties(render_compare PROPERTIES SKIP_REGULAR_EXPRESSION "SKIPPED:")
+
+# ctest runs each doctest case by name, and a ';' in a name splits it into a
+# filter that matches nothing (the case would silently not run).
+add_test(NAME test_names_are_ctest_safe
+         COMMAND sh -c "! '$<TARGET_FILE:volskin_tests>' --list-test-cases --no-version | grep -n ';'")

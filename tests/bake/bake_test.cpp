@@ -128,7 +128,7 @@ TEST_CASE("the Khronos characters load with the published counts and close after
   }
 }
 
-TEST_CASE("every Khronos clip bakes; the fast volume agrees with CGAL to 1e-9 on every frame") {
+TEST_CASE("every Khronos clip bakes, the fast volume agrees with CGAL to 1e-9 on every frame") {
   if (!test::shared_assets_available("Khronos bakes")) return;
   for (const Asset& a : kAssets) {
     const Character ch = load_character(test::asset(a.path));
@@ -144,7 +144,8 @@ TEST_CASE("every Khronos clip bakes; the fast volume agrees with CGAL to 1e-9 on
       const Clip& c = ch.clips[clip];
       CHECK(s.frames == size_t(std::lround((c.end - c.start) * 30)) + 1);
       CHECK(s.rows.front().time == c.start);
-      CHECK(s.rows.back().time == doctest::Approx(c.end).epsilon(1e-12));
+      // t_K = min(t0 + K / F, t1): the clip end itself only when K / F reaches it.
+      CHECK(s.rows.back().time == std::min(c.start + double(s.frames - 1) / 30, c.end));
       for (const FrameRow& r : s.rows) {
         if (!a.closed) {
           CHECK(std::isnan(r.skinned_drift));
@@ -181,13 +182,20 @@ TEST_CASE("thread count does not change a single bit of the output") {
   opt.output_dir = test::scratch_dir("threads1");
   opt.threads = 1;
   const BakeSummary one = bake(ch, opt);
+  opt.output_dir = test::scratch_dir("threads2");
+  opt.threads = 2;
+  const BakeSummary two = bake(ch, opt);
   opt.output_dir = test::scratch_dir("threads3");
   opt.threads = 3;
   const BakeSummary three = bake(ch, opt);
+  CHECK(format_report(one.rows) == format_report(two.rows));
   CHECK(format_report(one.rows) == format_report(three.rows));
+  CHECK(one.cgal_checked_frames == three.cgal_checked_frames);
   for (size_t k = 0; k < one.frames; ++k) {
     char name[32];
     std::snprintf(name, sizeof name, "/frame_%04zu.obj", k);
-    CHECK(read_file(test::scratch_path("threads1") + name) == read_file(test::scratch_path("threads3") + name));
+    const std::string first = read_file(test::scratch_path("threads1") + name);
+    CHECK(first == read_file(test::scratch_path("threads2") + name));
+    CHECK(first == read_file(test::scratch_path("threads3") + name));
   }
 }

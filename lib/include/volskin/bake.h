@@ -15,10 +15,19 @@
 #include "volskin/correction.h"
 #include "volskin/frame_sink.h"
 #include "volskin/report.h"
+#include "volskin/skinning.h"
 
 namespace volskin {
 
 struct BakeSummary;
+/// How the exact volume of the written frames (the report's exact_volume) is
+/// computed and checked.
+enum class ExactCheck {
+  Fast,  // the fast exact volume on every frame, and CGAL on the first, the last and the
+         // worst (largest |exact_drift|) frames, which must give the same doubles
+  Cgal,  // CGAL's exact volume on every frame (the oracle itself; about 1,000x slower)
+  Off,   // none: exact_volume and exact_drift are empty
+};
 
 struct BakeOptions {
   std::string output_dir;          // required unless format == None and report_path is set
@@ -26,15 +35,19 @@ struct BakeOptions {
   double fps = 30;
   OutputFormat format = OutputFormat::Obj;
   MorphStorage rig_storage = MorphStorage::Sparse;
+  VatOptions vat;                  // format Vat: encoding, precision, normals, layout
   std::string report_path;         // empty: output_dir/volume.csv
   std::string component_report_path;  // empty: none; else one row per frame and closed component
   bool force = false;              // write into a non-empty output_dir
-  bool oracle = true;              // CGAL exact volume of every written frame
+  ExactCheck exact_check = ExactCheck::Fast;  // exact volume of every written frame
   unsigned threads = 0;            // 0: one per hardware thread
+  SkinningOptions skinning;        // the base skinning under the correction (LBS: glTF's own)
   CorrectionOptions correction;    // method None: plain skinning, bit for bit
   ReferenceVolume reference = ReferenceVolume::Scaled;
   bool strict = false;             // an open component is an error
   bool close_holes = false;        // cap nearly-closed parts (virtual triangles, never written)
+  bool quality = false;            // shape measures per frame as extra report columns (bake/quality.h);
+                                   // evaluates the previous frame again for the pop measure
   const std::atomic<bool>* cancel = nullptr;  // set (e.g. from a signal handler) to stop: throws Interrupted
   // Frame selection, in indices of the clip's grid k = 0..K (frame_times):
   // first_frame..last_frame inclusive (a last_frame past K stops at K); and/or
@@ -51,10 +64,22 @@ struct BakeOptions {
   // summary so far (clip, frames, the rest-time warnings, the verdict): lets a
   // front end print them before a long bake starts.
   std::function<void(const BakeSummary&)> on_start;
+  // Work limits, checked before the output folder is touched (LimitError).
+  // Beyond a real character -- a 1M-vertex, 1,000-frame bake is 1e9
+  // vertex-frames and ~200 GB of OBJ -- they stop a small file from asking for
+  // hours, gigabytes of memory or terabytes of output. The output must also fit
+  // the free space of its filesystem (OutputError).
+  size_t max_frames = 30000;                       // frames sampled: 16'40" at 30 fps (at most 1e9)
+  uint64_t max_vertex_frames = uint64_t(1) << 32;  // vertices x frames
+  uint64_t max_output_bytes = uint64_t(1) << 40;   // the sink's estimate of the bytes it writes (1 TiB)
+  // Vertices skinned per vertex the file holds: a mesh shared by several
+  // skinned nodes is skinned (and written, and measured) once per node, so a
+  // 40 KB file instancing a cube 1,536 times asks for 1,536 times the work.
+  uint32_t max_instancing = 16;
 };
 
 /// Checks `options` in library terms. Throws OptionError naming the field
-/// ("fps", "output_dir", "correction.p/q", ...).
+/// ("fps", "output_dir", "correction.p/q", "vat.max_width", ...).
 void validate(const BakeOptions& options);
 
 struct BakeSummary {
@@ -64,8 +89,14 @@ struct BakeSummary {
   size_t measured_frames = 0;      // frames with a defined drift (0: no closed part; the max_abs_* are then 0 but mean nothing)
   double max_abs_skinned_drift = 0;  // over frames, of skinned_drift
   double max_abs_drift = 0;        // over frames, of corrected_drift
-  double max_abs_exact_drift = 0;  // over frames, of exact_drift (oracle on)
+  double max_abs_exact_drift = 0;  // over frames, of exact_drift (exact check on)
+  bool drift_defined = false;      // some frame has a drift (a closed part with a target): else the maxima mean nothing
   double seconds = 0;
+  // Time in exact volumes: the per-frame ones (summed over the workers, divided
+  // by their number) plus the CGAL check after the frames (wall clock).
+  double exact_seconds = 0;
+  double cgal_check_seconds = 0;            // of which the CGAL check (wall clock)
+  std::vector<size_t> cgal_checked_frames;  // ExactCheck::Fast: the frames CGAL re-checked
   std::string report_path;
   std::string output;              // the sink's output: the frame folder, the rig file, or empty
   std::vector<FrameRow> rows;
@@ -83,10 +114,14 @@ struct BakeSummary {
 /// worker threads, one call at a time.
 using ProgressFn = std::function<void(size_t, size_t)>;
 
-/// Checks options and output folder, then bakes. Glb and Rig output need the
-/// character's input document (load_character keeps it). Throws InputError
-/// (bad options or input; OptionError for an option), OutputError (cannot
-/// write), Interrupted (cancelled).
+/// Checks options, work limits and output folder (locked for the whole bake:
+/// a second bake into it gets OutputError), then bakes. Glb, Rig and Vat output
+/// need the character's input document (load_character keeps it). Throws
+/// InputError (bad options or input; OptionError for an option, LimitError
+/// beyond a work limit), OutputError (cannot write), Interrupted (cancelled),
+/// std::logic_error (an internal error: CGAL and the fast exact volume disagree
+/// on a checked frame). After a failure the frame files left are a prefix of
+/// complete frames (frames 0..k-1); after bad input found in a frame, none.
 BakeSummary bake(const Character& ch, const BakeOptions& options, const ProgressFn& progress = {});
 
 }  // namespace volskin

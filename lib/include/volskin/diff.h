@@ -1,8 +1,9 @@
-// Regression diffs of bakes: two output folders (OBJ or glb frames, or a rig,
-// with or without their volume.csv), two volume reports, two frame files or
-// two rigs. A rig is compared by replaying it (volskin's loader, its clip
-// sampled at the baked frame times, skinned with its morph targets), so its
-// positions compare with frames or with another rig's.
+// Regression diffs of bakes: two output folders (OBJ or glb frames, a rig, or
+// a vertex animation texture bake, with or without their volume.csv), two
+// volume reports, two frame files or two rigs. A rig is compared by replaying
+// it (volskin's loader, its clip sampled at the baked frame times, skinned
+// with its morph targets), so its positions compare with frames or with
+// another rig's.
 #pragma once
 
 #include <cmath>

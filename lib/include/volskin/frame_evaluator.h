@@ -16,16 +16,23 @@
 namespace volskin {
 
 class ExactVolume;
+class FastExactVolume;
+class Skinner;
 class TargetVolumes;
+struct TriangleRange;
 
 struct EvaluatorOptions {
-  bool oracle = false;  // CGAL exact volume of the positions as written
+  bool oracle = false;  // exact volume of the positions as written (the fast exact path)
+  bool cgal = false;    // with oracle: computed by CGAL instead (the oracle of the fast path; slow)
   ReferenceVolume reference = ReferenceVolume::Scaled;
   std::vector<double> first_frame_volumes;  // FirstFrame: one per closed component
   // What the output file makes of the positions (e.g. float32 rounding for
   // glb), applied before they are measured; empty: doubles as computed.
   std::function<void(double* positions)> quantize;
   bool bind_deltas = false;     // also map the correction back to bind space (the rig's morph deltas)
+  // The base skinning (rig/skinner.h), null: LBS. Must outlive the evaluator.
+  const Skinner* skinner = nullptr;
+  bool keep_lbs = false;        // keep the plain LBS positions of every frame (lbs_positions())
 };
 
 class FrameEvaluator {
@@ -42,19 +49,27 @@ public:
   /// The frame's output positions (3 per vertex, glTF order) and normals.
   const std::vector<double>& positions() const { return positions_; }
   const std::vector<double>& normals();
-  /// With options.bind_deltas: the correction mapped to bind space
+  /// Plain LBS positions of the last frame (3 per vertex): kept with
+  /// options.keep_lbs, or whenever the base skinning is not LBS and bind
+  /// deltas are wanted (the rig plays over glTF's LBS); empty otherwise.
+  const std::vector<double>& lbs_positions() const { return lbs_; }
+  /// With options.bind_deltas: the final shape's offset from plain LBS mapped to bind space
   /// (bind_space_delta), 3 per vertex, zero where nothing moved.
   const std::vector<double>& bind_deltas() const { return deltas_; }
   /// Vertices of the last frame whose blended skinning matrix was
   /// near-singular, so that a damped inverse was used for their delta.
   size_t damped_deltas() const { return damped_; }
   const Pose& pose() const { return pose_; }
+  /// Seconds spent in exact volumes, over all frames this evaluator evaluated.
+  double exact_seconds() const { return exact_seconds_; }
   /// Per closed component (topo.closed_components order).
   const std::vector<ComponentRow>& components() const { return components_; }
 
 private:
+  void skin();
   void set_targets_and_correct();
   void apply_correction(double& max_sq, double& sum_sq);
+  void base_offsets_to_bind_space();
   void fill_row(double time, double max_sq, double sum_sq, FrameRow& row);
 
   const Character& ch_;
@@ -62,14 +77,19 @@ private:
   const VolumeCorrector* corrector_;
   EvaluatorOptions options_;
   Pose pose_;
-  std::vector<double> positions_, welded_, normals_, normal_scratch_, exact_;
+  std::vector<double> positions_, welded_, normals_, normal_scratch_, exact_, lbs_;
   std::vector<ComponentRow> components_;
   std::vector<uint32_t> closed_index_;  // component -> index in closed_components, or UINT32_MAX
   std::unique_ptr<TargetVolumes> targets_;
   struct TargetScratch;
   std::unique_ptr<TargetScratch> target_scratch_;
   std::unique_ptr<VolumeCorrector::Workspace> workspace_;
+  struct SkinScratch;
+  std::unique_ptr<SkinScratch> skin_scratch_;
   std::unique_ptr<ExactVolume> oracle_;
+  std::unique_ptr<FastExactVolume> fast_exact_;
+  std::vector<TriangleRange> exact_ranges_;  // per closed component: its triangles in topo.component_triangles
+  double exact_seconds_ = 0;
   bool normals_valid_ = false;
   std::vector<double> deltas_;
   std::vector<uint32_t> delta_vertices_;  // vertices whose delta is non-zero this frame

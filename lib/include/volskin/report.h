@@ -11,6 +11,20 @@
 
 namespace volskin {
 
+/// The shape measures of a frame (bake --quality; bake/quality.h defines them).
+struct QualityRow {
+  double share = NAN, idle = NAN, roughness = NAN, tangential = NAN;
+  double inversions = 0, new_inversions = 0, pop = 0, max_displacement_ratio = 0;
+};
+
+/// What produced a row's exact_volume (the CSV's exact_method column).
+enum class ExactMethod : uint8_t {
+  None,       // not computed (--oracle off): empty
+  Fast,       // "fast": the fast exact volume (FastExactVolume, truncated as CGAL's to_double)
+  FastCgal,   // "fast+cgal": the fast exact volume, and CGAL gave the same double
+  Cgal,       // "cgal": CGAL's exact volume (Epeck)
+};
+
 /// One frame. Volumes are summed over the closed components; drifts are
 /// V / V_target - 1. NaN means "not computed" and is written as an empty field.
 struct FrameRow {
@@ -26,6 +40,9 @@ struct FrameRow {
   double exact_drift = NAN;
   double max_displacement = 0;
   double rms_displacement = 0;
+  ExactMethod exact_method = ExactMethod::None;
+  bool has_quality = false;  // the quality columns follow exact_method (bake --quality)
+  QualityRow quality;
 };
 
 /// One frame of one closed component (Topology::closed_components order).
@@ -38,6 +55,8 @@ struct ComponentRow {
 
 /// The header line, without newline.
 const char* report_header();
+/// The quality columns that follow it with bake --quality.
+const char* quality_header();
 
 /// The CSV text for `rows` (header included).
 std::string format_report(const std::vector<FrameRow>& rows);
@@ -49,11 +68,13 @@ std::string format_component_report(const std::vector<double>& times, const Topo
                                     const std::vector<ComponentRow>& rows, size_t first_frame = 0);
 
 /// Parses a report written by format_report (columns found by name; others
-/// are allowed and ignored). Throws InputError naming the file and line on an
-/// empty file, a header without the columns, a row with another field count,
-/// a number that is not finite ("nan", "inf" are never written: an undefined
-/// value is an empty field), an empty frame or time, or a frame listed twice.
-/// May return no rows (a header alone).
+/// are allowed and ignored), or by a volskin without the exact_method column
+/// (then Cgal where exact_volume is present: only CGAL wrote it then). Throws
+/// InputError naming the file and line on an empty file, a header without the
+/// columns, a row with another field count, a number that is not finite
+/// ("nan", "inf" are never written: an undefined value is an empty field), an
+/// empty frame or time, a frame listed twice, or an unknown exact_method. May
+/// return no rows (a header alone).
 std::vector<FrameRow> read_report(const std::string& path);
 
 }  // namespace volskin

@@ -1,34 +1,46 @@
 #include "volskin/bake.h"
 
+#include <sys/statvfs.h>
+
+#include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <memory>
+#include <stdexcept>
 #include <thread>
 
 #include "bake/bake_warnings.h"
 #include "bake/frame_pool.h"
 #include "bake/frame_selection.h"
+#include "bake/quality.h"
 #include "core/file_util.h"
+#include "core/float_format.h"
 #include "output/bake_folder.h"
+#include "rig/skinner.h"
 #include "volskin/errors.h"
 #include "volskin/frame_evaluator.h"
 
 namespace volskin {
 namespace {
 
-constexpr double kMaxFrames = 1000000;
-
 // Frame k's results gathered from the workers, in frame order.
 struct FrameResults {
+  std::vector<char> written;             // frame k is complete in the sink
   std::vector<FrameRow> rows;
   std::vector<ComponentRow> components;  // k * closed + i, only with a component report
   std::vector<CorrectionSkip> skips;     // k * closed + i
+  std::vector<double> exact_seconds;     // per frame: time in its exact volume
   std::atomic<size_t> damped{0};
+  unsigned threads = 1;
 };
 
-std::vector<double> probe_first_frame(const Character& ch, const Topology& topo, const Clip* clip, double t0) {
-  FrameEvaluator probe(ch, topo, nullptr);
+std::vector<double> probe_first_frame(const Character& ch, const Topology& topo, const Clip* clip, double t0,
+                                      const Skinner& skinner) {
+  EvaluatorOptions eo;
+  eo.skinner = &skinner;
+  FrameEvaluator probe(ch, topo, nullptr, eo);
   FrameRow row;
   probe.evaluate(clip, t0, row);
   std::vector<double> volumes;
@@ -47,22 +59,68 @@ struct FrameSetup {
   size_t first_frame;                // grid index of times[0]
   FrameSink& sink;
   const BakeOptions& opt;
+  const QualityMeter* quality;  // null: no shape measures
+  double time_before = NAN;     // the grid time before times[0] (NaN: none), for the pop of a chunk's first frame
+};
+
+// A worker's shape measures: u of frame k against u of frame k - 1, which a
+// second evaluator recomputes (frames run in any order on any thread).
+struct QualityJob {
+  const FrameSetup& s;
+  FrameEvaluator previous;
+  QualityMeter::Workspace now, before;
+  QualityRow unused;
+
+  explicit QualityJob(const FrameSetup& setup, const EvaluatorOptions& eo)
+      : s(setup), previous(setup.ch, setup.topo, setup.corrector, eo), now(setup.quality->make_workspace()),
+        before(setup.quality->make_workspace()) {}
+
+  void measure(size_t k, const FrameEvaluator& eval, QualityRow& row) {
+    const bool has_previous = k > 0 || !std::isnan(s.time_before);
+    if (has_previous) {
+      FrameRow r;
+      previous.evaluate(s.clip, k > 0 ? s.times[k - 1] : s.time_before, r);
+      s.quality->measure(previous.pose(), previous.lbs_positions().data(), previous.positions().data(), nullptr, before,
+                         unused);
+    }
+    s.quality->measure(eval.pose(), eval.lbs_positions().data(), eval.positions().data(),
+                       has_previous ? &before.u : nullptr, now, row);
+  }
 };
 
 // Every frame on the worker threads: evaluate, keep its rows, hand it to the sink.
 void run_all_frames(const FrameSetup& s, const ProgressFn& progress, FrameResults& out) {
   const size_t nc = s.topo.closed_components.size(), frames = s.times.size();
+  out.written.assign(frames, 0);
   out.rows.resize(frames);
   out.components.resize(s.opt.component_report_path.empty() ? 0 : frames * nc);
   out.skips.assign(frames * nc, CorrectionSkip::None);
+  out.exact_seconds.assign(frames, 0.0);
   const SinkNeeds needs = s.sink.needs();
   auto make_job = [&]() -> FrameJob {
-    auto eval = std::make_shared<FrameEvaluator>(s.ch, s.topo, s.corrector, s.eo);
+    EvaluatorOptions eo = s.eo;
+    eo.keep_lbs = s.quality != nullptr;
+    auto eval = std::make_shared<FrameEvaluator>(s.ch, s.topo, s.corrector, eo);
     auto buffer = std::make_shared<std::string>();
-    return [&, eval, buffer](size_t k) {
+    std::shared_ptr<QualityJob> quality;
+    if (s.quality) {
+      eo.oracle = eo.bind_deltas = false;
+      quality = std::make_shared<QualityJob>(s, eo);
+    }
+    return [&, eval, buffer, quality](size_t k) {
       FrameRow& row = out.rows[k];
       row.frame = s.first_frame + k;
-      eval->evaluate(s.clip, s.times[k], row);
+      const double exact_before = eval->exact_seconds();
+      try {
+        eval->evaluate(s.clip, s.times[k], row);
+      } catch (const InputError& e) {
+        throw InputError(e.file(), e.field(), "frame " + std::to_string(s.first_frame + k) + ": " + e.problem());
+      }
+      out.exact_seconds[k] = eval->exact_seconds() - exact_before;
+      if (quality) {
+        quality->measure(k, *eval, row.quality);
+        row.has_quality = true;
+      }
       for (size_t i = 0; i < nc; ++i) {
         out.skips[k * nc + i] = eval->components()[i].skip;
         if (!out.components.empty()) out.components[k * nc + i] = eval->components()[i];
@@ -70,23 +128,179 @@ void run_all_frames(const FrameSetup& s, const ProgressFn& progress, FrameResult
       FrameView view{s.first_frame + k, s.times[k], eval->positions().data(), nullptr, nullptr};
       if (needs.normals) view.normals = eval->normals().data();
       if (needs.bind_deltas) view.bind_deltas = eval->bind_deltas().data();
-      s.sink.write(view, *buffer);
+      try {
+        s.sink.write(view, *buffer);
+      } catch (const InputError& e) {
+        throw InputError(e.file(), e.field(), "frame " + std::to_string(s.first_frame + k) + ": " + e.problem());
+      }
+      out.written[k] = 1;
       out.damped += eval->damped_deltas();
     };
   };
   unsigned threads = s.opt.threads ? s.opt.threads : std::max(1u, std::thread::hardware_concurrency());
   threads = unsigned(std::min<size_t>(threads, frames));
-  run_frames(frames, threads, make_job, s.opt.cancel, [&](size_t done) {
-    if (progress) progress(done, frames);
-  });
+  out.threads = threads;
+  // A sink that writes in frame order buffers what runs ahead: at most 2 frames a thread.
+  run_frames(
+      frames, threads, make_job, s.opt.cancel,
+      [&](size_t done) {
+        if (progress) progress(done, frames);
+      },
+      needs.in_order ? 2 * size_t(threads) : 0);
+}
+
+// The frames CGAL re-checks: the first, the last and the worst (largest
+// |exact_drift|), those with a finite exact volume (CGAL takes no infinities).
+std::vector<size_t> frames_to_check(const std::vector<FrameRow>& rows) {
+  std::vector<size_t> check;
+  size_t worst = 0;
+  for (size_t k = 0; k < rows.size(); ++k)
+    if (std::abs(rows[k].exact_drift) > std::abs(rows[worst].exact_drift) || std::isnan(rows[worst].exact_drift))
+      worst = k;
+  for (size_t k : {size_t(0), rows.size() - 1, worst})
+    if (std::isfinite(rows[k].exact_volume) && std::find(check.begin(), check.end(), k) == check.end())
+      check.push_back(k);
+  std::sort(check.begin(), check.end());
+  return check;
+}
+
+std::string mismatch(size_t frame, const char* what, double fast, double cgal) {
+  std::string m = "internal error: exact check of frame " + std::to_string(frame) + ": the fast exact volume" +
+                  what + " is ";
+  append_double(m, fast);
+  m += ", CGAL's is ";
+  append_double(m, cgal);
+  return m + " (they must be the same double); please report this with the input file";
+}
+
+// ExactCheck::Fast, after the frames: the check frames evaluated again (the
+// same doubles: frames are deterministic) with CGAL as the oracle, on the
+// worker threads. Its doubles must be the fast path's, bit for bit.
+double cgal_check(const FrameSetup& s, FrameResults& out, std::vector<size_t>& checked) {
+  const auto start = std::chrono::steady_clock::now();
+  checked = frames_to_check(out.rows);
+  if (checked.empty()) return 0;
+  EvaluatorOptions eo = s.eo;
+  eo.oracle = eo.cgal = true;
+  eo.bind_deltas = false;
+  const size_t nc = s.topo.closed_components.size();
+  auto make_job = [&]() -> FrameJob {
+    auto eval = std::make_shared<FrameEvaluator>(s.ch, s.topo, s.corrector, eo);
+    return [&, eval](size_t i) {
+      const size_t k = checked[i];
+      FrameRow row;
+      eval->evaluate(s.clip, s.times[k], row);
+      if (row.exact_volume != out.rows[k].exact_volume)
+        throw std::logic_error(mismatch(s.first_frame + k, "", out.rows[k].exact_volume, row.exact_volume));
+      for (size_t c = 0; c < nc && !out.components.empty(); ++c)
+        if (const double fast = out.components[k * nc + c].exact, cgal = eval->components()[c].exact; fast != cgal)
+          throw std::logic_error(
+              mismatch(s.first_frame + k, (" of " + s.topo.components[s.topo.closed_components[c]].label).c_str(), fast, cgal));
+      out.rows[k].exact_method = ExactMethod::FastCgal;
+    };
+  };
+  run_frames(checked.size(), unsigned(std::min<size_t>(out.threads, checked.size())), make_job, s.opt.cancel, {});
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 
 void summarise(const std::vector<FrameRow>& rows, BakeSummary& s) {
   for (const FrameRow& r : rows) {
     s.measured_frames += !std::isnan(r.skinned_drift);
+    s.drift_defined |= !std::isnan(r.skinned_drift);
     if (!std::isnan(r.skinned_drift)) s.max_abs_skinned_drift = std::max(s.max_abs_skinned_drift, std::abs(r.skinned_drift));
     if (!std::isnan(r.corrected_drift)) s.max_abs_drift = std::max(s.max_abs_drift, std::abs(r.corrected_drift));
     if (!std::isnan(r.exact_drift)) s.max_abs_exact_drift = std::max(s.max_abs_exact_drift, std::abs(r.exact_drift));
+  }
+}
+
+std::string count_text(double n) {
+  char buf[48];
+  std::snprintf(buf, sizeof buf, n < 1e15 ? "%.0f" : "%.3g", n);
+  return buf;
+}
+
+std::string fps_text(double fps) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%g", fps);
+  return buf;
+}
+
+void check_cancel(const BakeOptions& opt) {
+  if (opt.cancel && opt.cancel->load()) throw Interrupted("interrupted");
+}
+
+// The frame times, refused before they are allocated when there are more than
+// max_frames of them (a clip may span 1e30 s).
+std::vector<double> sample_times(const Character& ch, const Clip* clip, const BakeOptions& opt) {
+  const double frame_count = clip ? (clip->end - clip->start) * opt.fps + 1 : 1;
+  if (!(frame_count <= double(opt.max_frames)))
+    throw LimitError(ch.source, "animations", "max_frames",
+                     "'" + (clip ? clip->name : std::string()) + "' at " + fps_text(opt.fps) + " fps is " +
+                         count_text(frame_count) + " frames, more than volskin bakes in one go (" +
+                         count_text(double(opt.max_frames)) + ")");
+  return clip ? frame_times(clip->start, clip->end, opt.fps) : std::vector<double>{0.0};
+}
+
+// Work the bake would do, from counts alone: refused before any of it starts.
+void check_work_limits(const Character& ch, const BakeOptions& opt, size_t frames) {
+  const double vertex_frames = double(ch.vertex_count()) * double(frames);
+  if (vertex_frames > double(opt.max_vertex_frames))
+    throw LimitError(ch.source, "", "max_vertex_frames",
+                     count_text(double(frames)) + " frames of " + count_text(ch.vertex_count()) + " vertices are " +
+                         count_text(vertex_frames) + " vertex-frames, more than the limit of " +
+                         count_text(double(opt.max_vertex_frames)));
+  if (ch.file_vertex_count && double(ch.vertex_count()) > double(opt.max_instancing) * ch.file_vertex_count)
+    throw LimitError(ch.source, "nodes", "max_instancing",
+                     "its skinned nodes instance the " + count_text(ch.file_vertex_count) + " vertices the file holds " +
+                         count_text(double(ch.vertex_count()) / ch.file_vertex_count) + " times over (" +
+                         count_text(ch.vertex_count()) + " vertices), more than the limit of " +
+                         count_text(opt.max_instancing));
+}
+
+// Bytes free for `dir` (or the folder it will be made in), plus what --force
+// would remove there; UINT64_MAX when unknown.
+uint64_t space_for(const std::string& dir, bool force) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  fs::path p = fs::absolute(dir, ec);
+  while (!p.empty() && !fs::exists(p, ec) && p != p.parent_path()) p = p.parent_path();
+  struct statvfs st;
+  if (p.empty() || ::statvfs(p.c_str(), &st) != 0) return UINT64_MAX;
+  uint64_t bytes = uint64_t(st.f_bavail) * uint64_t(st.f_frsize);
+  if (force && fs::is_directory(dir, ec))
+    for (const auto& e : fs::directory_iterator(dir, ec))
+      if (e.path().filename().string().rfind("frame_", 0) == 0 && e.is_regular_file(ec)) bytes += e.file_size(ec);
+  return bytes;
+}
+
+void check_output_limit(const Character& ch, const FrameSink& sink, const BakeOptions& opt, size_t frames) {
+  const uint64_t bytes = sink.estimated_bytes(frames);
+  if (bytes > opt.max_output_bytes)
+    throw LimitError(ch.source, "", "max_output_bytes",
+                     count_text(double(frames)) + " frames would write about " + count_text(double(bytes)) +
+                         " bytes, more than the limit of " + count_text(double(opt.max_output_bytes)));
+  if (bytes == 0 || opt.output_dir.empty()) return;
+  const uint64_t space = space_for(opt.output_dir, opt.force);
+  if (bytes > space)
+    throw OutputError(opt.output_dir + ": " + count_text(double(frames)) + " frames would write about " +
+                      count_text(double(bytes)) + " bytes, but its filesystem has " + count_text(double(space)) +
+                      " bytes free");
+}
+
+// The frames, and after a failure the frame files cut back to a prefix of
+// complete frames (threads finish out of order: frame 7 may fail after 8 was
+// written); after bad input found in a frame, none are kept.
+void run_and_clean_up(const FrameSetup& s, const ProgressFn& progress, FrameResults& out) {
+  try {
+    run_all_frames(s, progress, out);
+  } catch (const InputError&) {
+    s.sink.discard_from(0);
+    throw;
+  } catch (...) {
+    size_t prefix = 0;
+    while (prefix < out.written.size() && out.written[prefix]) ++prefix;
+    s.sink.discard_from(prefix);
+    throw;
   }
 }
 
@@ -98,35 +312,44 @@ void validate(const BakeOptions& opt) {
   validate(opt.correction);
   if (opt.output_dir.empty() && (opt.format != OutputFormat::None || opt.report_path.empty()))
     throw OptionError("output_dir", "an output folder is required");
+  if (opt.format == OutputFormat::Vat && opt.vat.max_width == 0)
+    throw OptionError("vat.max_width", "must be at least 1");
+  if (opt.max_frames < 1 || opt.max_frames > 1000000000) throw OptionError("max_frames", "must be in [1, 1e9]");
+  if (opt.max_vertex_frames < 1) throw OptionError("max_vertex_frames", "must be at least 1");
+  if (opt.max_output_bytes < 1) throw OptionError("max_output_bytes", "must be at least 1");
+  if (opt.max_instancing < 1) throw OptionError("max_instancing", "must be at least 1");
   if (opt.first_frame > opt.last_frame) throw OptionError("frames", "the first frame is after the last");
   if (std::isinf(opt.start_time) || std::isinf(opt.end_time) || opt.start_time > opt.end_time)
     throw OptionError("frames", "start and end times must be finite, the start not after the end");
   if ((opt.first_frame || opt.last_frame != SIZE_MAX) && (!std::isnan(opt.start_time) || !std::isnan(opt.end_time)))
     throw OptionError("frames", "give the frames by index or by time, not both");
+  const bool selection = opt.first_frame || opt.last_frame != SIZE_MAX || !std::isnan(opt.start_time) ||
+                         !std::isnan(opt.end_time);
+  if (selection && opt.format == OutputFormat::Vat)
+    throw OptionError("frames", "a vertex animation texture holds the whole clip: bake --format vat without a frame selection");
 }
 
 BakeSummary bake(const Character& ch, const BakeOptions& opt, const ProgressFn& progress) {
   const auto start = std::chrono::steady_clock::now();
   validate(opt);
-  if ((opt.format == OutputFormat::Glb || opt.format == OutputFormat::Rig) && !ch.document)
-    throw std::invalid_argument("bake: glb and rig output need the character's input document (load_character)");
+  if ((opt.format == OutputFormat::Glb || opt.format == OutputFormat::Rig || opt.format == OutputFormat::Vat) &&
+      !ch.document)
+    throw std::invalid_argument("bake: glb, rig and vat output need the character's input document (load_character)");
+  check_cancel(opt);
 
   BakeSummary summary;
   const Clip* clip = find_clip(ch, opt.animation);
   summary.clip_name = clip ? clip->name : "";
-  // Checked before anything is allocated: a clip may span 1e30 s.
-  const double frame_count = clip ? (clip->end - clip->start) * opt.fps + 1 : 1;
-  if (!(frame_count <= kMaxFrames))
-    throw InputError(ch.source, "animations", "'" + (clip ? clip->name : std::string()) + "' at " +
-                                                  std::to_string(opt.fps) + " fps is " + std::to_string(frame_count) +
-                                                  " frames, more than volskin bakes in one go (1000000)");
-  const std::vector<double> grid = clip ? frame_times(clip->start, clip->end, opt.fps) : std::vector<double>{0.0};
+  // The clip's grid (refused beyond max_frames before it is allocated), then
+  // the frames selected from it.
+  const std::vector<double> grid = sample_times(ch, clip, opt);
   const FrameRange range = select_frames(opt, grid);
   const std::vector<double> times(grid.begin() + long(range.first), grid.begin() + long(range.last) + 1);
   summary.frames = times.size();
   summary.first_frame = range.first;
   if (!clip) summary.warnings.push_back("the file has no animation: baking the rest pose (one frame)");
 
+  check_work_limits(ch, opt, times.size());
   const Topology topo = build_topology(ch, {.close_holes = opt.close_holes});
   const bool correcting = opt.correction.method != CorrectionMethod::None;
   add_topology_warnings(ch, topo, {correcting, opt.strict, opt.close_holes}, summary.warnings);
@@ -139,33 +362,60 @@ BakeSummary bake(const Character& ch, const BakeOptions& opt, const ProgressFn& 
     add_correction_warnings(topo, rigid, corrector->warnings(), summary.warnings);
   }
   summary.verdict = bake_verdict(topo, rigid.size(), correcting);
+  SkinningOptions so = opt.skinning;
+  if (!so.threads) so.threads = opt.threads;
+  const Skinner skinner(ch, so);
   EvaluatorOptions eo;
-  eo.oracle = opt.oracle;
+  eo.oracle = opt.exact_check != ExactCheck::Off;
+  eo.cgal = opt.exact_check == ExactCheck::Cgal;
   eo.reference = opt.reference;
-  if (opt.reference == ReferenceVolume::FirstFrame) eo.first_frame_volumes = probe_first_frame(ch, topo, clip, grid.front());
+  eo.skinner = &skinner;
+  // The grid's first frame, whatever the selection: chunks of a bake agree.
+  if (opt.reference == ReferenceVolume::FirstFrame) eo.first_frame_volumes = probe_first_frame(ch, topo, clip, grid.front(), skinner);
 
-  if (!opt.output_dir.empty()) prepare_output_dir(opt.output_dir, opt.force);
-  summary.report_path = opt.report_path.empty()
-                            ? (std::filesystem::path(opt.output_dir) / kReportFileName).string()
-                            : opt.report_path;
+  // The sink only keeps the folder's name until it writes: made first, so that
+  // its size estimate is checked before the folder is touched.
   const int clip_index = clip ? int(clip - ch.clips.data()) : -1;
   SinkSpec spec{opt.format, opt.output_dir, &ch, times, clip_index, opt.rig_storage};
   spec.first_frame = range.first;
   spec.time_before = range.first > 0 ? grid[range.first - 1] : NAN;
   spec.time_after = range.last + 1 < grid.size() ? grid[range.last + 1] : NAN;
   spec.rig_baked_clip_only = opt.rig_baked_clip_only;
+  spec.vat = opt.vat;
+  spec.topology = &topo;
+  spec.fps = opt.fps;
   const std::unique_ptr<FrameSink> sink = make_frame_sink(spec);
+  check_output_limit(ch, *sink, opt, times.size());
+  const size_t setup_warnings = sink->warnings().size();
   for (const std::string& w : sink->warnings()) summary.warnings.push_back(w);
   if (sink->needs().quantized_positions) eo.quantize = [&sink](double* p) { sink->quantize(p); };
   eo.bind_deltas = sink->needs().bind_deltas;
   summary.early_warnings = summary.warnings.size();
+  check_cancel(opt);
+  // Held until the report is written: a second bake into the folder is refused.
+  const std::unique_ptr<OutputDirLock> lock = opt.output_dir.empty() ? nullptr : prepare_output_dir(opt.output_dir, opt.force);
+  summary.report_path = opt.report_path.empty()
+                            ? (std::filesystem::path(opt.output_dir) / kReportFileName).string()
+                            : opt.report_path;
   if (opt.on_start) opt.on_start(summary);
 
   FrameResults out;
-  run_all_frames({ch, topo, corrector.get(), eo, clip, times, range.first, *sink, opt}, progress, out);
+  std::unique_ptr<QualityMeter> quality;
+  if (opt.quality) quality = std::make_unique<QualityMeter>(ch, topo);
+  const FrameSetup setup{ch,     topo,  corrector.get(), eo, clip, times, range.first, *sink, opt, quality.get(),
+                         spec.time_before};
+  run_and_clean_up(setup, progress, out);
+  for (double t : out.exact_seconds) summary.exact_seconds += t / out.threads;
+  if (opt.exact_check == ExactCheck::Fast && !topo.closed_components.empty()) {
+    summary.cgal_check_seconds = cgal_check(setup, out, summary.cgal_checked_frames);
+    summary.exact_seconds += summary.cgal_check_seconds;
+    for (size_t& k : summary.cgal_checked_frames) k += range.first;  // grid indices, as the files
+  }
   if (out.damped) summary.warnings.push_back(damped_warning(out.damped));
   sink->finish();
   summary.output = sink->output();
+  const std::vector<std::string> sink_warnings = sink->warnings();  // and those the frames raised
+  summary.warnings.insert(summary.warnings.end(), sink_warnings.begin() + ptrdiff_t(setup_warnings), sink_warnings.end());
 
   add_skip_warnings(topo, out.skips, times.size(), range.first, summary.warnings);
   summarise(out.rows, summary);

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <map>
+#include <memory>
 
 #include "bake/diff_side.h"
 #include "core/file_util.h"
@@ -9,6 +10,7 @@
 #include "core/float_format.h"
 #include "core/strings.h"
 #include "output/frame_reader.h"
+#include "output/vat_reader.h"
 #include "volskin/errors.h"
 #include "volskin/report.h"
 

@@ -11,6 +11,7 @@
 #include "gltf/reader.h"
 #include "output/bake_folder.h"
 #include "output/frame_reader.h"
+#include "output/vat_reader.h"
 #include "volskin/errors.h"
 
 namespace fs = std::filesystem;
@@ -50,6 +51,22 @@ public:
 
 private:
   std::unique_ptr<RigReplay> rig_;
+};
+
+// A vertex animation texture bake: frames as an engine reconstructs them.
+class VatFrames : public FrameSource {
+public:
+  explicit VatFrames(VatBake bake) : bake_(std::move(bake)) {}
+  std::vector<size_t> frames() const override {
+    std::vector<size_t> ks(bake_.layout.frames);
+    for (size_t k = 0; k < ks.size(); ++k) ks[k] = k;
+    return ks;
+  }
+  ObjMesh read(size_t k) const override { return read_vat_frame(bake_, k); }
+  std::string describe() const override { return "vertex animation texture frames"; }
+
+private:
+  VatBake bake_;
 };
 
 std::map<size_t, FrameRow> index_rows(const std::vector<FrameRow>& rows) {
@@ -113,7 +130,10 @@ Side open_folder(const std::string& path) {
   std::error_code ec;
   if (fs::exists(fs::symlink_status(csv, ec))) read_side_report(csv.string(), side);
   std::map<size_t, std::string> frames = list_frame_files(path, {".obj", ".glb"});
-  if (!frames.empty()) {
+  if (is_vat_folder(path)) {
+    if (!frames.empty()) throw InputError(path, "", "holds both vat.json and frame files: two bakes in one folder");
+    side.geometry = std::make_unique<VatFrames>(open_vat_bake(path));
+  } else if (!frames.empty()) {
     side.geometry = std::make_unique<FrameFiles>(std::move(frames));
   } else if (const std::vector<std::string> rigs = rig_files(path); rigs.size() == 1) {
     require_regular_file(rigs[0]);
@@ -124,7 +144,7 @@ Side open_folder(const std::string& path) {
                                    fs::path(rigs[1]).filename().string() + "...): which is the rig?");
   }
   if (!side.geometry && !side.has_report)
-    throw InputError(path, "", "no frame_NNNN.obj/.glb files, rig .glb or volume.csv: not a volskin bake folder");
+    throw InputError(path, "", "no frame_NNNN.obj/.glb files, rig .glb, vat.json or volume.csv: not a volskin bake folder");
   check_rows_match_frames(path, side);
   return side;
 }

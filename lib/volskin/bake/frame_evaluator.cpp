@@ -1,17 +1,33 @@
 #include "volskin/frame_evaluator.h"
 
+#include <chrono>
 #include <cmath>
 
+#include "bake/frame_checks.h"
 #include "correction/target_volume.h"
 #include "mesh/exact_volume.h"
+#include "mesh/fast_exact_volume.h"
 #include "mesh/normals.h"
+#include "rig/skinner.h"
 #include "rig/skinning.h"
+#include "volskin/errors.h"
 
 namespace volskin {
 
 struct FrameEvaluator::TargetScratch {
   TargetVolumes::Workspace ws;
+  JointUse joints;  // for check_joint_transforms
 };
+
+struct FrameEvaluator::SkinScratch {
+  Skinner::Workspace ws;
+};
+
+namespace {
+
+bool plain_lbs(const Skinner* skinner) { return !skinner || skinner->options().method == SkinningMethod::Lbs; }
+
+}  // namespace
 
 FrameEvaluator::FrameEvaluator(const Character& ch, const Topology& topo, const VolumeCorrector* corrector,
                                const EvaluatorOptions& options)
@@ -28,10 +44,19 @@ FrameEvaluator::FrameEvaluator(const Character& ch, const Topology& topo, const 
     if (c != UINT32_MAX && closed_index_[c] != UINT32_MAX) ++components_[closed_index_[c]].vertices;
   }
   targets_ = std::make_unique<TargetVolumes>(ch, topo, options.reference, options.first_frame_volumes);
-  target_scratch_ = std::make_unique<TargetScratch>(TargetScratch{targets_->make_workspace()});
+  target_scratch_ = std::make_unique<TargetScratch>(TargetScratch{targets_->make_workspace(), joint_use(ch)});
   if (corrector) workspace_ = std::make_unique<VolumeCorrector::Workspace>(corrector->make_workspace());
-  if (options.oracle) oracle_ = std::make_unique<ExactVolume>(topo);
+  if (options.oracle && options.cgal) oracle_ = std::make_unique<ExactVolume>(topo);
+  if (options.oracle && !options.cgal) {
+    // Truncated like CGAL's to_double, so that both give the same doubles.
+    fast_exact_ = std::make_unique<FastExactVolume>(Rounding::TowardZero);
+    for (uint32_t ci : topo.closed_components)
+      exact_ranges_.push_back({topo.components[ci].first_triangle, topo.components[ci].triangle_count});
+  }
   deltas_.assign(options.bind_deltas ? positions_.size() : 0, 0.0);
+  if (!plain_lbs(options.skinner))
+    skin_scratch_ = std::make_unique<SkinScratch>(SkinScratch{options.skinner->make_workspace()});
+  if (options.keep_lbs || (options.bind_deltas && !plain_lbs(options.skinner))) lbs_.resize(positions_.size());
 }
 
 FrameEvaluator::~FrameEvaluator() = default;
@@ -48,15 +73,23 @@ void FrameEvaluator::evaluate(const Clip* clip, double time, FrameRow& row) {
   normals_valid_ = false;
   sample_clip(ch_, clip, time, pose_);
   evaluate_skeleton(ch_, pose_);
-  skin_positions(ch_, pose_, positions_.data());
+  // Bad input, never numbers for CGAL or the file: a transform or coordinate
+  // that is not finite or would make the volumes overflow.
+  check_joint_transforms(ch_, pose_, target_scratch_->joints, time);
+  skin();
+  check_coordinates(ch_, positions_.data(), kMaxMagnitude, time, "skins to",
+                    "beyond 1e+60: its joints' transforms or morph weights are too large");
   gather_welded(topo_, positions_.data(), welded_.data());
   joint_determinants(ch_, pose_, target_scratch_->ws.dets.data());
   set_targets_and_correct();
   double max_sq = 0, sum_sq = 0;
   apply_correction(max_sq, sum_sq);
+  if (options_.bind_deltas && !plain_lbs(options_.skinner)) base_offsets_to_bind_space();
   if (options_.quantize) {
     // What the file holds (float32 for glb): measure that, not the doubles.
     options_.quantize(positions_.data());
+    check_coordinates(ch_, positions_.data(), kMaxMagnitude, time, "is written as",
+                      "the output's number format cannot hold it: float32 ends at 3.4e+38");
     gather_welded(topo_, positions_.data(), welded_.data());
   }
   // The written frame's volume, once: unchanged from the skinned one when
@@ -69,13 +102,39 @@ void FrameEvaluator::evaluate(const Clip* clip, double time, FrameRow& row) {
   fill_row(time, max_sq, sum_sq, row);
 }
 
+void FrameEvaluator::skin() {
+  const bool lbs_base = plain_lbs(options_.skinner);
+  if (lbs_base) skin_positions(ch_, pose_, positions_.data());
+  else options_.skinner->skin(pose_, skin_scratch_->ws, positions_.data());
+  if (lbs_.empty()) return;
+  if (lbs_base) std::copy(positions_.begin(), positions_.end(), lbs_.begin());
+  else skin_positions(ch_, pose_, lbs_.data());
+}
+
+// The rig plays over glTF's LBS: every vertex's offset of the final shape from
+// plain LBS (the base skinning's own change included, on open parts too) goes
+// to bind space.
+void FrameEvaluator::base_offsets_to_bind_space() {
+  damped_ = 0;
+  const uint32_t nv = ch_.vertex_count();
+  for (uint32_t v = 0; v < nv; ++v) {
+    const double* p = positions_.data() + size_t(v) * 3;
+    const double* q = lbs_.data() + size_t(v) * 3;
+    const double u[3] = {p[0] - q[0], p[1] - q[1], p[2] - q[2]};
+    if (u[0] == 0 && u[1] == 0 && u[2] == 0) continue;
+    if (!bind_space_delta(ch_, pose_, v, u, deltas_.data() + size_t(v) * 3)) ++damped_;
+    delta_vertices_.push_back(v);
+  }
+}
+
 void FrameEvaluator::set_targets_and_correct() {
   for (size_t i = 0; i < topo_.closed_components.size(); ++i) {
     const size_t ci = topo_.closed_components[i];
     ComponentRow& r = components_[i];
     r.skinned = component_volume(topo_, topo_.components[ci], welded_.data());
     r.target = targets_->target(i, pose_, target_scratch_->ws);
-    r.skip = corrector_ ? corrector_->correct(ci, r.target, pose_, welded_.data(), *workspace_) : CorrectionSkip::None;
+    r.skip = corrector_ ? corrector_->correct(ci, r.target, pose_, welded_.data(), *workspace_, r.skinned)
+                        : CorrectionSkip::None;
     r.max_displacement = r.sum_sq_displacement = 0;
   }
 }
@@ -87,6 +146,7 @@ void FrameEvaluator::apply_correction(double& max_sq, double& sum_sq) {
   delta_vertices_.clear();
   damped_ = 0;
   if (!corrector_) return;
+  const bool lbs_base = plain_lbs(options_.skinner);
   const uint32_t nv = ch_.vertex_count();
   for (uint32_t v = 0; v < nv; ++v) {
     const uint32_t w = topo_.weld[v];
@@ -96,7 +156,7 @@ void FrameEvaluator::apply_correction(double& max_sq, double& sum_sq) {
     const double* q = welded_.data() + size_t(w) * 3;
     const double dx = q[0] - p[0], dy = q[1] - p[1], dz = q[2] - p[2];
     const double d2 = dx * dx + dy * dy + dz * dz;
-    if (options_.bind_deltas && d2 > 0) {
+    if (options_.bind_deltas && d2 > 0 && lbs_base) {
       const double u[3] = {dx, dy, dz};
       if (!bind_space_delta(ch_, pose_, v, u, deltas_.data() + size_t(v) * 3)) ++damped_;
       delta_vertices_.push_back(v);
@@ -121,19 +181,32 @@ void FrameEvaluator::fill_row(double time, double max_sq, double sum_sq, FrameRo
     row.skinned_volume += components_[i].skinned;
     row.corrected_volume += components_[i].corrected;
   }
+  // Bounded coordinates keep these finite; a morph weight of 1e300 on a joint
+  // scaled by 1e-300 could still overflow the reference volume.
+  for (double v : {row.target_volume, row.skinned_volume, row.corrected_volume})
+    if (!std::isfinite(v))
+      throw InputError(ch_.source, "", "the volumes at t = " + std::to_string(time) +
+                                           " s overflow (a morph weight or joint transform is too large)");
   row.max_displacement = std::sqrt(max_sq);
   row.rms_displacement = ch_.vertex_count() ? std::sqrt(sum_sq / ch_.vertex_count()) : 0;
   const bool measurable = row.target_volume != 0 && nc > 0;
   row.skinned_drift = measurable ? row.skinned_volume / row.target_volume - 1 : NAN;
   row.corrected_drift = measurable ? row.corrected_volume / row.target_volume - 1 : NAN;
-  if (oracle_) {
+  if (oracle_ || fast_exact_) {
     // The written coordinates are these numbers exactly: shortest round-trip
     // text for OBJ, float32 (rounded above) for glb.
-    row.exact_volume = oracle_->compute(welded_.data(), exact_.data());
+    const auto start = std::chrono::steady_clock::now();
+    row.exact_volume = oracle_ ? oracle_->compute(welded_.data(), exact_.data())
+                               : fast_exact_->compute(topo_.component_triangles.data(), exact_ranges_.data(),
+                                                      exact_ranges_.size(), welded_.data(), topo_.welded_count(),
+                                                      exact_.data());
+    exact_seconds_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    row.exact_method = oracle_ ? ExactMethod::Cgal : ExactMethod::Fast;
     row.exact_drift = measurable ? row.exact_volume / row.target_volume - 1 : NAN;
     for (size_t i = 0; i < nc; ++i) components_[i].exact = exact_[i];
   } else {
     row.exact_volume = row.exact_drift = NAN;
+    row.exact_method = ExactMethod::None;
   }
 }
 

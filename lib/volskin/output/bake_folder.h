@@ -1,15 +1,23 @@
 // The bake folder's format, in one place: frame files frame_NNNN.<ext>, the
-// report volume.csv, and how a folder is prepared for a bake.
+// report volume.csv, the vertex animation texture's files, and how a folder
+// is prepared for a bake.
 #pragma once
 
 #include <cstddef>
 #include <map>
+#include <memory>
 #include <string>
 
 namespace volskin {
 
 /// The per-frame report inside a bake folder.
 constexpr const char* kReportFileName = "volume.csv";
+
+/// The files of a vertex animation texture bake (--format vat).
+constexpr const char* kVatPositionsFileName = "positions.exr";
+constexpr const char* kVatNormalsFileName = "normals.exr";
+constexpr const char* kVatMeshFileName = "mesh.glb";
+constexpr const char* kVatDescriptionFileName = "vat.json";
 
 /// "frame_0007.obj" for (7, "obj"): at least four digits.
 std::string frame_file_name(size_t k, const char* ext);
@@ -23,9 +31,37 @@ bool parse_frame_file_name(const std::string& name, size_t& k, std::initializer_
 /// regular file (or a link to one).
 std::map<size_t, std::string> list_frame_files(const std::string& dir, std::initializer_list<const char*> extensions);
 
-/// Creates `dir` if needed. Throws OutputError when it exists and is not empty
-/// unless `force`; with `force`, removes earlier frame files, OBJ materials
-/// (materials.mtl, texture_*) and temporaries.
-void prepare_output_dir(const std::string& dir, bool force);
+/// The lock file in a bake folder while a bake writes into it.
+constexpr const char* kLockFileName = ".volskin.lock";
+
+/// An exclusive lock on a bake folder for the whole bake: flock() on
+/// DIR/.volskin.lock (which holds the owner's pid). On release the file is
+/// removed while still locked; a bake that opened it just before checks, once
+/// it holds its lock, that the name still refers to the file it locked, and
+/// starts over if not, so two bakes can never both hold a lock on the folder.
+/// After a crash the kernel drops the lock and the file stays: the next bake
+/// takes it over.
+class OutputDirLock {
+public:
+  /// Throws OutputError "DIR: is being written by another volskin (pid N)"
+  /// when another process holds the lock, or when the lock file cannot be made.
+  explicit OutputDirLock(const std::string& dir);
+  ~OutputDirLock();
+  OutputDirLock(const OutputDirLock&) = delete;
+  OutputDirLock& operator=(const OutputDirLock&) = delete;
+
+private:
+  std::string path_;
+  int fd_ = -1;
+};
+
+/// Creates `dir` if needed and locks it (OutputDirLock). Then, under the lock:
+/// throws OutputError when `dir` is not empty (the lock file aside) unless
+/// `force`; with `force`, removes earlier frame files, OBJ materials
+/// (materials.mtl, texture_*), vertex animation texture files (so that a
+/// folder never mixes two bakes) and temporaries (no other
+/// volskin can be writing them now). The lock is held until the returned
+/// object is destroyed.
+std::unique_ptr<OutputDirLock> prepare_output_dir(const std::string& dir, bool force);
 
 }  // namespace volskin

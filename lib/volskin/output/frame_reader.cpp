@@ -16,7 +16,7 @@ namespace fs = std::filesystem;
 
 namespace volskin {
 
-ObjMesh frame_from_model(const tinygltf::Model& model, const std::string& path) {
+ObjMesh frame_from_model(const tinygltf::Model& model, const std::string& path, std::vector<double>* texcoord1) {
   ObjMesh out;
   for (size_t n = 0; n < model.nodes.size(); ++n) {
     const int mesh = model.nodes[n].mesh;
@@ -32,6 +32,14 @@ ObjMesh frame_from_model(const tinygltf::Model& model, const std::string& path) 
         throw InputError(path, field + ".mode", "not triangles (volskin writes TRIANGLES)");
       const uint32_t base = uint32_t(out.positions.size() / 3);
       out.positions.insert(out.positions.end(), pos.values.begin(), pos.values.end());
+      if (texcoord1) {
+        const auto uv = prim.attributes.find("TEXCOORD_1");
+        if (uv == prim.attributes.end()) throw InputError(path, field + ".attributes", "has no TEXCOORD_1");
+        const AccessorData t = read_accessor(model, uv->second, path, field + ".attributes.TEXCOORD_1");
+        if (t.components != 2 || t.count != pos.count)
+          throw InputError(path, field + ".attributes.TEXCOORD_1", "is not one VEC2 per vertex");
+        texcoord1->insert(texcoord1->end(), t.values.begin(), t.values.end());
+      }
       if (prim.indices >= 0) {
         const AccessorData ind = read_accessor(model, prim.indices, path, field + ".indices");
         for (double i : ind.values) {
@@ -45,6 +53,12 @@ ObjMesh frame_from_model(const tinygltf::Model& model, const std::string& path) 
     }
   }
   return out;
+}
+
+ObjMesh read_gltf_mesh(const std::string& path, std::vector<double>* texcoord1) {
+  tinygltf::Model model;
+  read_gltf_model(path, model);
+  return frame_from_model(model, path, texcoord1);
 }
 
 void require_regular_file(const std::string& path) {
@@ -81,9 +95,7 @@ ObjMesh read_frame(const std::string& path) {
   if (ends_with(path, ".obj")) {
     m = read_obj_frame(path);
   } else if (ends_with(path, ".glb") || ends_with(path, ".gltf")) {
-    tinygltf::Model model;
-    read_gltf_model(path, model);
-    m = frame_from_model(model, path);
+    m = read_gltf_mesh(path);
   } else {
     throw InputError(path, "", "not a frame file (.obj, .glb or .gltf)");
   }

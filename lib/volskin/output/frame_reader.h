@@ -20,8 +20,14 @@ namespace volskin {
 ObjMesh read_frame(const std::string& path);
 
 /// Every mesh primitive of the nodes of `model` (parsed from `path`), in node
-/// order, positions concatenated, as volskin's glb sequence writes them.
-ObjMesh frame_from_model(const tinygltf::Model& model, const std::string& path);
+/// order, positions concatenated, as volskin's glb sequence writes them. With
+/// `texcoord1`, also appends every primitive's TEXCOORD_1 (2 per vertex;
+/// InputError when one has none).
+ObjMesh frame_from_model(const tinygltf::Model& model, const std::string& path,
+                         std::vector<double>* texcoord1 = nullptr);
+
+/// The .glb/.gltf part of read_frame: frame_from_model of the file.
+ObjMesh read_gltf_mesh(const std::string& path, std::vector<double>* texcoord1 = nullptr);
 
 /// Throws InputError naming `path` unless it is a regular file (or a link to
 /// one): folders, FIFOs and devices such as /dev/zero are refused unread.

@@ -1,4 +1,8 @@
-// The built-in sinks: OBJ frames, glb frames, the rig, and none.
+// The built-in sinks: OBJ frames, glb frames, the rig, and none (the
+// vertex animation textures are in vat_sink.cpp).
+#include <cfloat>
+#include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <mutex>
 #include <stdexcept>
@@ -10,7 +14,9 @@
 #include "output/obj_materials.h"
 #include "output/obj_writer.h"
 #include "output/rig_writer.h"
+#include "output/vat_sink.h"
 #include "volskin/character.h"
+#include "volskin/errors.h"
 #include "volskin/frame_sink.h"
 
 namespace volskin {
@@ -20,31 +26,57 @@ std::string in_folder(const std::string& dir, const std::string& name) {
   return (std::filesystem::path(dir) / name).string();
 }
 
+// Frame files first <= k < end of a sequence in `dir`, those that exist.
+void remove_frames(const std::string& dir, const char* ext, size_t first, size_t end) {
+  for (size_t k = first; k < end; ++k) std::remove(in_folder(dir, frame_file_name(k, ext)).c_str());
+}
+
 class ObjSequenceSink : public FrameSink {
 public:
   explicit ObjSequenceSink(const SinkSpec& spec)
-      : dir_(spec.output_dir), writer_(*spec.character, write_obj_materials(*spec.character, dir_, warnings_)) {}
+      : dir_(spec.output_dir), first_(spec.first_frame), frames_(spec.times.size()),
+        vertices_(spec.character->vertex_count()), triangles_(spec.character->triangle_count()),
+        materials_(make_obj_materials(*spec.character, warnings_)), writer_(*spec.character, materials_) {}
   SinkNeeds needs() const override { return {.normals = true}; }
   void write(const FrameView& f, std::string& buffer) override {
     std::string header = "# volskin frame " + std::to_string(f.index) + " time ";
     append_double(header, f.time);
     header += '\n';
     writer_.format(f.positions, f.normals, header, buffer);
+    // Once the bake holds the folder (the sink is made before it is prepared).
+    std::call_once(materials_written_, [&] { write_obj_material_files(materials_, dir_); });
     write_file_atomic(in_folder(dir_, frame_file_name(f.index, "obj")), buffer);
   }
   std::string output() const override { return dir_; }
   std::vector<std::string> warnings() const override { return warnings_; }
+  // Frame files are named by grid index: position k of the bake is frame first_ + k.
+  void discard_from(size_t first) override {
+    remove_frames(dir_, "obj", first_ + first, first_ + frames_);
+    if (first == 0)  // nothing of this bake is left, its materials neither
+      for (const ObjFile& f : materials_.files) std::remove(in_folder(dir_, f.name).c_str());
+  }
+  // Measured on the elbow: ~125 bytes per vertex (v, vn, vt), ~40 per face.
+  uint64_t estimated_bytes(size_t frames) const override {
+    uint64_t bytes = uint64_t(frames) * (uint64_t(vertices_) * 130 + uint64_t(triangles_) * 40);
+    for (const ObjFile& f : materials_.files) bytes += f.bytes.size();
+    return bytes;
+  }
 
 private:
   std::string dir_;
-  std::vector<std::string> warnings_;  // before writer_: filled while it is made
+  size_t first_, frames_;
+  uint32_t vertices_, triangles_;
+  std::vector<std::string> warnings_;  // before materials_: filled while they are made
+  ObjMaterials materials_;
+  std::once_flag materials_written_;
   ObjWriter writer_;
 };
 
 class GlbSequenceSink : public FrameSink {
 public:
   explicit GlbSequenceSink(const SinkSpec& spec)
-      : dir_(spec.output_dir), vertices_(spec.character->vertex_count()), writer_(*spec.character) {}
+      : dir_(spec.output_dir), first_(spec.first_frame), frames_(spec.times.size()),
+        vertices_(spec.character->vertex_count()), writer_(*spec.character) {}
   SinkNeeds needs() const override { return {.normals = true, .quantized_positions = true}; }
   void quantize(double* p) const override { round_to_float32(p, size_t(vertices_) * 3, p); }
   void write(const FrameView& f, std::string& buffer) override {
@@ -53,9 +85,12 @@ public:
   }
   std::string output() const override { return dir_; }
   std::vector<std::string> warnings() const override { return writer_.warnings(); }
+  void discard_from(size_t first) override { remove_frames(dir_, "glb", first_ + first, first_ + frames_); }
+  uint64_t estimated_bytes(size_t frames) const override { return uint64_t(frames) * writer_.size(); }
 
 private:
   std::string dir_;
+  size_t first_, frames_;
   uint32_t vertices_;
   GlbSequenceWriter writer_;
 };
@@ -64,12 +99,22 @@ class RigSink : public FrameSink {
 public:
   explicit RigSink(const SinkSpec& spec)
       : path_(in_folder(spec.output_dir, std::filesystem::path(spec.character->source).stem().string() + ".glb")),
-        storage_(spec.rig_storage), first_(spec.first_frame),
+        source_(spec.character->source), vertices_(spec.character->vertex_count()), storage_(spec.rig_storage),
+        first_(spec.first_frame),
         writer_(*spec.character, spec.clip, spec.times,
                 {spec.first_frame, spec.time_before, spec.time_after, spec.rig_baked_clip_only}),
         clips_note_(rig_clips_note(*spec.character, spec.clip, spec.rig_baked_clip_only)) {}
   SinkNeeds needs() const override { return {.bind_deltas = true}; }
-  void write(const FrameView& f, std::string&) override { writer_.set_frame(f.index - first_, f.bind_deltas); }
+  void write(const FrameView& f, std::string&) override {
+    // The morph deltas are float32: one beyond its range would be written as inf.
+    for (size_t i = 0; i < size_t(vertices_) * 3; ++i)
+      if (!(std::abs(f.bind_deltas[i]) <= double(FLT_MAX)))
+        throw InputError(source_, "", "frame " + std::to_string(f.index) + ": the correction of vertex " +
+                                          std::to_string(i / 3) + " in bind space does not fit the rig's float32");
+    writer_.set_frame(f.index - first_, f.bind_deltas);
+  }
+  // Dense targets: 12 bytes per vertex and frame (sparse ones are smaller).
+  uint64_t estimated_bytes(size_t frames) const override { return uint64_t(frames) * vertices_ * 12; }
   void finish() override { write_file_atomic(path_, writer_.finish(storage_)); }
   std::string output() const override { return path_; }
   std::vector<std::string> warnings() const override {
@@ -79,7 +124,8 @@ public:
   }
 
 private:
-  std::string path_;
+  std::string path_, source_;
+  uint32_t vertices_;
   MorphStorage storage_;
   size_t first_;
   RigWriter writer_;
@@ -102,6 +148,7 @@ std::unique_ptr<FrameSink> make_frame_sink(const SinkSpec& spec) {
     case OutputFormat::Obj: return std::make_unique<ObjSequenceSink>(spec);
     case OutputFormat::Glb: return std::make_unique<GlbSequenceSink>(spec);
     case OutputFormat::Rig: return std::make_unique<RigSink>(spec);
+    case OutputFormat::Vat: return make_vat_sink(spec);
     case OutputFormat::None: break;
   }
   return std::make_unique<NoSink>();

@@ -33,22 +33,22 @@ std::string mtl_name(const std::string& name, int index, std::set<std::string>& 
   return unique;
 }
 
-// The file of image `i` in `dir` ("" when it cannot be read), written once.
+// The file of image `i` ("" when it cannot be read), added to `files` once.
 class TextureFiles {
 public:
-  TextureFiles(const GltfDocument& doc, std::string dir) : reader_(doc.model, doc.path), dir_(std::move(dir)) {}
+  TextureFiles(const GltfDocument& doc, std::vector<ObjFile>& files) : reader_(doc.model, doc.path), files_(files) {}
   std::string file(int i, std::string& problem) {
     if (const auto it = names_.find(i); it != names_.end()) return it->second;
     ImageBytes b;
     if (!reader_.read(size_t(i), b, problem)) return names_[i] = "";
     const std::string name = "texture_" + std::to_string(i) + "." + extension_for(b.mime_type);
-    write_file_atomic((std::filesystem::path(dir_) / name).string(), b.bytes);
+    files_.push_back({name, std::move(b.bytes)});
     return names_[i] = name;
   }
 
 private:
   ImageReader reader_;
-  std::string dir_;
+  std::vector<ObjFile>& files_;
   std::map<int, std::string> names_;
 };
 
@@ -80,7 +80,7 @@ void append_material(const tinygltf::Model& model, int m, const std::string& nam
 
 }  // namespace
 
-ObjMaterials write_obj_materials(const Character& ch, const std::string& dir, std::vector<std::string>& warnings) {
+ObjMaterials make_obj_materials(const Character& ch, std::vector<std::string>& warnings) {
   ObjMaterials out;
   out.usemtl.assign(ch.primitives.size(), "");
   if (!ch.document) return out;
@@ -99,12 +99,16 @@ ObjMaterials write_obj_materials(const Character& ch, const std::string& dir, st
     out.usemtl[p] = names[m];
   }
   if (order.empty()) return out;
-  TextureFiles textures(*ch.document, dir);
+  TextureFiles textures(*ch.document, out.files);
   std::string mtl = "# volskin: base colour of the glTF materials (OBJ has no PBR)\n";
   for (int m : order) append_material(model, m, names[m], textures, mtl, warnings);
   out.mtllib = "materials.mtl";
-  write_file_atomic((std::filesystem::path(dir) / out.mtllib).string(), mtl);
+  out.files.insert(out.files.begin(), ObjFile{out.mtllib, std::move(mtl)});
   return out;
+}
+
+void write_obj_material_files(const ObjMaterials& m, const std::string& dir) {
+  for (const ObjFile& f : m.files) write_file_atomic((std::filesystem::path(dir) / f.name).string(), f.bytes);
 }
 
 }  // namespace volskin

@@ -12,16 +12,25 @@
 
 namespace volskin {
 
+struct ObjFile {
+  std::string name, bytes;
+};
+
 struct ObjMaterials {
   std::string mtllib;                        // the .mtl file's name, "" when there are no materials
   std::vector<std::string> usemtl;           // per Character primitive: its material's name, or ""
+  std::vector<ObjFile> files;                // materials.mtl and the textures it names
 };
 
-/// Writes `dir`/materials.mtl and the textures its materials use
+/// materials.mtl and the textures its materials use
 /// (texture_<image>.<png|jpg|webp|ktx2>) for the materials of `ch`'s
-/// primitives. A character without its input document, or whose primitives use
-/// no material, gets none. An image that cannot be read is left out of its
-/// material with a note in `warnings`. Throws OutputError when it cannot write.
-ObjMaterials write_obj_materials(const Character& ch, const std::string& dir, std::vector<std::string>& warnings);
+/// primitives, in memory: the sink writes them with its first frame, once the
+/// bake holds the folder. A character without its input document, or whose
+/// primitives use no material, gets none. An image that cannot be read is left
+/// out of its material with a note in `warnings`.
+ObjMaterials make_obj_materials(const Character& ch, std::vector<std::string>& warnings);
+
+/// Writes `m.files` into `dir`. Throws OutputError when it cannot.
+void write_obj_material_files(const ObjMaterials& m, const std::string& dir);
 
 }  // namespace volskin

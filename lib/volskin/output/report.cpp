@@ -1,6 +1,10 @@
 #include "volskin/report.h"
 
+#include <algorithm>
 #include <charconv>
+#include <cmath>
+#include <cstring>
+#include <iterator>
 #include <map>
 #include <string_view>
 
@@ -11,13 +15,29 @@
 
 namespace volskin {
 
+namespace {
+
+// The columns before exact_method, which reports of earlier versions end with.
+constexpr const char* kNumericColumns =
+    "frame,time,rest_volume,target_volume,skinned_volume,corrected_volume,skinned_drift,"
+    "corrected_drift,exact_volume,exact_drift,max_displacement,rms_displacement";
+constexpr const char* kMethodNames[] = {"", "fast", "fast+cgal", "cgal"};  // ExactMethod order
+
+}  // namespace
+
 const char* report_header() {
-  return "frame,time,rest_volume,target_volume,skinned_volume,corrected_volume,skinned_drift,"
-         "corrected_drift,exact_volume,exact_drift,max_displacement,rms_displacement";
+  static const std::string header = std::string(kNumericColumns) + ",exact_method";
+  return header.c_str();
+}
+
+const char* quality_header() {
+  return "share,idle,roughness,tangential,inversions,new_inversions,pop,max_displacement_ratio";
 }
 
 std::string format_report(const std::vector<FrameRow>& rows) {
+  const bool quality = std::any_of(rows.begin(), rows.end(), [](const FrameRow& r) { return r.has_quality; });
   std::string s = report_header();
+  if (quality) s += std::string(",") + quality_header();
   s += '\n';
   for (const FrameRow& r : rows) {
     s += std::to_string(r.frame);
@@ -26,6 +46,16 @@ std::string format_report(const std::vector<FrameRow>& rows) {
                      r.max_displacement, r.rms_displacement}) {
       s += ',';
       append_optional(s, x);
+    }
+    s += ',';
+    s += kMethodNames[size_t(r.exact_method)];
+    if (quality) {
+      const QualityRow& q = r.quality;
+      for (double x : {q.share, q.idle, q.roughness, q.tangential, q.inversions, q.new_inversions, q.pop,
+                       q.max_displacement_ratio}) {
+        s += ',';
+        if (r.has_quality) append_optional(s, x);
+      }
     }
     s += '\n';
   }
@@ -95,6 +125,7 @@ struct ReportParser {
   size_t line = 0;
   size_t columns = 0;
   size_t column_of[12] = {};
+  size_t method_column = SIZE_MAX;  // SIZE_MAX: a report of a volskin before the exact_method column
 
   [[noreturn]] void fail(const std::string& what) const {
     throw InputError(path, "line " + std::to_string(line), what);
@@ -110,6 +141,8 @@ struct ReportParser {
         fail(std::string("not a volskin volume report header (column '") + kReadColumns[c] +
              (found ? "' appears twice)" : "' is missing)"));
     }
+    for (size_t i = 0; i < names.size(); ++i)
+      if (names[i] == "exact_method") method_column = i;
   }
   // A finite number; an empty field is NaN ("not computed") where `optional`.
   double value(std::string_view f, size_t c, bool optional) const {
@@ -142,7 +175,14 @@ struct ReportParser {
     r.time = v[1], r.rest_volume = v[2], r.target_volume = v[3], r.skinned_volume = v[4];
     r.corrected_volume = v[5], r.skinned_drift = v[6], r.corrected_drift = v[7];
     r.exact_volume = v[8], r.exact_drift = v[9], r.max_displacement = v[10], r.rms_displacement = v[11];
+    if (method_column == SIZE_MAX) r.exact_method = std::isnan(r.exact_volume) ? ExactMethod::None : ExactMethod::Cgal;
+    else r.exact_method = method(f[method_column]);
     return r;
+  }
+  ExactMethod method(std::string_view f) const {
+    for (size_t i = 0; i < std::size(kMethodNames); ++i)
+      if (f == kMethodNames[i]) return ExactMethod(i);
+    fail("exact_method '" + std::string(f.substr(0, 24)) + "' is not one of fast, fast+cgal, cgal or empty");
   }
 };
 

@@ -4,6 +4,8 @@
 #include <filesystem>
 #include <stdexcept>
 
+#include "output/bake_folder.h"
+
 namespace volskin {
 
 namespace fs = std::filesystem;
@@ -12,18 +14,26 @@ VatTextureWriter::VatTextureWriter(const std::string& dir, const VatLayout& layo
                                    VatEncoding encoding, ExrPrecision precision, bool normals)
     : layout_(layout),
       encoder_(layout, rest_positions, encoding, precision),
-      band_(layout.band_texels() * 4) {
-  positions_ = std::make_unique<ExrStreamWriter>((fs::path(dir) / "positions.exr").string(), int(layout.width),
-                                                 int(layout.height), precision);
-  if (normals)
-    normals_ = std::make_unique<ExrStreamWriter>((fs::path(dir) / "normals.exr").string(), int(layout.width),
-                                                 int(layout.height), precision);
+      band_(layout.band_texels() * 4),
+      dir_(dir),
+      precision_(precision),
+      with_normals_(normals) {}
+
+// With the first frame: the bake holds the folder by then (the sink is made
+// before the folder is prepared, and must not write into it).
+void VatTextureWriter::open() {
+  positions_ = std::make_unique<ExrStreamWriter>((fs::path(dir_) / kVatPositionsFileName).string(), int(layout_.width),
+                                                 int(layout_.height), precision_);
+  if (with_normals_)
+    normals_ = std::make_unique<ExrStreamWriter>((fs::path(dir_) / kVatNormalsFileName).string(), int(layout_.width),
+                                                 int(layout_.height), precision_);
 }
 
 void VatTextureWriter::write_frame(const double* positions, const double* normals) {
   if (frames_ >= layout_.frames)
     throw std::logic_error("VatTextureWriter::write_frame: all " + std::to_string(layout_.frames) +
                            " frames are written");
+  if (!positions_) open();
   const int rows = int(layout_.rows_per_frame);
   encoder_.encode_positions(frames_, positions, band_.data());
   positions_->write_rows(band_.data(), rows);

@@ -15,9 +15,10 @@ namespace volskin {
 
 class VatTextureWriter {
 public:
-  /// Opens `dir`/positions.exr (and `dir`/normals.exr when `normals`) under
-  /// temporary names: `layout.width` x `layout.height` RGBA in `precision`.
-  /// `rest_positions`: 3 * N doubles (see VatEncoder). Throws OutputError.
+  /// Writes `dir`/positions.exr (and `dir`/normals.exr when `normals`),
+  /// opened under temporary names with the first frame: `layout.width` x
+  /// `layout.height` RGBA in `precision`. `rest_positions`: 3 * N doubles (see
+  /// VatEncoder). Throws OutputError.
   VatTextureWriter(const std::string& dir, const VatLayout& layout, const double* rest_positions,
                    VatEncoding encoding, ExrPrecision precision, bool normals);
 
@@ -36,11 +37,16 @@ public:
   uint32_t frames_written() const { return frames_; }
 
 private:
+  void open();
+
   VatLayout layout_;
   VatEncoder encoder_;
   std::unique_ptr<ExrStreamWriter> positions_, normals_;
   std::vector<float> band_;  // one frame's rows, reused
   uint32_t frames_ = 0;
+  std::string dir_;
+  ExrPrecision precision_;
+  bool with_normals_;
 };
 
 }  // namespace volskin

@@ -14,17 +14,9 @@
 
 #include "volskin/character.h"
 #include "volskin/pose.h"
+#include "volskin/skinning.h"
 
 namespace volskin {
-
-enum class SkinningMethod { Lbs, Dqs, Cor };
-
-struct SkinningOptions {
-  SkinningMethod method = SkinningMethod::Lbs;
-  double cor_sigma = 0.1;        // width of the weight similarity kernel (Le & Hodgins: 0.1)
-  double cor_subdivision = 0.1;  // subdivide triangles until corner weights differ by less than this
-  unsigned threads = 0;          // for the CoR precompute; 0 = hardware concurrency
-};
 
 /// Precomputes what depends only on the rest mesh (the CoR centres), then skins
 /// any pose. Holds a reference to `ch`, which must outlive it. Thread-safe:
@@ -48,6 +40,10 @@ public:
   struct Workspace {
     static constexpr size_t kDual = 0, kReal = 4, kStretch = 8, kMatrix = 16, kStride = 28;
     std::vector<double> joints;
+    // Per joint: the first joint with a bit-identical skinning matrix. A vertex
+    // whose joints all share one is moved rigidly, by the LBS arithmetic, so
+    // that every method gives LBS's bits there (the rest pose, a rigid limb).
+    std::vector<uint32_t> same_as;
     double* joint(size_t j) { return joints.data() + j * kStride; }
     const double* joint(size_t j) const { return joints.data() + j * kStride; }
   };
