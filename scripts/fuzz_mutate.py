@@ -1272,10 +1272,14 @@ class Case:
         if r.code == 2:
             if not any(n and (n in msg or os.path.basename(n) in msg) for n in names):
                 self.fail("message-no-file", first_line(msg))
-            if len(r.stderr) > self.opts.max_message:
-                self.fail("message-long", "%d bytes: %s" % (len(r.stderr), first_line(msg)))
-            elif msg.count("\n") > 1:
-                self.fail("message-multiline", "%d lines: %s" % (msg.count("\n"), first_line(msg)))
+            # The refusal itself: notes and warnings printed before the first
+            # frame (the bake's verdict, open parts) may come before it.
+            refusal = [l for l in msg.splitlines() if l.strip() and not l.startswith(("note: ", "warning: "))]
+            size = sum(len(l) + 1 for l in refusal)
+            if size > self.opts.max_message:
+                self.fail("message-long", "%d bytes: %s" % (size, first_line(msg)))
+            elif len(refusal) > 1:
+                self.fail("message-multiline", "%d lines: %s" % (len(refusal), first_line(msg)))
         if out_dir is None:
             return
         frames, temps, others = list_output(out_dir)
@@ -1712,7 +1716,7 @@ def what_was_done(case):
 def first_line(msg):
     for line in msg.splitlines():
         line = line.strip()
-        if line and not line.startswith("warning:"):
+        if line and not line.startswith(("warning:", "note:")):
             return line[:300]
     return "(no message)"
 

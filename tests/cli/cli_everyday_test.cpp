@@ -96,9 +96,10 @@ TEST_CASE("CLI: progress on a terminal shows the percentage and an ETA") {
 TEST_CASE("CLI: the summary gives drifts in percent, and no corrected figure without a correction") {
   const std::string dir = test::scratch_dir("cli_summary");
   std::string out;
-  REQUIRE(test::run_cli("bake " + elbow() + " --force -o \"" + dir + "\"", &out) == 0);
+  // 4.13 %: the elbow's loss under plain LBS (the default CoR base loses less).
+  REQUIRE(test::run_cli("bake " + elbow() + " --force --skinning lbs -o \"" + dir + "\"", &out) == 0);
   CHECK(out.find("max |drift| skinned 4.13 %, corrected") != std::string::npos);
-  REQUIRE(test::run_cli("bake " + elbow() + " --force --correction none -o \"" + dir + "\"", &out) == 0);
+  REQUIRE(test::run_cli("bake " + elbow() + " --force --skinning lbs --correction none -o \"" + dir + "\"", &out) == 0);
   CHECK(out.find("max |drift| 4.13 % (plain skinning)") != std::string::npos);
   CHECK(out.find("corrected") == std::string::npos);
   REQUIRE(test::run_cli("bake " + elbow() + " --force --frames 5:9 -o \"" + dir + "\"", &out) == 0);

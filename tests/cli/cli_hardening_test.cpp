@@ -15,6 +15,7 @@
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 #include <nlohmann/json.hpp>
 
 #include "core/file_util.h"
@@ -93,9 +94,15 @@ TEST_CASE("every fuzzer reproducer of the loader and the bake exits 0 or 2 with 
     CAPTURE(output);
     CHECK((code == 0 || code == 2));
     if (code == 2) {
-      CHECK(output.find(input) != std::string::npos);
-      CHECK(output.size() < 400);
-      CHECK(std::count(output.begin(), output.end(), '\n') == 1);
+      // The refusal is one short line naming the file; notes and warnings
+      // printed before the first frame may come before it.
+      std::vector<std::string> errors;
+      std::istringstream lines(output);
+      for (std::string line; std::getline(lines, line);)
+        if (line.rfind("note: ", 0) != 0 && line.rfind("warning: ", 0) != 0) errors.push_back(line);
+      REQUIRE(errors.size() == 1);
+      CHECK(errors[0].find(input) != std::string::npos);
+      CHECK(errors[0].size() < 400);
       CHECK(output.find("internal error") == std::string::npos);
       for (const std::string& f : frame_files(out)) CHECK(f.rfind("frame_", 0) != 0);
     }

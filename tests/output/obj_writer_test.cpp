@@ -5,6 +5,7 @@
 #include <cmath>
 #include <limits>
 #include <random>
+#include <sstream>
 
 #include "core/float_format.h"
 #include "output/obj_writer.h"
@@ -47,7 +48,13 @@ TEST_CASE("OBJ writer: positions and normals are the shortest round-trip text, n
   }
   REQUIRE(text.size() > want.size());
   CHECK(text.compare(0, want.size(), want) == 0);
-  CHECK(text.compare(want.size(), std::string::npos, "f 1//1 2//2 3//3\n") == 0);
+  // Then the groups (o per skinned node, g per primitive) and the face.
+  const std::string rest = text.substr(want.size());
+  const std::string face = "f 1//1 2//2 3//3\n";
+  REQUIRE(rest.size() >= face.size());
+  CHECK(rest.compare(rest.size() - face.size(), std::string::npos, face) == 0);
+  std::istringstream groups(rest.substr(0, rest.size() - face.size()));
+  for (std::string line; std::getline(groups, line);) CHECK((line.rfind("o ", 0) == 0 || line.rfind("g ", 0) == 0));
   // The buffer is reused: a second frame gives the same text again.
   std::string again = "stale";
   writer.format(pos.data(), normals.data(), "# header\n", again);

@@ -222,7 +222,8 @@ TEST_CASE("vat: frames written in any order, from any number of threads, give th
   const std::vector<double> times = frame_times(ch.clips[0].start, ch.clips[0].end, 5);  // 6 frames
   auto write = [&](const std::string& dir, const std::vector<size_t>& order) {
     const std::unique_ptr<FrameSink> sink =
-        make_frame_sink({OutputFormat::Vat, dir, &ch, times, 0, MorphStorage::Sparse, VatOptions{}, &topo, 5});
+        make_frame_sink({.format = OutputFormat::Vat, .output_dir = dir, .character = &ch, .times = times, .clip = 0,
+                         .topology = &topo, .fps = 5});
     EvaluatorOptions eo;
     eo.quantize = [&](double* p) { sink->quantize(p); };
     FrameEvaluator eval(ch, topo, nullptr, eo);

@@ -105,7 +105,7 @@ public:
 /// What the built-in sinks need to know.
 struct SinkSpec {
   OutputFormat format = OutputFormat::Obj;
-  std::string output_dir;        // the bake folder (exists)
+  std::string output_dir;        // the bake folder: prepared (and locked) by the first write(), not before
   const Character* character = nullptr;  // must outlive the sink; Glb and Rig need its document
   std::vector<double> times;     // the frame times t_k of the frames baked
   int clip = -1;                 // the baked clip's index, -1 when the file has none
