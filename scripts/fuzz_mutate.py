@@ -56,7 +56,8 @@ GLB_MAGIC = b"glTF"
 CHUNK_JSON = 0x4E4F534A
 CHUNK_BIN = 0x004E4942
 REPORT_HEADER = ("frame,time,rest_volume,target_volume,skinned_volume,corrected_volume,skinned_drift,"
-                 "corrected_drift,exact_volume,exact_drift,max_displacement,rms_displacement")
+                 "corrected_drift,exact_volume,exact_drift,max_displacement,rms_displacement,exact_method")
+EXACT_METHODS = ("", "fast", "fast+cgal", "cgal")
 FORMATS = ["obj", "glb", "rig", "none"]
 COMPONENT_SIZE = {5120: 1, 5121: 1, 5122: 2, 5123: 2, 5125: 4, 5126: 4}
 COMPONENT_FMT = {5120: "b", 5121: "B", 5122: "h", 5123: "H", 5125: "I", 5126: "f"}
@@ -1091,9 +1092,11 @@ def check_csv(path, rows_expected=None):
         return "contains nan/inf text"
     for k, row in enumerate(rows):
         fields = row.split(",")
-        if len(fields) != 12:
+        if len(fields) != 13:
             return "row %d has %d fields" % (k, len(fields))
-        for x in fields:
+        if fields[12] not in EXACT_METHODS:
+            return "row %d: exact_method %r" % (k, fields[12][:40])
+        for x in fields[:12]:
             if x:
                 try:
                     float(x)

@@ -26,7 +26,7 @@ vertex order and triangles, which is what makes per-vertex comparison possible.
       Volume drift per frame from volume.csv files (or bake folders):
       skinned_drift dashed, corrected_drift solid (percent), one colour per
       label; a second panel shows |corrected_drift| on a log scale (and
-      |exact_drift|, CGAL, as crosses). Empty fields are gaps.
+      |exact_drift|, the exact volume CGAL checks, as crosses). Empty fields are gaps.
 
 Coordinates are the OBJ's (glTF world space, Y up). The camera is given as
 elevation above the XZ plane and azimuth about +Y, in degrees; azimuth 0 and
@@ -103,6 +103,9 @@ def read_obj(path):
     return V, F
 
 
+TEXT_COLUMNS = {"exact_method"}  # volume.csv's non-numeric columns, not read
+
+
 def read_csv(path):
     """Reads a volume.csv: returns {column: float array}, empty fields as NaN."""
     try:
@@ -113,7 +116,7 @@ def read_csv(path):
     if not rows:
         raise InputError(f"{path}: empty file")
     header = [h.strip() for h in rows[0]]
-    cols = {h: [] for h in header}
+    cols = {h: [] for h in header if h not in TEXT_COLUMNS}
     for lineno, row in enumerate(rows[1:], 2):
         if not any(c.strip() for c in row):
             continue
@@ -121,6 +124,8 @@ def read_csv(path):
             raise InputError(f"{path}:{lineno}: {len(row)} fields, header has {len(header)}")
         for h, c in zip(header, row):
             c = c.strip()
+            if h in TEXT_COLUMNS:
+                continue
             try:
                 cols[h].append(float(c) if c else math.nan)
             except ValueError:
@@ -723,7 +728,7 @@ def cmd_frames(args):
 
 def frame_drift(obj):
     """Volume drift of the frame an OBJ holds, from the volume.csv beside it:
-    exact_drift (CGAL) when present, else corrected_drift; None if unknown."""
+    exact_drift (the exact volume) when present, else corrected_drift; None if unknown."""
     m = re.fullmatch(r"frame_(\d+)\.obj", os.path.basename(obj))
     rep_path = os.path.join(os.path.dirname(obj), "volume.csv")
     if not m or not os.path.isfile(rep_path):
@@ -870,7 +875,7 @@ def cmd_drift(args):
                 transform=ax.get_yaxis_transform())
         ax.set_xlabel(xlabel, fontsize=8)
         ax.set_ylabel("|drift| (fraction, log scale)", fontsize=8)
-        title = "|corrected drift| (lines), |CGAL exact drift| of the written frame (x)"
+        title = "|corrected drift| (lines), |exact drift| of the written frame (x)"
         if below:
             title += f"\nvalues below {floor:g} (exact zeros) drawn at {floor:g}"
         ax.set_title(title, fontsize=9, linespacing=1.3)
