@@ -3,11 +3,11 @@
 ../shared/assets when present) with every correction method and base skinning,
 with `volskin bake --quality`, and prints one table per character:
 
-  max |drift| (fast, and CGAL's exact); share, idle and roughness at the worst
-  frame (the largest plain-LBS volume loss); tangential (the largest); inversions and new inversions (summed over the clip,
+  max |drift| (fast, and the exact check's); share, idle and roughness at the worst
+  frame (the largest plain-LBS volume loss, the same frame for every row); tangential (the largest); inversions and new inversions (summed over the clip,
   frames before the last), pop (worst), max |u| / diagonal, and ms per frame
-  (a second bake, one thread, no quality measures, no exact check: the bake's own
-  seconds, precomputes included, loading not, over the frame count).
+  (a second bake at 300 fps, one thread, no quality measures, no exact check, no
+  output: its wall time, loading and precomputes included, over its frame count).
 
 Python 3 standard library only. Usage:
   scripts/quality_table.py [--volskin build/bin/volskin] [--out DIR] [--quick] [--markdown FILE]
@@ -20,27 +20,31 @@ import os
 import re
 import subprocess
 import sys
+import time
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 
 # (label, extra bake options). u is always measured against plain LBS.
+LBS = ["--skinning", "lbs"]  # the corrections over glTF's own skinning
 CORRECTIONS = [
-    ("LBS (no correction)", ["--correction", "none"]),
-    ("axis, joint", ["--correction", "axis"]),
-    ("axis, uniform", ["--correction", "axis", "--weighting", "uniform"]),
-    ("normal, joint", ["--correction", "normal"]),
-    ("normal, uniform", ["--correction", "normal", "--weighting", "uniform"]),
-    ("smooth mu=1, part", ["--correction", "smooth", "--mu", "1"]),
-    ("smooth mu=10, part", ["--correction", "smooth", "--mu", "10"]),
-    ("smooth mu=100, part", ["--correction", "smooth", "--mu", "100"]),
-    ("smooth mu=10, region", ["--correction", "smooth", "--mu", "10", "--constraint", "region"]),
-    ("smooth mu=100, region", ["--correction", "smooth", "--mu", "100", "--constraint", "region"]),
+    ("LBS (no correction)", LBS + ["--correction", "none"]),
+    ("axis, joint", LBS + ["--correction", "axis"]),
+    ("axis, uniform", LBS + ["--correction", "axis", "--weighting", "uniform"]),
+    ("normal, joint", LBS + ["--correction", "normal"]),
+    ("normal, uniform", LBS + ["--correction", "normal", "--weighting", "uniform"]),
+    ("smooth mu=1, part", LBS + ["--correction", "smooth", "--mu", "1"]),
+    ("smooth mu=10, part", LBS + ["--correction", "smooth", "--mu", "10"]),
+    ("smooth mu=100, part", LBS + ["--correction", "smooth", "--mu", "100"]),
+    ("smooth mu=10, region", LBS + ["--correction", "smooth", "--mu", "10", "--constraint", "region"]),
+    ("smooth mu=100, region", LBS + ["--correction", "smooth", "--mu", "100", "--constraint", "region"]),
 ]
 BASES = [
     ("DQS (no correction)", ["--skinning", "dqs", "--correction", "none"]),
+    ("DQS + smooth mu=10, part", ["--skinning", "dqs", "--correction", "smooth", "--mu", "10"]),
     ("DQS + smooth mu=10, region", ["--skinning", "dqs", "--correction", "smooth", "--mu", "10", "--constraint", "region"]),
     ("CoR (no correction)", ["--skinning", "cor", "--correction", "none"]),
     ("CoR + normal, joint", ["--skinning", "cor", "--correction", "normal"]),
+    ("CoR + smooth mu=10, part (default)", ["--skinning", "cor", "--correction", "smooth", "--mu", "10"]),
     ("CoR + smooth mu=10, region", ["--skinning", "cor", "--correction", "smooth", "--mu", "10", "--constraint", "region"]),
 ]
 QUICK = [0, 1, 3, 4, 6, 8]  # indices into CORRECTIONS for --quick
@@ -69,6 +73,7 @@ def number(s):
 
 
 def bake(volskin, path, clip, options, out, quality=True):
+    """The bake's rows and its wall time in seconds (loading included)."""
     cmd = [volskin, "bake", path, "-o", out, "--force", "--format", "none"] + options
     if clip:
         cmd += ["--animation", clip]
@@ -76,12 +81,11 @@ def bake(volskin, path, clip, options, out, quality=True):
         cmd += ["--quality"]
     else:
         cmd += ["--oracle", "off", "--threads", "1", "--fps", "300"]  # 10x the frames: a measurable time
+    start = time.perf_counter()
     r = subprocess.run(cmd, capture_output=True, text=True)
+    seconds = time.perf_counter() - start
     if r.returncode != 0:
         raise RuntimeError("%s: exit %d: %s" % (" ".join(cmd), r.returncode, r.stderr.strip()))
-    # The summary's seconds: the bake itself (precomputes included), not loading.
-    m = re.search(r" in ([0-9.]+) s", r.stdout)
-    seconds = float(m.group(1)) if m else math.nan
     with open(os.path.join(out, "volume.csv")) as f:
         return list(csv.DictReader(f)), seconds
 
@@ -92,12 +96,15 @@ def worst(rows, key, pick):
     return pick(vals) if vals else math.nan
 
 
-def summarise(rows):
-    before_last = rows[:-1] if len(rows) > 1 else rows
-    # The worst frame for a correction: where plain skinning lost the most volume.
+def worst_frame(rows):
+    """Where plain skinning lost the most volume (rows of the plain LBS bake)."""
     losses = [abs(number(r["skinned_drift"])) for r in rows]
-    k = max(range(len(rows)), key=lambda i: -1 if math.isnan(losses[i]) else losses[i])
-    at_worst = [rows[k]]
+    return max(range(len(rows)), key=lambda i: -1 if math.isnan(losses[i]) else losses[i])
+
+
+def summarise(rows, k):
+    before_last = rows[:-1] if len(rows) > 1 else rows
+    at_worst = [rows[min(k, len(rows) - 1)]]
     return {
         "drift": worst(rows, "corrected_drift", lambda v: max(abs(x) for x in v)),
         "exact": worst(rows, "exact_drift", lambda v: max(abs(x) for x in v)),
@@ -124,7 +131,7 @@ def fmt(x, kind):
     return "%.3f" % x
 
 
-COLUMNS = [("max drift", "drift", "e"), ("CGAL", "exact", "e"), ("share", "share", "f"), ("idle", "idle", "f"),
+COLUMNS = [("max drift", "drift", "e"), ("exact", "exact", "e"), ("share", "share", "f"), ("idle", "idle", "f"),
            ("rough", "rough", "f"), ("tang", "tang", "f"), ("inv", "inv", "i"), ("new inv", "newinv", "i"),
            ("pop", "pop", "p"), ("max u", "maxu", "p"), ("ms/frame", "ms", "f")]
 
@@ -148,12 +155,16 @@ def main():
     text = []
     for name, path, clip in characters(args.quick):
         results = []
+        k = None  # the worst frame of plain LBS (the first configuration), for every row
         for label, options in configs:
-            out = os.path.join(args.out, name.replace(" ", "_"), label.replace(" ", "_").replace(",", "").replace("=", ""))
+            out = os.path.join(args.out, name.replace(" ", "_"),
+                               re.sub(r"[^A-Za-z0-9_.-]", "", label.replace(" ", "_")))
             rows, _ = bake(args.volskin, path, clip, options, out)
-            s = summarise(rows)
-            _, seconds = bake(args.volskin, path, clip, options, out + "_timing", quality=False)
-            s["ms"] = 1000 * seconds / max(1, len(rows))
+            if k is None:
+                k = worst_frame(rows)
+            s = summarise(rows, k)
+            timed, seconds = bake(args.volskin, path, clip, options, out + "_timing", quality=False)
+            s["ms"] = 1000 * seconds / max(1, len(timed))
             results.append((label, s))
         t = table(name, results)
         print(t, flush=True)
