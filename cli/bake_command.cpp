@@ -158,6 +158,10 @@ void add_options(CLI::App* bake, BakeArgs& a) {
                    "Base skinning under the correction: lbs (glTF's linear blend), dqs (dual quaternions) or cor "
                    "(optimized centres of rotation; default)")
       ->check(CLI::IsMember({"lbs", "dqs", "cor"}));
+  bake->add_option("--cor-sigma", o.skinning.cor_sigma,
+                   "cor: width of the weight-similarity kernel of the centres of rotation (default 0.1)");
+  bake->add_option("--cor-subdivision", o.skinning.cor_subdivision,
+                   "cor: subdivide rest triangles until their corner weights differ by less than this (default 0.1)");
   bake->add_option("--correction", a.correction, "Volume correction: smooth (default), axis, normal or none")
       ->check(CLI::IsMember({"smooth", "axis", "normal", "none"}));
   bake->add_option("--mu", o.correction.mu, "Smooth correction: weight of the Laplacian smoothness term (default 10)");

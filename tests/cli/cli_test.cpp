@@ -161,3 +161,20 @@ TEST_CASE("CLI info describes components and exact rest volume") {
   CHECK(out.find("(exact)") != std::string::npos);
   CHECK(out.find("animation 0 'bend'") != std::string::npos);
 }
+
+TEST_CASE("CLI: --cor-sigma and --cor-subdivision reach the CoR skinning, and bad values name the flag") {
+  const std::string dir = test::scratch_dir("cli_cor_flags");
+  auto skinned_loss = [&](const std::string& flags) {
+    REQUIRE(test::run_cli("bake \"" + test::testdata("elbow.gltf") + "\" -o \"" + dir + "\" --force -q --format none "
+                          "--correction none " + flags) == 0);
+    return read_report(dir + "/volume.csv").back().skinned_drift;
+  };
+  const double base = skinned_loss("");
+  CHECK(skinned_loss("--cor-sigma 0.1 --cor-subdivision 0.1") == base);  // the defaults
+  CHECK(skinned_loss("--cor-sigma 0.3") != base);
+  std::string out;
+  CHECK(test::run_cli("bake \"" + test::testdata("elbow.gltf") + "\" -o \"" + dir + "\" --force --cor-sigma -1", &out) == 2);
+  CHECK(out.find("--cor-sigma") != std::string::npos);
+  CHECK(test::run_cli("bake \"" + test::testdata("elbow.gltf") + "\" -o \"" + dir + "\" --force --cor-subdivision 0", &out) == 2);
+  CHECK(out.find("--cor-subdivision") != std::string::npos);
+}
