@@ -77,21 +77,25 @@ class Bench:
 
 
 NONE = ["--format", "none", "--oracle", "off"]
+LBS = ["--skinning", "lbs"]  # glTF's own skinning: the "plain" every ratio is against
 COMPUTE = {
-    "plain": NONE + ["--correction", "none"],
-    "axis": NONE + ["--correction", "axis"],
-    "normal": NONE + ["--correction", "normal"],
-    "plain+exact": ["--format", "none", "--oracle", "fast", "--correction", "none"],
-    "axis+exact": ["--format", "none", "--oracle", "fast", "--correction", "axis"],
+    "plain": NONE + LBS + ["--correction", "none"],
+    "axis": NONE + LBS + ["--correction", "axis"],
+    "normal": NONE + LBS + ["--correction", "normal"],
+    "smooth": NONE + LBS + ["--correction", "smooth"],
+    "cor": NONE + ["--correction", "none"],
+    "default": NONE,  # CoR + smooth
+    "plain+exact": ["--format", "none", "--oracle", "fast"] + LBS + ["--correction", "none"],
+    "default+exact": ["--format", "none", "--oracle", "fast"],
 }
 WRITERS = {
-    "obj": ["--format", "obj", "--oracle", "off", "--correction", "none"],
-    "glb": ["--format", "glb", "--oracle", "off", "--correction", "none"],
-    "plain": NONE + ["--correction", "none"],
+    "obj": ["--format", "obj", "--oracle", "off"] + LBS + ["--correction", "none"],
+    "glb": ["--format", "glb", "--oracle", "off"] + LBS + ["--correction", "none"],
+    "plain": NONE + LBS + ["--correction", "none"],
 }
-CGAL = {"cgal": ["--format", "none", "--oracle", "cgal", "--correction", "none"],
-        "plain": NONE + ["--correction", "none"]}
-DEFAULT = {"default": []}  # obj, axis, fast exact with the CGAL check: the defaults
+CGAL = {"cgal": ["--format", "none", "--oracle", "cgal"] + LBS + ["--correction", "none"],
+        "plain": NONE + LBS + ["--correction", "none"]}
+DEFAULT = {"default": []}  # obj, CoR + smooth, fast exact with the CGAL check: the defaults
 
 
 def characters(build, quick):
@@ -164,8 +168,8 @@ def measure_character(bench, name, path, compute, writers, cgal, quick):
     r["plain_wall"] = bench.per_frame(path, *compute, {"plain": COMPUTE["plain"]}, key="wall")["plain"]
     w = bench.per_frame(path, *writers, WRITERS)
     r["obj"], r["glb"] = w["obj"] - w["plain"], w["glb"] - w["plain"]
-    r["obj_bytes"] = frame_bytes(bench, path, *writers, ["--format", "obj", "--oracle", "off", "--correction", "none"])
-    r["glb_bytes"] = frame_bytes(bench, path, *writers, ["--format", "glb", "--oracle", "off", "--correction", "none"])
+    r["obj_bytes"] = frame_bytes(bench, path, *writers, WRITERS["obj"])
+    r["glb_bytes"] = frame_bytes(bench, path, *writers, WRITERS["glb"])
     if cgal and not quick:
         c = bench.per_frame(path, *cgal, CGAL)
         r["cgal"] = c["cgal"] - c["plain"]
@@ -182,7 +186,7 @@ def memory_and_threads(bench, quick):
         run([str(bench.build / "bin" / "volskin_make_character"), str(path), "34000", "59", "33.3"])
     r = {}
     if not quick:
-        # Default bake (OBJ, axis, fast exact + CGAL check): fps 3 -> 101 frames, fps 30 -> 1000.
+        # Default bake (OBJ, CoR + smooth, fast exact + CGAL check): fps 3 -> 101 frames, fps 30 -> 1000.
         r["rss_100"] = bench.bake(path, 3, [], threads=0)
         r["rss_1000"] = bench.bake(path, 30, [], threads=0)
     ratios, walls = [], {1: [], 2: []}
@@ -222,16 +226,19 @@ def table(chars, res, mem):
     ms = 1e3
     row("vertices", lambda r: r["vertices"], 9)
     row("plain LBS + its volume", lambda r: ms * r["plain"])
-    row("correction axis (default)", lambda r: ms * r["axis"])
-    row("correction normal", lambda r: ms * r["normal"])
-    row("axis + fast exact volume", lambda r: ms * r["axis+exact"])
+    row("LBS + axis", lambda r: ms * r["axis"])
+    row("LBS + normal", lambda r: ms * r["normal"])
+    row("LBS + smooth", lambda r: ms * r["smooth"])
+    row("CoR, no correction", lambda r: ms * r["cor"])
+    row("CoR + smooth (default)", lambda r: ms * r["default"])
+    row("default + fast exact volume", lambda r: ms * r["default+exact"])
     row("fast exact volume in the bake", lambda r: ms * (r["plain+exact"] - r["plain"]))
     row("CGAL volume in the bake (--oracle cgal)", lambda r: ms * r["cgal"])
     row("OBJ writer (normals, text, file)", lambda r: ms * r["obj"])
     row("OBJ writer, MB/s", lambda r: r["obj_bytes"] / r["obj"] / 1e6, 4)
     row("glb writer (normals, float32, file)", lambda r: ms * r["glb"])
     row("glb writer, MB/s", lambda r: r["glb_bytes"] / r["glb"] / 1e6, 4)
-    row("default bake (OBJ + axis + exact check), default threads, wall", lambda r: ms * r["default_wall"])
+    row("default bake (OBJ + CoR + smooth + exact check), default threads, wall", lambda r: ms * r["default_wall"])
     row("plain LBS + its volume, wall", lambda r: ms * r["plain_wall"])
     row("kernel: LBS (skin_positions)", lambda r: r["kernels"]["lbs"])
     row("kernel: Skinner LBS", lambda r: r["kernels"]["skinner_lbs"])
@@ -244,8 +251,10 @@ def table(chars, res, mem):
     row("Blender 3.4 armature evaluation, 1 thread (CPU)", lambda r: r["blender"][1])
     row("Blender 3.4 armature evaluation, 1 thread (wall)", lambda r: r["blender"][0])
     lines.append("| **ratios** | " + " | ".join("" for _ in names) + " |")
-    row("axis / plain (bar <= 3)", lambda r: r["axis"] / r["plain"])
-    row("(axis + exact) / plain (bar <= 3.5)", lambda r: r["axis+exact"] / r["plain"])
+    row("default / plain (bar <= 3)", lambda r: r["default"] / r["plain"])
+    row("(default + exact) / plain (bar <= 3.5)", lambda r: r["default+exact"] / r["plain"])
+    row("axis / plain", lambda r: r["axis"] / r["plain"])
+    row("smooth / plain", lambda r: r["smooth"] / r["plain"])
     row("fast exact / float volume, kernels (bar <= 3)",
         lambda r: r["kernels"]["fast_exact_volume"] / r["kernels"]["float_volume"])
     row("CGAL / fast exact, kernels", lambda r: r["kernels"]["cgal_volume"] / r["kernels"]["fast_exact_volume"])
@@ -253,15 +262,15 @@ def table(chars, res, mem):
     row("CoR / LBS (Skinner kernels)", lambda r: r["kernels"]["skinner_cor"] / r["kernels"]["skinner_lbs"])
     row("Blender / plain (bar >= 40)", lambda r: r["blender"][1] / (ms * r["plain"]))
     row("Blender / plain, wall clock both", lambda r: r["blender"][0] / (ms * r["plain_wall"]))
-    row("Blender / axis (bar >= 10)", lambda r: r["blender"][1] / (ms * r["axis"]))
+    row("Blender / default correction (bar >= 10)", lambda r: r["blender"][1] / (ms * r["default"]))
     row("Blender / default bake at default threads (bar >= 2)", lambda r: r["blender"][1] / (ms * r["default_wall"]))
     if "gen_1m" in res and "gen_100k" in res:
         big, small = res["gen_1m"], res["gen_100k"]
         scale = lambda k: (big[k] / big["vertices"]) / (small[k] / small["vertices"])
         lines.append("")
-        lines.append("| time per vertex, 1M / 100k (bar <= 1.3) | plain | axis | axis + exact | OBJ writer | default bake |")
+        lines.append("| time per vertex, 1M / 100k (bar <= 1.3) | plain | default | default + exact | OBJ writer | default bake |")
         lines.append("|---|---|---|---|---|---|")
-        lines.append("| | " + " | ".join(fmt(scale(k)) for k in ("plain", "axis", "axis+exact", "obj", "default_wall"))
+        lines.append("| | " + " | ".join(fmt(scale(k)) for k in ("plain", "default", "default+exact", "obj", "default_wall"))
                      + " |")
     lines.append("")
     lines.append("| 34k vertices, 59 primitives, default bake (OBJ) | value |")
