@@ -25,6 +25,7 @@ add_library(volskin STATIC
   volskin/rig/animation.cpp
   volskin/rig/character_topology.cpp
   volskin/rig/skeleton.cpp
+  volskin/rig/cor_centers.cpp
   volskin/rig/skinner.cpp
   volskin/rig/skinning.cpp
 
@@ -71,6 +72,7 @@ add_library(volskin STATIC
   volskin/output/vat_writer.cpp
 
   volskin/bake/bake.cpp
+  volskin/bake/work_limits.cpp
   volskin/bake/bake_warnings.cpp
   volskin/bake/diff.cpp
   volskin/bake/diff_side.cpp

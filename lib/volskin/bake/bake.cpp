@@ -1,7 +1,5 @@
 #include "volskin/bake.h"
 
-#include <sys/statvfs.h>
-
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -15,6 +13,7 @@
 #include "bake/frame_pool.h"
 #include "bake/frame_selection.h"
 #include "bake/quality.h"
+#include "bake/work_limits.h"
 #include "core/file_util.h"
 #include "core/float_format.h"
 #include "output/bake_folder.h"
@@ -213,78 +212,8 @@ void summarise(const std::vector<FrameRow>& rows, BakeSummary& s) {
   }
 }
 
-std::string count_text(double n) {
-  char buf[48];
-  std::snprintf(buf, sizeof buf, n < 1e15 ? "%.0f" : "%.3g", n);
-  return buf;
-}
-
-std::string fps_text(double fps) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%g", fps);
-  return buf;
-}
-
 void check_cancel(const BakeOptions& opt) {
   if (opt.cancel && opt.cancel->load()) throw Interrupted("interrupted");
-}
-
-// The frame times, refused before they are allocated when there are more than
-// max_frames of them (a clip may span 1e30 s).
-std::vector<double> sample_times(const Character& ch, const Clip* clip, const BakeOptions& opt) {
-  const double frame_count = clip ? (clip->end - clip->start) * opt.fps + 1 : 1;
-  if (!(frame_count <= double(opt.max_frames)))
-    throw LimitError(ch.source, "animations", "max_frames",
-                     "'" + (clip ? clip->name : std::string()) + "' at " + fps_text(opt.fps) + " fps is " +
-                         count_text(frame_count) + " frames, more than volskin bakes in one go (" +
-                         count_text(double(opt.max_frames)) + ")");
-  return clip ? frame_times(clip->start, clip->end, opt.fps) : std::vector<double>{0.0};
-}
-
-// Work the bake would do, from counts alone: refused before any of it starts.
-void check_work_limits(const Character& ch, const BakeOptions& opt, size_t frames) {
-  const double vertex_frames = double(ch.vertex_count()) * double(frames);
-  if (vertex_frames > double(opt.max_vertex_frames))
-    throw LimitError(ch.source, "", "max_vertex_frames",
-                     count_text(double(frames)) + " frames of " + count_text(ch.vertex_count()) + " vertices are " +
-                         count_text(vertex_frames) + " vertex-frames, more than the limit of " +
-                         count_text(double(opt.max_vertex_frames)));
-  if (ch.file_vertex_count && double(ch.vertex_count()) > double(opt.max_instancing) * ch.file_vertex_count)
-    throw LimitError(ch.source, "nodes", "max_instancing",
-                     "its skinned nodes instance the " + count_text(ch.file_vertex_count) + " vertices the file holds " +
-                         count_text(double(ch.vertex_count()) / ch.file_vertex_count) + " times over (" +
-                         count_text(ch.vertex_count()) + " vertices), more than the limit of " +
-                         count_text(opt.max_instancing));
-}
-
-// Bytes free for `dir` (or the folder it will be made in), plus what --force
-// would remove there; UINT64_MAX when unknown.
-uint64_t space_for(const std::string& dir, bool force) {
-  namespace fs = std::filesystem;
-  std::error_code ec;
-  fs::path p = fs::absolute(dir, ec);
-  while (!p.empty() && !fs::exists(p, ec) && p != p.parent_path()) p = p.parent_path();
-  struct statvfs st;
-  if (p.empty() || ::statvfs(p.c_str(), &st) != 0) return UINT64_MAX;
-  uint64_t bytes = uint64_t(st.f_bavail) * uint64_t(st.f_frsize);
-  if (force && fs::is_directory(dir, ec))
-    for (const auto& e : fs::directory_iterator(dir, ec))
-      if (e.path().filename().string().rfind("frame_", 0) == 0 && e.is_regular_file(ec)) bytes += e.file_size(ec);
-  return bytes;
-}
-
-void check_output_limit(const Character& ch, const FrameSink& sink, const BakeOptions& opt, size_t frames) {
-  const uint64_t bytes = sink.estimated_bytes(frames);
-  if (bytes > opt.max_output_bytes)
-    throw LimitError(ch.source, "", "max_output_bytes",
-                     count_text(double(frames)) + " frames would write about " + count_text(double(bytes)) +
-                         " bytes, more than the limit of " + count_text(double(opt.max_output_bytes)));
-  if (bytes == 0 || opt.output_dir.empty()) return;
-  const uint64_t space = space_for(opt.output_dir, opt.force);
-  if (bytes > space)
-    throw OutputError(opt.output_dir + ": " + count_text(double(frames)) + " frames would write about " +
-                      count_text(double(bytes)) + " bytes, but its filesystem has " + count_text(double(space)) +
-                      " bytes free");
 }
 
 // The frames, and after a failure the frame files cut back to a prefix of
@@ -302,6 +231,53 @@ void run_and_clean_up(const FrameSetup& s, const ProgressFn& progress, FrameResu
     s.sink.discard_from(prefix);
     throw;
   }
+}
+
+// The sink's description of the bake: the frames baked, where they sit in
+// the clip's grid, and what the formats need.
+SinkSpec sink_spec(const Character& ch, const BakeOptions& opt, const Topology& topo, const Clip* clip,
+                   const std::vector<double>& grid, const FrameRange& range) {
+  SinkSpec spec{opt.format, opt.output_dir, &ch,
+                std::vector<double>(grid.begin() + long(range.first), grid.begin() + long(range.last) + 1),
+                clip ? int(clip - ch.clips.data()) : -1, opt.rig_storage};
+  spec.first_frame = range.first;
+  spec.time_before = range.first > 0 ? grid[range.first - 1] : NAN;
+  spec.time_after = range.last + 1 < grid.size() ? grid[range.last + 1] : NAN;
+  spec.rig_baked_clip_only = opt.rig_baked_clip_only;
+  spec.vat = opt.vat;
+  spec.topology = &topo;
+  spec.fps = opt.fps;
+  return spec;
+}
+
+EvaluatorOptions evaluator_options(const BakeOptions& opt, const Skinner& skinner) {
+  EvaluatorOptions eo;
+  eo.oracle = opt.exact_check != ExactCheck::Off;
+  eo.cgal = opt.exact_check == ExactCheck::Cgal;
+  eo.reference = opt.reference;
+  eo.skinner = &skinner;
+  return eo;
+}
+
+// The exact check's time, and with ExactCheck::Fast CGAL's check of the first,
+// last and worst frames (named by grid index, as the files).
+void exact_check(const FrameSetup& s, FrameResults& out, BakeSummary& summary) {
+  for (double t : out.exact_seconds) summary.exact_seconds += t / out.threads;
+  if (s.opt.exact_check != ExactCheck::Fast || s.topo.closed_components.empty()) return;
+  summary.cgal_check_seconds = cgal_check(s, out, summary.cgal_checked_frames);
+  summary.exact_seconds += summary.cgal_check_seconds;
+  for (size_t& k : summary.cgal_checked_frames) k += s.first_frame;
+}
+
+// The frames' notes, the summary's maxima, volume.csv and the component report.
+void write_reports(const FrameSetup& s, FrameResults& out, BakeSummary& summary) {
+  add_skip_warnings(s.topo, out.skips, s.times.size(), s.first_frame, summary.warnings);
+  summarise(out.rows, summary);
+  write_file_atomic(summary.report_path, format_report(out.rows));
+  if (!s.opt.component_report_path.empty())
+    write_file_atomic(s.opt.component_report_path,
+                      format_component_report(s.times, s.topo, out.components, s.first_frame));
+  summary.rows = std::move(out.rows);
 }
 
 }  // namespace
@@ -344,12 +320,11 @@ BakeSummary bake(const Character& ch, const BakeOptions& opt, const ProgressFn& 
   // the frames selected from it.
   const std::vector<double> grid = sample_times(ch, clip, opt);
   const FrameRange range = select_frames(opt, grid);
-  const std::vector<double> times(grid.begin() + long(range.first), grid.begin() + long(range.last) + 1);
-  summary.frames = times.size();
+  summary.frames = range.last + 1 - range.first;
   summary.first_frame = range.first;
   if (!clip) summary.warnings.push_back("the file has no animation: baking the rest pose (one frame)");
 
-  check_work_limits(ch, opt, times.size());
+  check_work_limits(ch, opt, summary.frames);
   const Topology topo = build_topology(ch, {.close_holes = opt.close_holes});
   const bool correcting = opt.correction.method != CorrectionMethod::None;
   add_topology_warnings(ch, topo, {correcting, opt.strict, opt.close_holes}, summary.warnings);
@@ -365,26 +340,15 @@ BakeSummary bake(const Character& ch, const BakeOptions& opt, const ProgressFn& 
   SkinningOptions so = opt.skinning;
   if (!so.threads) so.threads = opt.threads;
   const Skinner skinner(ch, so);
-  EvaluatorOptions eo;
-  eo.oracle = opt.exact_check != ExactCheck::Off;
-  eo.cgal = opt.exact_check == ExactCheck::Cgal;
-  eo.reference = opt.reference;
-  eo.skinner = &skinner;
+  EvaluatorOptions eo = evaluator_options(opt, skinner);
   // The grid's first frame, whatever the selection: chunks of a bake agree.
   if (opt.reference == ReferenceVolume::FirstFrame) eo.first_frame_volumes = probe_first_frame(ch, topo, clip, grid.front(), skinner);
 
   // The sink only keeps the folder's name until it writes: made first, so that
   // its size estimate is checked before the folder is touched.
-  const int clip_index = clip ? int(clip - ch.clips.data()) : -1;
-  SinkSpec spec{opt.format, opt.output_dir, &ch, times, clip_index, opt.rig_storage};
-  spec.first_frame = range.first;
-  spec.time_before = range.first > 0 ? grid[range.first - 1] : NAN;
-  spec.time_after = range.last + 1 < grid.size() ? grid[range.last + 1] : NAN;
-  spec.rig_baked_clip_only = opt.rig_baked_clip_only;
-  spec.vat = opt.vat;
-  spec.topology = &topo;
-  spec.fps = opt.fps;
+  const SinkSpec spec = sink_spec(ch, opt, topo, clip, grid, range);
   const std::unique_ptr<FrameSink> sink = make_frame_sink(spec);
+  const std::vector<double>& times = spec.times;
   check_output_limit(ch, *sink, opt, times.size());
   const size_t setup_warnings = sink->warnings().size();
   for (const std::string& w : sink->warnings()) summary.warnings.push_back(w);
@@ -405,24 +369,14 @@ BakeSummary bake(const Character& ch, const BakeOptions& opt, const ProgressFn& 
   const FrameSetup setup{ch,     topo,  corrector.get(), eo, clip, times, range.first, *sink, opt, quality.get(),
                          spec.time_before};
   run_and_clean_up(setup, progress, out);
-  for (double t : out.exact_seconds) summary.exact_seconds += t / out.threads;
-  if (opt.exact_check == ExactCheck::Fast && !topo.closed_components.empty()) {
-    summary.cgal_check_seconds = cgal_check(setup, out, summary.cgal_checked_frames);
-    summary.exact_seconds += summary.cgal_check_seconds;
-    for (size_t& k : summary.cgal_checked_frames) k += range.first;  // grid indices, as the files
-  }
+  exact_check(setup, out, summary);
   if (out.damped) summary.warnings.push_back(damped_warning(out.damped));
   sink->finish();
   summary.output = sink->output();
   const std::vector<std::string> sink_warnings = sink->warnings();  // and those the frames raised
   summary.warnings.insert(summary.warnings.end(), sink_warnings.begin() + ptrdiff_t(setup_warnings), sink_warnings.end());
 
-  add_skip_warnings(topo, out.skips, times.size(), range.first, summary.warnings);
-  summarise(out.rows, summary);
-  write_file_atomic(summary.report_path, format_report(out.rows));
-  if (!opt.component_report_path.empty())
-    write_file_atomic(opt.component_report_path, format_component_report(times, topo, out.components, range.first));
-  summary.rows = std::move(out.rows);
+  write_reports(setup, out, summary);
   summary.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return summary;
 }

@@ -1,17 +1,15 @@
 #include "rig/skinner.h"
 
 #include <algorithm>
-#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <cstring>
 #include <limits>
 #include <numeric>
 #include <string>
-#include <thread>
-#include <unordered_map>
 
 #include "volskin/errors.h"
+#include "rig/cor_centers.h"
 #include "rig/skinning.h"
 
 namespace volskin {
@@ -295,15 +293,88 @@ void Skinner::decompose(const Pose& pose, Workspace& ws) const {
 
 namespace {
 
+// One blended vertex of DQS (Cor = false) or CoR (Cor = true): `p` its morphed
+// bind position, `c` its centre of rotation (CoR), `main` its main influence slot.
+template <bool Cor>
+inline void blend_vertex(const double* records, const uint32_t* joints, const double* weights, size_t width,
+                         size_t main, const double* p, const double* c, double* o) {
+  using W = Skinner::Workspace;
+  // The parts a vertex blends with the signed weight (quaternions) and with the
+  // weight (stretch): contiguous in each joint record.
+  constexpr size_t kSignedBegin = Cor ? W::kReal : W::kDual, kSigned = (W::kReal + 4 - kSignedBegin) / 2;
+  // The main joint first (its sign is +), then the others; two doubles at a time.
+  const double* rm = records + size_t(joints[main]) * W::kStride;
+  const V2 qm0 = load2(rm + W::kReal), qm1 = load2(rm + W::kReal + 2);
+  const double wm = weights[main];
+  V2 as[kSigned], ap[3];
+  for (size_t e = 0; e < kSigned; ++e) as[e] = wm * load2(rm + kSignedBegin + 2 * e);
+  for (size_t e = 0; e < 3; ++e) ap[e] = wm * load2(rm + W::kStretch + 2 * e);
+  // CoR: LBS(p*) = sum_j w_j (M_j p*), cheaper than blending M_j first; x
+  // and y of each column in one register, z apart.
+  V2 lxy = {0, 0};
+  double lz = 0;
+  auto add_lbs = [&](const double* m, double w) {
+    lxy += w * (load2(m) * c[0] + load2(m + 3) * c[1] + load2(m + 6) * c[2] + load2(m + 9));
+    lz += w * (m[2] * c[0] + m[5] * c[1] + m[8] * c[2] + m[11]);
+  };
+  if (Cor) add_lbs(rm + W::kMatrix, wm);
+  for (size_t k = 0; k < width; ++k) {
+    const double w = weights[k];
+    if (w == 0 || k == main) continue;
+    const double* rec = records + size_t(joints[k]) * W::kStride;
+    // Antipodality: blend every rotation in the main joint's hemisphere.
+    const V2 dq = load2(rec + W::kReal) * qm0 + load2(rec + W::kReal + 2) * qm1;
+    const double sw = dq[0] + dq[1] < 0 ? -w : w;
+    for (size_t e = 0; e < kSigned; ++e) as[e] += sw * load2(rec + kSignedBegin + 2 * e);
+    for (size_t e = 0; e < 3; ++e) ap[e] += w * load2(rec + W::kStretch + 2 * e);
+    if (Cor) add_lbs(rec + W::kMatrix, w);
+  }
+  double acc[W::kStretch + 6];
+  for (size_t e = 0; e < kSigned; ++e) store2(acc + kSignedBegin + 2 * e, as[e]);
+  for (size_t e = 0; e < 3; ++e) store2(acc + W::kStretch + 2 * e, ap[e]);
+  const double* b0 = acc + W::kReal;
+  const double* s = acc + W::kStretch;
+  // b0 . qm >= w_main > 0, so b0 is never zero. With b0 = (u, w0) unnormalised
+  // and f = 2 / |b0|^2, the rotation is R y = y + f (w0 u x y + u x (u x y)).
+  const double f = 2 / (b0[0] * b0[0] + b0[1] * b0[1] + b0[2] * b0[2] + b0[3] * b0[3]);
+  const Vec3 u{b0[0], b0[1], b0[2]};
+  const double w0 = b0[3];
+  if (Cor) {
+    // v' = R_q S (v - p*) + LBS(p*).
+    const double rel[3] = {p[0] - c[0], p[1] - c[1], p[2] - c[2]};
+    double sp[3];
+    apply_sym(s, rel, sp);
+    const Vec3 y{sp[0], sp[1], sp[2]};
+    const Vec3 uy = cross(u, y);
+    const Vec3 ry = y + f * (w0 * uy + cross(u, uy));
+    o[0] = ry.x + lxy[0];
+    o[1] = ry.y + lxy[1];
+    o[2] = ry.z + lz;
+  } else {
+    // v' = R (S v) + t with t = f (w0 ve - we u + u x ve) (Kavan et al.'s
+    // form, which also drops the part of be not orthogonal to b0).
+    const double* be = acc + W::kDual;
+    double sp[3];
+    apply_sym(s, p, sp);
+    const Vec3 y{sp[0], sp[1], sp[2]}, ve{be[0], be[1], be[2]};
+    const double we = be[3];
+    const Vec3 e = cross(u, y) + ve;  // R y + t = y + f (w0 e + u x e - we u)
+    const Vec3 r = y + f * (w0 * e + cross(u, e) - we * u);
+    o[0] = r.x, o[1] = r.y, o[2] = r.z;
+  }
+}
+
+inline void apply_affine(const double* m, const double* p, double* o) {
+  o[0] = m[0] * p[0] + m[3] * p[1] + m[6] * p[2] + m[9];
+  o[1] = m[1] * p[0] + m[4] * p[1] + m[7] * p[2] + m[10];
+  o[2] = m[2] * p[0] + m[5] * p[1] + m[8] * p[2] + m[11];
+}
+
 // The per-vertex loop of DQS (Cor = false) or CoR (Cor = true); one
 // instantiation each keeps the method test out of the inner loop.
 template <bool Cor>
 void skin_vertices(const Character& ch, const Pose& pose, const Skinner::Workspace& ws, const uint32_t* main_info,
                    const double* centers, double* out) {
-  using W = Skinner::Workspace;
-  // The parts a vertex blends with the signed weight (quaternions) and with the
-  // weight (stretch): contiguous in each joint record.
-  constexpr size_t kSignedBegin = Cor ? W::kReal : W::kDual, kSigned = (W::kReal + 4 - kSignedBegin) / 2;
   const size_t width = size_t(ch.influences_per_vertex);
   const double* records = ws.joints.data();
   for (size_t i = 0; i < ch.instances.size(); ++i) {
@@ -319,15 +390,9 @@ void skin_vertices(const Character& ch, const Pose& pose, const Skinner::Workspa
       const uint32_t info = main_info[v];
       const size_t main = info & ~(kSingle | kEmpty);
       if (info & kSingle) {
-        if (info & kEmpty) {
-          o[0] = o[1] = o[2] = 0;
-          continue;
-        }
         // One joint: every method is M_j p (the same arithmetic as LBS).
-        const double* m = pose.joint_matrices.data() + size_t(joints[main]) * 12;
-        o[0] = m[0] * p[0] + m[3] * p[1] + m[6] * p[2] + m[9];
-        o[1] = m[1] * p[0] + m[4] * p[1] + m[7] * p[2] + m[10];
-        o[2] = m[2] * p[0] + m[5] * p[1] + m[8] * p[2] + m[11];
+        if (info & kEmpty) o[0] = o[1] = o[2] = 0;
+        else apply_affine(pose.joint_matrices.data() + size_t(joints[main]) * 12, p, o);
         continue;
       }
       bool rigid = true;
@@ -337,72 +402,10 @@ void skin_vertices(const Character& ch, const Pose& pose, const Skinner::Workspa
         // Its joints move as one: LBS's blend, bit for bit.
         double m[12];
         blended_matrix(ch, pose, v, m);
-        o[0] = m[0] * p[0] + m[3] * p[1] + m[6] * p[2] + m[9];
-        o[1] = m[1] * p[0] + m[4] * p[1] + m[7] * p[2] + m[10];
-        o[2] = m[2] * p[0] + m[5] * p[1] + m[8] * p[2] + m[11];
+        apply_affine(m, p, o);
         continue;
       }
-      const double* c = Cor ? centers + size_t(v) * 3 : nullptr;
-      // The main joint first (its sign is +), then the others; two doubles at a time.
-      const double* rm = records + size_t(joints[main]) * W::kStride;
-      const V2 qm0 = load2(rm + W::kReal), qm1 = load2(rm + W::kReal + 2);
-      const double wm = weights[main];
-      V2 as[kSigned], ap[3];
-      for (size_t e = 0; e < kSigned; ++e) as[e] = wm * load2(rm + kSignedBegin + 2 * e);
-      for (size_t e = 0; e < 3; ++e) ap[e] = wm * load2(rm + W::kStretch + 2 * e);
-      // CoR: LBS(p*) = sum_j w_j (M_j p*), cheaper than blending M_j first; x
-      // and y of each column in one register, z apart.
-      V2 lxy = {0, 0};
-      double lz = 0;
-      auto add_lbs = [&](const double* m, double w) {
-        lxy += w * (load2(m) * c[0] + load2(m + 3) * c[1] + load2(m + 6) * c[2] + load2(m + 9));
-        lz += w * (m[2] * c[0] + m[5] * c[1] + m[8] * c[2] + m[11]);
-      };
-      if (Cor) add_lbs(rm + W::kMatrix, wm);
-      for (size_t k = 0; k < width; ++k) {
-        const double w = weights[k];
-        if (w == 0 || k == main) continue;
-        const double* rec = records + size_t(joints[k]) * W::kStride;
-        // Antipodality: blend every rotation in the main joint's hemisphere.
-        const V2 dq = load2(rec + W::kReal) * qm0 + load2(rec + W::kReal + 2) * qm1;
-        const double sw = dq[0] + dq[1] < 0 ? -w : w;
-        for (size_t e = 0; e < kSigned; ++e) as[e] += sw * load2(rec + kSignedBegin + 2 * e);
-        for (size_t e = 0; e < 3; ++e) ap[e] += w * load2(rec + W::kStretch + 2 * e);
-        if (Cor) add_lbs(rec + W::kMatrix, w);
-      }
-      double acc[W::kStretch + 6];
-      for (size_t e = 0; e < kSigned; ++e) store2(acc + kSignedBegin + 2 * e, as[e]);
-      for (size_t e = 0; e < 3; ++e) store2(acc + W::kStretch + 2 * e, ap[e]);
-      const double* b0 = acc + W::kReal;
-      const double* s = acc + W::kStretch;
-      // b0 . qm >= w_main > 0, so b0 is never zero. With b0 = (u, w0) unnormalised
-      // and f = 2 / |b0|^2, the rotation is R y = y + f (w0 u x y + u x (u x y)).
-      const double f = 2 / (b0[0] * b0[0] + b0[1] * b0[1] + b0[2] * b0[2] + b0[3] * b0[3]);
-      const Vec3 u{b0[0], b0[1], b0[2]};
-      const double w0 = b0[3];
-      if (Cor) {
-        // v' = R_q S (v - p*) + LBS(p*).
-        const double rel[3] = {p[0] - c[0], p[1] - c[1], p[2] - c[2]};
-        double sp[3];
-        apply_sym(s, rel, sp);
-        const Vec3 y{sp[0], sp[1], sp[2]};
-        const Vec3 uy = cross(u, y);
-        const Vec3 ry = y + f * (w0 * uy + cross(u, uy));
-        o[0] = ry.x + lxy[0];
-        o[1] = ry.y + lxy[1];
-        o[2] = ry.z + lz;
-      } else {
-        // v' = R (S v) + t with t = f (w0 ve - we u + u x ve) (Kavan et al.'s
-        // form, which also drops the part of be not orthogonal to b0).
-        const double* be = acc + W::kDual;
-        double sp[3];
-        apply_sym(s, p, sp);
-        const Vec3 y{sp[0], sp[1], sp[2]}, ve{be[0], be[1], be[2]};
-        const double we = be[3];
-        const Vec3 e = cross(u, y) + ve;  // R y + t = y + f (w0 e + u x e - we u)
-        const Vec3 r = y + f * (w0 * e + cross(u, e) - we * u);
-        o[0] = r.x, o[1] = r.y, o[2] = r.z;
-      }
+      blend_vertex<Cor>(records, joints, weights, width, main, p, Cor ? centers + size_t(v) * 3 : nullptr, o);
     }
   }
 }
@@ -417,298 +420,11 @@ void Skinner::skin_decomposed(const Pose& pose, const Workspace& ws, double* out
   }
 }
 
-// ---------------------------------------------------------------------------
-// CoR precompute
-//
-// p*_i = sum_t s(w_i, w_t) a_t c_t / sum_t s(w_i, w_t) a_t over the subdivided
-// triangles t, with s(w_p, w_v) = sum_{j != k} w_pj w_pk w_vj w_vk
-// exp(-(w_pj w_vk - w_pk w_vj)^2 / sigma^2). The ordered-pair sum is twice the
-// unordered one; the factor cancels in the ratio and is left out.
-//  - p* depends only on the weight vector: one centre per distinct vector.
-//  - A term is non-zero only for pairs (j, k) in both supports: the sub-triangles
-//    are bucketed by unordered joint pair, with w_tj w_tk a_t and w_tj w_tk a_t c_t
-//    stored, and a vertex visits only the buckets of its own pairs.
-//  - Groups are spread over threads; each group is summed by one thread in a
-//    fixed order, so the result does not depend on the thread count.
-
-namespace {
-
-// The entries of all pair buckets, as a structure of arrays: the similarity
-// loop reads them in order and the compiler vectorises it.
-struct Entries {
-  std::vector<double> wj, wk;      // the sub-triangle's weights of the pair's two joints
-  std::vector<double> f;           // wj * wk * area
-  std::vector<double> fx, fy, fz;  // f * centroid
-  void resize(size_t n) {
-    for (auto* v : {&wj, &wk, &f, &fx, &fy, &fz}) v->assign(n, 0.0);
-  }
-};
-
-// e^-x for 0 <= x <= 708, within 3 ulp: Cody-Waite reduction x = n ln2 - r, a
-// degree 12 Taylor polynomial on |r| <= ln2 / 2 (evaluated in a few
-// independent parts), the exponent set directly. Branch-free, so that the loop
-// over a bucket vectorises (a call to std::exp does not), and the same bits on
-// every platform. Here x = d^2 / sigma^2 with |d| <= 1, so sigma >= 0.038
-// keeps x in range (the default 0.1 gives x <= 100); smaller sigmas use std::exp.
-inline double exp_neg(double x) {
-  const double kRound = 6755399441055744.0;  // 1.5 * 2^52: adding it rounds to an integer
-  const double t = -x * 1.4426950408889634 + kRound;
-  const double n = t - kRound;
-  const double r = (-x - n * 6.93147180369123816490e-01) - n * 1.90821492927058770002e-10;
-  const double r2 = r * r, r4 = r2 * r2, r8 = r4 * r4;
-  const double c0 = 1 + r, c1 = 0.5 + r * (1.0 / 6), c2 = 1.0 / 24 + r * (1.0 / 120);
-  const double c3 = 1.0 / 720 + r * (1.0 / 5040), c4 = 1.0 / 40320 + r * (1.0 / 362880);
-  const double c5 = 1.0 / 3628800 + r * (1.0 / 39916800), c6 = 1.0 / 479001600;
-  const double p = (c0 + r2 * c1 + r4 * (c2 + r2 * c3)) + r8 * (c4 + r2 * c5 + r4 * c6);
-  // 2^n from the low bits of t, which hold n as a two's-complement integer.
-  const int64_t bits = __builtin_bit_cast(int64_t, t);
-  return p * __builtin_bit_cast(double, (bits + 1023) << 52);
-}
-
-// Midpoint subdivision of a triangle with linearly interpolated weights halves
-// every corner difference, for all four children alike: the recursion "until
-// corner weights differ by less than eps" is a uniform split into 4^L.
-int subdivision_level(double dmax, double eps) {
-  int level = 0;
-  double d = dmax;
-  // At most 8 levels (65536 sub-triangles per triangle): bounds the cost of a
-  // tiny eps; with eps = 0.1 and weights in [0, 1] the level is at most 4.
-  while (!(d < eps) && level < 8) d *= 0.5, ++level;
-  return level;
-}
-
-}  // namespace
-
 void Skinner::compute_centers() {
-  const Character& ch = ch_;
-  const uint32_t nv = ch.vertex_count();
-  const size_t width = size_t(ch.influences_per_vertex);
-  centers_ = ch.rest_positions;
-  center_groups_ = 0;
-  center_entries_ = 0;
-
-  // Compact supports: the non-zero influences of each vertex, sorted by joint.
-  std::vector<uint32_t> sup_begin(size_t(nv) + 1, 0);
-  std::vector<uint32_t> sup_joint;
-  std::vector<double> sup_weight;
-  sup_joint.reserve(size_t(nv) * width);
-  sup_weight.reserve(size_t(nv) * width);
-  for (uint32_t v = 0; v < nv; ++v) {
-    for (size_t k = 0; k < width; ++k) {
-      const double w = ch.influence_weights[size_t(v) * width + k];
-      if (w > 0) sup_joint.push_back(ch.influence_joints[size_t(v) * width + k]), sup_weight.push_back(w);
-    }
-    sup_begin[size_t(v) + 1] = uint32_t(sup_joint.size());
-  }
-  auto support_size = [&](uint32_t v) { return sup_begin[size_t(v) + 1] - sup_begin[v]; };
-
-  // Joint pairs met in some triangle's support, numbered in triangle order.
-  std::unordered_map<uint64_t, uint32_t> pair_id;
-  auto key = [](uint32_t j, uint32_t k) { return (uint64_t(j) << 32) | k; };
-  std::vector<size_t> pair_count;
-
-  // Per triangle: the union of its corners' supports with each corner's weights.
-  struct Union {
-    std::vector<uint32_t> joints;
-    std::vector<double> w[3];
-  } un;
-  auto build_union = [&](uint32_t t) {
-    un.joints.clear();
-    const uint32_t* tri = ch.triangles.data() + size_t(t) * 3;
-    for (int c = 0; c < 3; ++c)
-      for (uint32_t i = sup_begin[tri[c]]; i < sup_begin[size_t(tri[c]) + 1]; ++i) un.joints.push_back(sup_joint[i]);
-    std::sort(un.joints.begin(), un.joints.end());
-    un.joints.erase(std::unique(un.joints.begin(), un.joints.end()), un.joints.end());
-    for (int c = 0; c < 3; ++c) {
-      un.w[c].assign(un.joints.size(), 0.0);
-      for (uint32_t i = sup_begin[tri[c]]; i < sup_begin[size_t(tri[c]) + 1]; ++i) {
-        const size_t at = size_t(std::lower_bound(un.joints.begin(), un.joints.end(), sup_joint[i]) - un.joints.begin());
-        un.w[c][at] = sup_weight[i];
-      }
-    }
-  };
-  auto level_of = [&]() {
-    double dmax = 0;
-    for (size_t u = 0; u < un.joints.size(); ++u)
-      dmax = std::max({dmax, std::abs(un.w[0][u] - un.w[1][u]), std::abs(un.w[1][u] - un.w[2][u]),
-                       std::abs(un.w[0][u] - un.w[2][u])});
-    return subdivision_level(dmax, options_.cor_subdivision);
-  };
-  auto area_of = [&](uint32_t t) {
-    const uint32_t* tri = ch.triangles.data() + size_t(t) * 3;
-    const double* a = ch.rest_positions.data() + size_t(tri[0]) * 3;
-    const double* b = ch.rest_positions.data() + size_t(tri[1]) * 3;
-    const double* c = ch.rest_positions.data() + size_t(tri[2]) * 3;
-    const Vec3 n = cross(Vec3{b[0] - a[0], b[1] - a[1], b[2] - a[2]}, Vec3{c[0] - a[0], c[1] - a[1], c[2] - a[2]});
-    return 0.5 * std::sqrt(dot(n, n));
-  };
-
-  // Pass 1: count the entries of every pair.
-  const uint32_t nt = ch.triangle_count();
-  std::vector<int> tri_level(nt, -1);  // -1: contributes to no pair
-  for (uint32_t t = 0; t < nt; ++t) {
-    build_union(t);
-    if (un.joints.size() < 2 || !(area_of(t) > 0)) continue;
-    const int level = level_of();
-    tri_level[t] = level;
-    const size_t sub = size_t(1) << (2 * level);
-    for (size_t a = 0; a < un.joints.size(); ++a)
-      for (size_t b = a + 1; b < un.joints.size(); ++b) {
-        auto it = pair_id.emplace(key(un.joints[a], un.joints[b]), uint32_t(pair_count.size())).first;
-        if (it->second == pair_count.size()) pair_count.push_back(0);
-        pair_count[it->second] += sub;
-      }
-  }
-  std::vector<size_t> pair_begin(pair_count.size() + 1, 0);
-  for (size_t p = 0; p < pair_count.size(); ++p) pair_begin[p + 1] = pair_begin[p] + pair_count[p];
-  // 48 bytes an entry: refuse what would not fit in memory (a tiny subdivision
-  // threshold splits every blended triangle into up to 4^8 pieces).
-  if (pair_begin.back() > (size_t(1) << 27))
-    throw InputError(ch.source, "cor_subdivision",
-                     std::to_string(options_.cor_subdivision) + " would make " + std::to_string(pair_begin.back()) +
-                         " sub-triangle entries (at most 134217728); use a larger threshold");
-  Entries entries;
-  entries.resize(pair_begin.back());
-  center_entries_ = pair_begin.back();
-
-  // Pass 2: fill the buckets, in triangle order within each.
-  std::vector<size_t> fill(pair_begin.begin(), pair_begin.end() - 1);
-  std::vector<uint32_t> tri_pairs;
-  std::vector<double> wt;
-  for (uint32_t t = 0; t < nt; ++t) {
-    if (tri_level[t] < 0) continue;
-    build_union(t);
-    const size_t m = un.joints.size();
-    tri_pairs.clear();
-    for (size_t a = 0; a < m; ++a)
-      for (size_t b = a + 1; b < m; ++b) tri_pairs.push_back(pair_id.at(key(un.joints[a], un.joints[b])));
-    const uint32_t* tri = ch.triangles.data() + size_t(t) * 3;
-    const double* pa = ch.rest_positions.data() + size_t(tri[0]) * 3;
-    const double* pb = ch.rest_positions.data() + size_t(tri[1]) * 3;
-    const double* pc = ch.rest_positions.data() + size_t(tri[2]) * 3;
-    const int n = 1 << tri_level[t];
-    const double sub_area = area_of(t) / double(n) / double(n);
-    wt.resize(m);
-    // Sub-triangle centroids on the barycentric grid of step 1/n: upright ones
-    // at ((3i+1), (3j+1)) / 3n, inverted ones at ((3i+2), (3j+2)) / 3n.
-    for (int i = 0; i < n; ++i)
-      for (int j = 0; i + j < n; ++j)
-        for (int inverted = 0; inverted < 2; ++inverted) {
-          if (inverted && i + j + 1 >= n) continue;
-          const double beta = double(3 * i + 1 + inverted) / (3.0 * n);
-          const double gamma = double(3 * j + 1 + inverted) / (3.0 * n);
-          const double alpha = 1 - beta - gamma;
-          for (size_t u = 0; u < m; ++u) wt[u] = alpha * un.w[0][u] + beta * un.w[1][u] + gamma * un.w[2][u];
-          const double c[3] = {alpha * pa[0] + beta * pb[0] + gamma * pc[0], alpha * pa[1] + beta * pb[1] + gamma * pc[1],
-                               alpha * pa[2] + beta * pb[2] + gamma * pc[2]};
-          size_t pi = 0;
-          for (size_t a = 0; a < m; ++a)
-            for (size_t b = a + 1; b < m; ++b, ++pi) {
-              const size_t e = fill[tri_pairs[pi]]++;
-              const double f = wt[a] * wt[b] * sub_area;
-              entries.wj[e] = wt[a], entries.wk[e] = wt[b], entries.f[e] = f;
-              entries.fx[e] = f * c[0], entries.fy[e] = f * c[1], entries.fz[e] = f * c[2];
-            }
-        }
-  }
-
-  // Groups: vertices with two or more joints and identical (joint, weight) lists.
-  std::vector<uint32_t> order;
-  for (uint32_t v = 0; v < nv; ++v)
-    if (support_size(v) >= 2) order.push_back(v);
-  auto same_weights = [&](uint32_t a, uint32_t b) {
-    if (support_size(a) != support_size(b)) return false;
-    for (uint32_t i = 0; i < support_size(a); ++i)
-      if (sup_joint[sup_begin[a] + i] != sup_joint[sup_begin[b] + i] ||
-          sup_weight[sup_begin[a] + i] != sup_weight[sup_begin[b] + i])
-        return false;
-    return true;
-  };
-  // Lexicographic on (size, joints, weights), then vertex index: a total order,
-  // so the grouping (and hence every sum) is the same on every run.
-  std::sort(order.begin(), order.end(), [&](uint32_t a, uint32_t b) {
-    const uint32_t na = support_size(a), nb = support_size(b);
-    if (na != nb) return na < nb;
-    for (uint32_t i = 0; i < na; ++i) {
-      const uint32_t ja = sup_joint[sup_begin[a] + i], jb = sup_joint[sup_begin[b] + i];
-      if (ja != jb) return ja < jb;
-    }
-    for (uint32_t i = 0; i < na; ++i) {
-      const double wa = sup_weight[sup_begin[a] + i], wb = sup_weight[sup_begin[b] + i];
-      if (wa != wb) return wa < wb;
-    }
-    return a < b;
-  });
-  std::vector<size_t> group_begin;  // into order
-  for (size_t i = 0; i < order.size(); ++i)
-    if (i == 0 || !same_weights(order[i - 1], order[i])) group_begin.push_back(i);
-  const size_t groups = group_begin.size();
-  group_begin.push_back(order.size());
-  center_groups_ = groups;
-
-  const double inv_s2 = 1 / (options_.cor_sigma * options_.cor_sigma);
-  const bool fast_exp = inv_s2 <= 708;  // |d| <= 1, so exp_neg's argument stays in range
-  auto center_of = [&](size_t g) {
-    const uint32_t v = order[group_begin[g]];
-    const uint32_t b = sup_begin[v], n = support_size(v);
-    double num[3] = {0, 0, 0}, den = 0;
-    for (uint32_t a = 0; a < n; ++a)
-      for (uint32_t c = a + 1; c < n; ++c) {
-        const auto it = pair_id.find(key(sup_joint[b + a], sup_joint[b + c]));
-        if (it == pair_id.end()) continue;
-        const double wj = sup_weight[b + a], wk = sup_weight[b + c];
-        double pn[3] = {0, 0, 0}, pd = 0;
-        // By chunks: the kernel values first (vectorised), then the sums in entry order.
-        double x[64];
-        const size_t end = pair_begin[size_t(it->second) + 1];
-        for (size_t e0 = pair_begin[it->second]; e0 < end; e0 += 64) {
-          const size_t m = std::min<size_t>(64, end - e0);
-          const double* ej = entries.wj.data() + e0;
-          const double* ek = entries.wk.data() + e0;
-          if (fast_exp) {
-            for (size_t e = 0; e < m; ++e) {
-              const double d = wj * ek[e] - wk * ej[e];
-              x[e] = exp_neg(d * d * inv_s2);
-            }
-          } else {
-            for (size_t e = 0; e < m; ++e) {
-              const double d = wj * ek[e] - wk * ej[e];
-              x[e] = std::exp(-d * d * inv_s2);
-            }
-          }
-          const double* f = entries.f.data() + e0;
-          const double* fx = entries.fx.data() + e0;
-          const double* fy = entries.fy.data() + e0;
-          const double* fz = entries.fz.data() + e0;
-          for (size_t e = 0; e < m; ++e) {
-            pd += x[e] * f[e];
-            pn[0] += x[e] * fx[e], pn[1] += x[e] * fy[e], pn[2] += x[e] * fz[e];
-          }
-        }
-        const double f = wj * wk;
-        den += f * pd;
-        for (int k = 0; k < 3; ++k) num[k] += f * pn[k];
-      }
-    if (!(den > 0)) return;  // no triangle shares a pair: keep the rest positions
-    for (size_t i = group_begin[g]; i < group_begin[g + 1]; ++i)
-      for (int k = 0; k < 3; ++k) centers_[size_t(order[i]) * 3 + size_t(k)] = num[k] / den;
-  };
-
-  unsigned threads = options_.threads ? options_.threads : std::max(1u, std::thread::hardware_concurrency());
-  const size_t chunk = 16;
-  threads = unsigned(std::max<size_t>(1, std::min<size_t>(threads, (groups + chunk - 1) / chunk)));
-  std::atomic<size_t> next{0};
-  auto work = [&] {
-    for (;;) {
-      const size_t first = next.fetch_add(chunk);
-      if (first >= groups) return;
-      for (size_t g = first; g < std::min(groups, first + chunk); ++g) center_of(g);
-    }
-  };
-  std::vector<std::thread> pool;
-  for (unsigned i = 1; i < threads; ++i) pool.emplace_back(work);
-  work();
-  for (auto& th : pool) th.join();
+  CorCenters c = compute_cor_centers(ch_, options_);
+  centers_ = std::move(c.centers);
+  center_groups_ = c.groups;
+  center_entries_ = c.entries;
 }
 
 }  // namespace volskin
