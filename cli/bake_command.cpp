@@ -11,10 +11,12 @@
 #include <memory>
 #include <set>
 
+#include "bake_args.h"
 #include "bake_output.h"
 #include "commands.h"
 #include "volskin/bake.h"
 #include "volskin/errors.h"
+#include "volskin/farm.h"
 #include "volskin/gltf.h"
 #include "volskin/pose.h"
 
@@ -23,17 +25,6 @@ namespace fs = std::filesystem;
 namespace cli {
 namespace {
 
-struct BakeArgs {
-  volskin::BakeOptions options;
-  std::vector<std::string> inputs;
-  std::string format = "obj", rig_storage = "sparse", oracle = "fast", rig_clips = "all";
-  std::string vat_encoding = "offset", vat_precision = "half", vat_normals = "on";
-  std::string correction = "smooth", weighting = "joint", reference = "scaled", skinning = "cor", constraint = "part";
-  std::string frames;  // "A:B", "A:", ":B" or "A"
-  std::string check_golden;
-  volskin::DiffOptions check;
-  Verbosity verbosity;
-};
 
 template <class E>
 E pick(const std::string& name, const std::map<std::string, E>& names) {
@@ -51,6 +42,10 @@ size_t frame_number(const std::string& text, const std::string& spec) {
 // --frames FIRST:LAST (inclusive, grid indices), FIRST:, :LAST or K.
 void parse_frames(const std::string& spec, volskin::BakeOptions& o) {
   if (spec.empty()) return;
+  if (spec.find_first_of("-,") != std::string::npos) {  // a farm's frame spec: 1-10, 1-3,5,7-20:2
+    o.frames = volskin::parse_frame_spec(spec);
+    return;
+  }
   const size_t colon = spec.find(':');
   if (colon == std::string::npos) {
     o.first_frame = o.last_frame = frame_number(spec, spec);
@@ -59,6 +54,8 @@ void parse_frames(const std::string& spec, volskin::BakeOptions& o) {
   if (colon > 0) o.first_frame = frame_number(spec.substr(0, colon), spec);
   if (colon + 1 < spec.size()) o.last_frame = frame_number(spec.substr(colon + 1), spec);
 }
+
+}  // namespace
 
 void to_options(BakeArgs& a) {
   volskin::BakeOptions& o = a.options;
@@ -101,7 +98,7 @@ void to_options(BakeArgs& a) {
 
 // Work limits: far beyond real characters, they stop a small file from asking
 // for hours, gigabytes or terabytes; beyond one the bake is refused (exit 2).
-void add_limit_options(CLI::App* bake, volskin::BakeOptions& o) {
+static void add_limit_options(CLI::App* bake, volskin::BakeOptions& o) {
   bake->add_option("--max-frames", o.max_frames, "Refuse to sample more frames than this (default 30000: 16'40\" at 30 fps)");
   bake->add_option("--max-vertex-frames", o.max_vertex_frames,
                    "Refuse more vertices x frames than this (default 4294967296 = 2^32)");
@@ -125,8 +122,8 @@ void add_options(CLI::App* bake, BakeArgs& a) {
                    "Animation to bake, by name or index (default: the first); 'all': each into OUTPUT/<clip name>/");
   bake->add_option("--fps", o.fps, "Frames per second of the sampling (default 30)");
   bake->add_option("--frames", a.frames,
-                   "Bake only frames FIRST:LAST of the grid k = 0..K (inclusive; FIRST:, :LAST or K); files and rows "
-                   "keep their grid index");
+                   "Bake only frames FIRST:LAST of the grid k = 0..K (inclusive; FIRST:, :LAST or K), or a farm's list "
+                   "(1-10, 1-3,5,7-20:2: ranges A-B, steps A-B:S); files and rows keep their grid index");
   bake->add_option("--start", o.start_time, "Bake only the frames at or after this time, seconds");
   bake->add_option("--end", o.end_time, "Bake only the frames at or before this time, seconds");
   bake->add_option("--format", a.format,
@@ -202,17 +199,10 @@ void add_options(CLI::App* bake, BakeArgs& a) {
   add_limit_options(bake, o);
 }
 
-// A folder name for a clip or file name: letters, digits, '.', '-', '_' kept,
-// anything else '_'; unique among `used` (a suffix _2, _3... otherwise).
-std::string folder_name(const std::string& name, const std::string& fallback, std::set<std::string>& used) {
-  std::string s;
-  for (char c : name) s += std::isalnum((unsigned char)c) || c == '.' || c == '-' || c == '_' ? c : '_';
-  if (s.empty() || s.find_first_not_of('.') == std::string::npos) s = fallback;
-  std::string unique = s;
-  for (int n = 2; used.count(unique); ++n) unique = s + "_" + std::to_string(n);
-  used.insert(unique);
-  return unique;
-}
+namespace {
+
+using volskin::folder_name;  // farm.h: the farm's plan names its folders alike
+using volskin::clip_spec;
 
 // One bake: a clip of one input into one folder.
 struct Job {
@@ -220,13 +210,6 @@ struct Job {
   std::string subdir;  // under the output folder (and the golden), "" for the folder itself
   std::string label;   // printed before its lines when there are several
 };
-
-// The clip spec that finds clip i exactly: its name, else its index.
-std::string clip_spec(const volskin::Character& ch, size_t i) {
-  const std::string& name = ch.clips[i].name;
-  if (!name.empty() && volskin::find_clip(ch, name) == &ch.clips[i]) return name;
-  return std::to_string(i);
-}
 
 std::vector<Job> plan_clips(const volskin::Character& ch, const std::string& animation, const std::string& input_label) {
   if (animation != "all" || ch.clips.empty()) return {{animation == "all" ? "" : animation, "", input_label}};
@@ -300,6 +283,8 @@ void check_plan(const BakeArgs& a) {
 }
 
 int run_bake(BakeArgs& a, const std::atomic<bool>& cancel) {
+  if (a.task != SIZE_MAX) return run_task(a, cancel);
+  if (a.skip_existing) throw volskin::OptionError("skip_existing", "goes with --task I MANIFEST");
   to_options(a);
   volskin::validate(a.options);
   check_plan(a);
@@ -340,6 +325,10 @@ std::string flag_for_option(const std::string& option) {
       {"tolerance_position_relative", "--tolerance-position-relative"},
       {"tolerance_volume", "--tolerance-volume"},
       {"frames", "--frames/--start/--end"},
+      {"chunk", "--chunk"},
+      {"task", "--task"},
+      {"skip_existing", "--skip-existing"},
+      {"format", "--format"},
       {"report", "--report"},
       {"check", "--check"},
       {"correction.mu", "--mu"},
@@ -359,6 +348,10 @@ Command add_bake(CLI::App& app, const std::atomic<bool>& cancel) {
   auto args = std::make_shared<BakeArgs>();
   CLI::App* bake = app.add_subcommand("bake", "Skin every sampled frame, write it and report its volume");
   add_options(bake, *args);
+  bake->add_option("--task", args->task,
+                   "Bake task I of the plan INPUT (a plan.jsonl from volskin plan, or its folder) into its chunk folder, "
+                   "with the plan's options (here only -q and --threads apply); exit 75 when worth retrying");
+  bake->add_flag("--skip-existing", args->skip_existing, "With --task: do nothing when the task's chunk is done");
   return [args, &cancel] { return run_bake(*args, cancel); };
 }
 

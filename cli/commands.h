@@ -19,6 +19,8 @@ using Command = std::function<int()>;
 Command add_bake(CLI::App& app, const std::atomic<bool>& cancel);
 Command add_diff(CLI::App& app);
 Command add_info(CLI::App& app);
+Command add_plan(CLI::App& app);   // plan_command.cpp
+Command add_merge(CLI::App& app);  // merge_command.cpp
 
 /// The diff summary lines (shared by `diff` and `bake --check`).
 void print_diff(const volskin::DiffResult& r, const volskin::DiffOptions& opt);

@@ -47,6 +47,8 @@ int run(int argc, char** argv) {
   const cli::Command bake = cli::add_bake(app, g_cancel);
   const cli::Command diff = cli::add_diff(app);
   const cli::Command info = cli::add_info(app);
+  const cli::Command plan = cli::add_plan(app);
+  const cli::Command merge = cli::add_merge(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -62,6 +64,8 @@ int run(int argc, char** argv) {
   }
   if (app.got_subcommand("diff")) return diff();
   if (app.got_subcommand("info")) return info();
+  if (app.got_subcommand("plan")) return plan();
+  if (app.got_subcommand("merge")) return merge();
   // Ctrl-C stops between frames: every frame file is complete or absent.
   g_bake_stops_itself = true;
   if (g_cancel) throw volskin::Interrupted("interrupted");

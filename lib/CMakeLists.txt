@@ -76,6 +76,9 @@ add_library(volskin STATIC
   volskin/bake/diff_side.cpp
   volskin/bake/frame_checks.cpp
   volskin/bake/frame_evaluator.cpp
+  volskin/bake/farm_frames.cpp
+  volskin/bake/farm_merge.cpp
+  volskin/bake/farm_plan.cpp
   volskin/bake/frame_selection.cpp
   volskin/bake/frame_pool.cpp
   volskin/bake/info.cpp

@@ -59,6 +59,10 @@ struct BakeOptions {
   size_t first_frame = 0;
   size_t last_frame = SIZE_MAX;
   double start_time = NAN, end_time = NAN;
+  // Or a list of grid frames (sorted, unique; a farm's "1-3,5,7-20:2",
+  // parse_frame_spec in farm.h) instead of the above: its contiguous runs are
+  // baked one after the other and merged (farm.h, bake_frame_list).
+  std::vector<size_t> frames;
   bool rig_baked_clip_only = false;  // rig: keep only the corrected animation (else every animation)
   // Called once, after the set-up and before the first frame, with the
   // summary so far (clip, frames, the rest-time warnings, the verdict): lets a

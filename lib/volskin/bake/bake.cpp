@@ -20,6 +20,7 @@
 #include "output/bake_folder.h"
 #include "rig/skinner.h"
 #include "volskin/errors.h"
+#include "volskin/farm.h"
 #include "volskin/frame_evaluator.h"
 
 namespace volskin {
@@ -149,21 +150,6 @@ void run_all_frames(const FrameSetup& s, const ProgressFn& progress, FrameResult
       needs.in_order ? 2 * size_t(threads) : 0);
 }
 
-// The frames CGAL re-checks: the first, the last and the worst (largest
-// |exact_drift|), those with a finite exact volume (CGAL takes no infinities).
-std::vector<size_t> frames_to_check(const std::vector<FrameRow>& rows) {
-  std::vector<size_t> check;
-  size_t worst = 0;
-  for (size_t k = 0; k < rows.size(); ++k)
-    if (std::abs(rows[k].exact_drift) > std::abs(rows[worst].exact_drift) || std::isnan(rows[worst].exact_drift))
-      worst = k;
-  for (size_t k : {size_t(0), rows.size() - 1, worst})
-    if (std::isfinite(rows[k].exact_volume) && std::find(check.begin(), check.end(), k) == check.end())
-      check.push_back(k);
-  std::sort(check.begin(), check.end());
-  return check;
-}
-
 std::string mismatch(size_t frame, const char* what, double fast, double cgal) {
   std::string m = "internal error: exact check of frame " + std::to_string(frame) + ": the fast exact volume" +
                   what + " is ";
@@ -229,6 +215,8 @@ void check_cancel(const BakeOptions& opt) {
   if (opt.cancel && opt.cancel->load()) throw Interrupted("interrupted");
 }
 
+}  // namespace
+
 // The frame times, refused before they are allocated when there are more than
 // max_frames of them (a clip may span 1e30 s).
 std::vector<double> sample_times(const Character& ch, const Clip* clip, const BakeOptions& opt) {
@@ -240,6 +228,8 @@ std::vector<double> sample_times(const Character& ch, const Clip* clip, const Ba
                          count_text(double(opt.max_frames)) + ")");
   return clip ? frame_times(clip->start, clip->end, opt.fps) : std::vector<double>{0.0};
 }
+
+namespace {
 
 // Work the bake would do, from counts alone: refused before any of it starts.
 void check_work_limits(const Character& ch, const BakeOptions& opt, size_t frames) {
@@ -325,6 +315,7 @@ void validate(const BakeOptions& opt) {
     throw OptionError("frames", "give the frames by index or by time, not both");
   const bool selection = opt.first_frame || opt.last_frame != SIZE_MAX || !std::isnan(opt.start_time) ||
                          !std::isnan(opt.end_time);
+  if (!opt.frames.empty()) check_frame_list(opt, selection);
   if (selection && opt.format == OutputFormat::Vat)
     throw OptionError("frames", "a vertex animation texture holds the whole clip: bake --format vat without a frame selection");
 }
@@ -332,6 +323,7 @@ void validate(const BakeOptions& opt) {
 BakeSummary bake(const Character& ch, const BakeOptions& opt, const ProgressFn& progress) {
   const auto start = std::chrono::steady_clock::now();
   validate(opt);
+  if (!opt.frames.empty()) return bake_frame_list(ch, opt, progress);
   if ((opt.format == OutputFormat::Glb || opt.format == OutputFormat::Rig || opt.format == OutputFormat::Vat) &&
       !ch.document)
     throw std::invalid_argument("bake: glb, rig and vat output need the character's input document (load_character)");

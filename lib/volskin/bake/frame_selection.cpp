@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 #include "volskin/errors.h"
 
@@ -26,6 +27,44 @@ FrameRange select_frames(const BakeOptions& opt, const std::vector<double>& time
   }
   if (r.first > K || r.first > r.last) throw OptionError("frames", "selects no frame: " + grid());
   return r;
+}
+
+std::vector<size_t> frames_to_check(const std::vector<FrameRow>& rows) {
+  std::vector<size_t> check;
+  size_t worst = 0;
+  for (size_t k = 0; k < rows.size(); ++k)
+    if (std::abs(rows[k].exact_drift) > std::abs(rows[worst].exact_drift) || std::isnan(rows[worst].exact_drift))
+      worst = k;
+  for (size_t k : {size_t(0), rows.size() - 1, worst})
+    if (std::isfinite(rows[k].exact_volume) && std::find(check.begin(), check.end(), k) == check.end())
+      check.push_back(k);
+  std::sort(check.begin(), check.end());
+  return check;
+}
+
+std::vector<size_t> keep_whole_bake_checks(std::vector<FrameRow>& rows) {
+  const std::vector<size_t> whole = frames_to_check(rows);
+  std::vector<size_t> kept;
+  for (size_t i = 0; i < rows.size(); ++i) {
+    ExactMethod& m = rows[i].exact_method;
+    if (m != ExactMethod::FastCgal) continue;
+    if (std::binary_search(whole.begin(), whole.end(), i)) kept.push_back(i);
+    else m = ExactMethod::Fast;
+  }
+  return kept;
+}
+
+void check_frame_list(const BakeOptions& opt, bool range_selected) {
+  if (range_selected) throw OptionError("frames", "give the frames as a list or as a range, not both");
+  for (size_t i = 1; i < opt.frames.size(); ++i)
+    if (opt.frames[i] <= opt.frames[i - 1]) throw OptionError("frames", "the frame list must be increasing");
+  if (opt.format == OutputFormat::Vat)
+    throw OptionError("frames", "a vertex animation texture holds the whole clip: bake --format vat without a frame selection");
+  if (opt.frames.back() - opt.frames.front() + 1 == opt.frames.size()) return;  // one run: a range
+  if (opt.format == OutputFormat::Rig)
+    throw OptionError("frames", "a rig holds the frames of one range: bake --format rig with FIRST:LAST, not a list");
+  if (!opt.report_path.empty() || !opt.component_report_path.empty() || opt.output_dir.empty())
+    throw OptionError("frames", "a list of frames writes its volume.csv into the output folder: give -o and no --report or --report-components");
 }
 
 }  // namespace volskin

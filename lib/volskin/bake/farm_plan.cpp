@@ -1,0 +1,247 @@
+// A farm plan: its tasks from the inputs' clips and frames, the manifest as
+// JSON lines, and one task baked into its chunk folder atomically.
+#include <unistd.h>
+
+#include <nlohmann/json.hpp>
+
+#include <cmath>
+#include <filesystem>
+#include <memory>
+
+#include "bake/frame_selection.h"
+#include "core/file_util.h"
+#include "output/bake_folder.h"
+#include "volskin/errors.h"
+#include "volskin/farm.h"
+#include "volskin/gltf.h"
+#include "volskin/pose.h"
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+namespace volskin {
+
+std::string FarmTask::chunk() const {
+  return (fs::path(folder) / kChunksFolderName / chunk_folder_name({first, last})).string();
+}
+
+namespace {
+
+void check_plan_options(const BakeOptions& o, size_t chunk) {
+  validate(o);
+  if (chunk == 0) throw OptionError("chunk", "must be at least 1 frame");
+  if (o.format == OutputFormat::Rig || o.format == OutputFormat::Vat)
+    throw OptionError("format", "rig and vat output are made from every frame in one bake: a farm plan takes obj, glb "
+                                "or none (bake rig and vat on one machine)");
+  if (!o.report_path.empty() || !o.component_report_path.empty())
+    throw OptionError("report", "a plan writes each volume.csv into its bake folder: leave --report and "
+                                "--report-components out");
+  if (o.output_dir.empty()) throw OptionError("output_dir", "an output folder is required");
+}
+
+// The frames of the clip `o` plans: its list, or the range it selects.
+std::vector<size_t> planned_frames(const Character& ch, const Clip* clip, const BakeOptions& o) {
+  const std::vector<double> grid = sample_times(ch, clip, o);
+  std::vector<size_t> frames;
+  if (o.frames.empty()) {
+    const FrameRange r = select_frames(o, grid);
+    for (size_t k = r.first; k <= r.last; ++k) frames.push_back(k);
+    return frames;
+  }
+  for (size_t k : o.frames)
+    if (k >= grid.size())
+      throw OptionError("frames", "frame " + std::to_string(k) + " is past the end of '" + (clip ? clip->name : "") +
+                                      "' in " + ch.source + " (frames 0-" + std::to_string(grid.size() - 1) + ")");
+  return o.frames;
+}
+
+// The tasks of one (input, clip): its runs cut into pieces of `chunk` frames.
+void add_tasks(FarmPlan& plan, const std::string& input, const std::string& animation, const std::string& folder,
+               const std::vector<size_t>& frames, size_t chunk) {
+  for (const FrameRun& run : frame_runs(frames))
+    for (size_t a = run.first; a <= run.last; a += chunk) {
+      FarmTask t{plan.tasks.size(), input, animation, a, std::min(run.last, a + chunk - 1), folder};
+      plan.tasks.push_back(t);
+    }
+}
+
+std::string format_name(OutputFormat f) {
+  switch (f) {
+    case OutputFormat::Obj: return "obj";
+    case OutputFormat::Glb: return "glb";
+    case OutputFormat::Rig: return "rig";
+    case OutputFormat::Vat: return "vat";
+    case OutputFormat::None: return "none";
+  }
+  return "";
+}
+
+}  // namespace
+
+FarmPlan plan_farm(const std::vector<std::string>& inputs, const BakeOptions& o, size_t chunk,
+                   const std::vector<std::string>& bake_args) {
+  check_plan_options(o, chunk);
+  const fs::path out = fs::absolute(o.output_dir).lexically_normal();
+  FarmPlan plan{(out / kManifestFileName).string(), bake_args, format_name(o.format), {}};
+  std::set<std::string> used_inputs;
+  for (size_t i = 0; i < inputs.size(); ++i) {
+    const Character ch = load_character(inputs[i]);
+    const std::string input = fs::absolute(inputs[i]).lexically_normal().string();
+    const fs::path folder = out / folder_name(fs::path(inputs[i]).stem().string(), "input_" + std::to_string(i), used_inputs);
+    if (o.animation != "all" || ch.clips.empty()) {
+      const std::string animation = o.animation == "all" ? "" : o.animation;
+      add_tasks(plan, input, animation, folder.string(), planned_frames(ch, find_clip(ch, animation), o), chunk);
+      continue;
+    }
+    std::set<std::string> used_clips;
+    for (size_t c = 0; c < ch.clips.size(); ++c) {
+      const std::string sub = folder_name(ch.clips[c].name, "animation_" + std::to_string(c), used_clips);
+      add_tasks(plan, input, clip_spec(ch, c), (folder / sub).string(), planned_frames(ch, &ch.clips[c], o), chunk);
+    }
+  }
+  return plan;
+}
+
+namespace {
+
+// A plan's folder: refused when it holds a plan, unless `force`, which
+// removes the earlier plan's chunks and merged bakes from the folders planned.
+void prepare_plan_folder(const FarmPlan& plan, bool force) {
+  std::error_code ec;
+  if (!fs::exists(plan.manifest, ec)) return;
+  if (!force)
+    throw OutputError(plan.manifest + ": a plan is there already (--force replaces it, its chunks and merged bakes)");
+  for (const FarmTask& t : plan.tasks) {
+    if (!fs::is_directory(t.folder, ec)) continue;
+    const std::unique_ptr<OutputDirLock> lock = prepare_output_dir(t.folder, true);
+    fs::remove_all(fs::path(t.folder) / kChunksFolderName, ec);
+    fs::remove(fs::path(t.folder) / kReportFileName, ec);
+  }
+}
+
+}  // namespace
+
+void write_manifest(const FarmPlan& plan, bool force) {
+  prepare_plan_folder(plan, force);
+  const fs::path dir = fs::path(plan.manifest).parent_path();
+  std::string text = json{{"volskin_plan", 1}, {"tasks", plan.tasks.size()}, {"format", plan.format},
+                          {"bake_args", plan.bake_args}}.dump() + "\n";
+  for (const FarmTask& t : plan.tasks)
+    text += json{{"task", t.index}, {"input", t.input}, {"animation", t.animation}, {"first", t.first},
+                 {"last", t.last}, {"folder", fs::path(t.folder).lexically_relative(dir).string()}}.dump() + "\n";
+  std::error_code ec;
+  fs::create_directories(dir, ec);
+  if (ec) throw OutputError(dir.string() + ": cannot create the plan's folder: " + ec.message());
+  write_file_atomic(plan.manifest, text);
+}
+
+namespace {
+
+// One line of a manifest, its fields checked by name and type.
+struct ManifestLine {
+  const std::string& path;
+  size_t number;
+  json j;
+
+  [[noreturn]] void fail(const std::string& what) const {
+    throw InputError(path, "line " + std::to_string(number), what);
+  }
+  const json& field(const char* name, json::value_t type) const {
+    const auto it = j.find(name);
+    const bool number_ok = type == json::value_t::number_unsigned && it != j.end() && it->is_number_unsigned();
+    if (it == j.end() || (it->type() != type && !number_ok))
+      fail(std::string("'") + name + "' is missing or not " +
+           (type == json::value_t::string ? "a string" : type == json::value_t::array ? "an array" : "a whole number"));
+    return *it;
+  }
+  size_t count(const char* name) const { return field(name, json::value_t::number_unsigned).get<size_t>(); }
+  std::string text(const char* name) const { return field(name, json::value_t::string).get<std::string>(); }
+};
+
+FarmTask read_task(const ManifestLine& l, const fs::path& dir, size_t index) {
+  FarmTask t;
+  t.index = l.count("task");
+  if (t.index != index) l.fail("task " + std::to_string(t.index) + " where task " + std::to_string(index) + " belongs");
+  t.input = l.text("input");
+  t.animation = l.text("animation");
+  t.first = l.count("first");
+  t.last = l.count("last");
+  if (t.first > t.last) l.fail("'first' is after 'last'");
+  const fs::path folder = l.text("folder");
+  if (folder.empty()) l.fail("'folder' is empty");
+  t.folder = (folder.is_absolute() ? folder : dir / folder).lexically_normal().string();
+  return t;
+}
+
+}  // namespace
+
+FarmPlan read_manifest(const std::string& given) {
+  std::error_code ec;
+  const std::string path = fs::is_directory(given, ec) ? (fs::path(given) / kManifestFileName).string() : given;
+  const std::string text = read_file(path);
+  const fs::path dir = fs::absolute(path).parent_path();
+  FarmPlan plan{path, {}, "", {}};
+  size_t number = 0, declared = 0, from = 0;
+  while (from < text.size()) {
+    size_t to = text.find('\n', from);
+    if (to == std::string::npos) to = text.size();
+    ManifestLine l{path, ++number, json::parse(text.substr(from, to - from), nullptr, false)};
+    from = to + 1;
+    if (l.j.is_discarded() || !l.j.is_object()) l.fail("not a JSON object (a plan.jsonl line)");
+    if (number > 1) {
+      if (plan.tasks.size() == declared) l.fail("more tasks than the " + std::to_string(declared) + " the header declares");
+      plan.tasks.push_back(read_task(l, dir, plan.tasks.size()));
+      continue;
+    }
+    if (!l.j.contains("volskin_plan") || l.j["volskin_plan"] != 1) l.fail("not a volskin plan (no \"volskin_plan\":1)");
+    declared = l.count("tasks");
+    plan.format = l.text("format");
+    for (const json& a : l.field("bake_args", json::value_t::array)) {
+      if (!a.is_string()) l.fail("'bake_args' holds a value that is not a string");
+      plan.bake_args.push_back(a.get<std::string>());
+    }
+  }
+  if (number == 0) throw InputError(path, "", "empty file: not a volskin plan");
+  if (plan.tasks.size() != declared)
+    throw InputError(path, "line " + std::to_string(number), "the header declares " + std::to_string(declared) +
+                                                               " tasks, the file holds " + std::to_string(plan.tasks.size()));
+  return plan;
+}
+
+bool task_done(const FarmTask& t) {
+  std::error_code ec;
+  return fs::is_regular_file(fs::path(t.chunk()) / kReportFileName, ec);
+}
+
+BakeSummary bake_task(const Character& ch, const BakeOptions& options, const FarmTask& t, const ProgressFn& progress) {
+  BakeOptions o = options;
+  o.frames.clear();
+  o.first_frame = t.first, o.last_frame = t.last, o.start_time = o.end_time = NAN;
+  o.animation = t.animation;
+  o.force = false;
+  const fs::path chunk = t.chunk(), parent = chunk.parent_path();
+  const std::string suffix = chunk.filename().string() + "-" + std::to_string(::getpid());
+  const fs::path tmp = parent / (".tmp-" + suffix), old = parent / (".old-" + suffix);
+  std::error_code ec;
+  fs::create_directories(parent, ec);
+  if (ec) throw OutputError(parent.string() + ": cannot create the chunks' folder: " + ec.message());
+  fs::remove_all(tmp, ec);
+  o.output_dir = tmp.string();
+  BakeSummary s;
+  try {
+    s = bake(ch, o, progress);
+  } catch (...) {
+    fs::remove_all(tmp, ec);
+    throw;
+  }
+  // An earlier chunk (a retry) is moved aside first: rename() cannot replace a folder that is not empty.
+  if (fs::exists(chunk, ec)) fs::rename(chunk, old, ec);
+  fs::rename(tmp, chunk, ec);
+  if (ec) throw OutputError(chunk.string() + ": cannot rename the finished chunk into place: " + ec.message());
+  fs::remove_all(old, ec);
+  s.output = chunk.string();
+  s.report_path = (chunk / kReportFileName).string();
+  return s;
+}
+
+}  // namespace volskin
