@@ -29,6 +29,7 @@ add_executable(volskin_tests
   bake/diff_rig_test.cpp
   bake/bake_warnings_test.cpp
   bake/frame_pool_test.cpp
+  bake/farm_test.cpp
   bake/frame_selection_test.cpp
   bake/hardening_test.cpp
   cli/cli_test.cpp
@@ -36,6 +37,7 @@ add_executable(volskin_tests
   cli/cli_everyday_test.cpp
   cli/cli_hardening_test.cpp
   cli/cli_vat_test.cpp
+  cli/cli_farm_test.cpp
 )
 # White-box tests: the library's private headers and dependencies too.
 target_include_directories(volskin_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/lib/volskin)
