@@ -71,3 +71,9 @@ set_tests_properties(render_compare PROPERTIES SKIP_REGULAR_EXPRESSION "SKIPPED:
 # filter that matches nothing (the case would silently not run).
 add_test(NAME test_names_are_ctest_safe
          COMMAND sh -c "! '$<TARGET_FILE:volskin_tests>' --list-test-cases --no-version | grep -n ';'")
+
+# A farm bake on a real single-node Slurm cluster (scripts/test_slurm.sh): the
+# merged chunks must be the one-machine bake byte for byte. Skipped (exit 77,
+# reason printed) where slurm-wlm and munge cannot be installed or started.
+add_test(NAME slurm_farm_bake COMMAND bash "${PROJECT_SOURCE_DIR}/scripts/test_slurm.sh" "$<TARGET_FILE:volskin_cli>")
+set_tests_properties(slurm_farm_bake PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600)
