@@ -35,11 +35,8 @@ std::vector<std::string> task_args(const CLI::App& plan) {
     if (opt->get_positional() || opt->count() == 0 || opt->get_lnames().empty()) continue;
     const std::string name = "--" + opt->get_lnames().front();
     if (planned.count(name)) continue;
-    if (opt->get_type_size_max() == 0) {  // a flag, given count() times
-      for (size_t i = 0; i < opt->count(); ++i) args.push_back(name);
-      continue;
-    }
-    for (const std::string& value : opt->results()) args.insert(args.end(), {name, value});
+    // --name=value for options and flags alike (a flag's results are "true"s).
+    for (const std::string& value : opt->results()) args.push_back(name + "=" + value);
   }
   return args;
 }

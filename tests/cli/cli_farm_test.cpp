@@ -45,7 +45,7 @@ void run_tasks(const std::string& farm, size_t tasks) {
 
 TEST_CASE("farm CLI: the plan's manifest lists tasks that cover every frame once") {
   const std::string farm = test::scratch_dir("farm_plan");
-  const size_t tasks = plan(elbow() + " " + arm(), farm, 7, "--fps 24 --correction axis");
+  const size_t tasks = plan(elbow() + " " + arm(), farm, 7, "--fps 24 --correction axis --strict");
   const std::string text = volskin::read_file(farm + "/plan.jsonl");
   std::vector<nlohmann::json> lines;
   for (size_t from = 0; from < text.size(); from = text.find('\n', from) + 1)
@@ -53,7 +53,7 @@ TEST_CASE("farm CLI: the plan's manifest lists tasks that cover every frame once
   REQUIRE(lines.size() == tasks + 1);
   CHECK(lines[0]["volskin_plan"] == 1);
   CHECK(lines[0]["tasks"] == tasks);
-  CHECK(lines[0]["bake_args"] == nlohmann::json::array({"--fps", "24", "--correction", "axis"}));
+  CHECK(lines[0]["bake_args"] == nlohmann::json::array({"--fps=24", "--correction=axis", "--strict=true"}));
   std::map<std::string, std::vector<size_t>> frames;  // folder -> frames planned
   for (size_t i = 1; i < lines.size(); ++i) {
     const nlohmann::json& t = lines[i];
@@ -68,6 +68,13 @@ TEST_CASE("farm CLI: the plan's manifest lists tasks that cover every frame once
     for (size_t i = 0; i < ks.size(); ++i) CHECK(ks[i] == i);  // 0..K, each once, in order
   CHECK(frames["elbow"].size() == 25);  // elbow's 1 s clip at 24 fps
   std::string out;
+  const std::string listed = test::scratch_dir("farm_plan_list");
+  REQUIRE(plan(elbow(), listed, 4, "--fps 24 --frames 1-3,10-20") == 4);
+  const std::string list_text = volskin::read_file(listed + "/plan.jsonl");
+  for (const char* range : {"\"first\":1,", "\"last\":3,", "\"first\":10,", "\"last\":13,", "\"first\":18,", "\"last\":20,"})
+    CHECK_MESSAGE(list_text.find(range) != std::string::npos, range);
+  CHECK(test::run_cli("plan " + elbow() + " -o " + q(listed + "_past") + " --chunk 4 --frames 1-3,99", &out) == 2);
+  CHECK(out.find("frame 99 is past the end of 'bend'") != std::string::npos);
   CHECK(test::run_cli("plan " + elbow() + " -o " + q(farm) + " --chunk 7", &out) == 2);  // a plan is there
   CHECK(out.find("a plan is there already") != std::string::npos);
 }
@@ -148,7 +155,7 @@ TEST_CASE("farm CLI: a bad manifest or task is exit 2 naming the file and line; 
   volskin::write_file_atomic(farm + "/bad.jsonl", text.substr(0, text.rfind('\n', text.size() - 2) + 1) + "{oops\n");
   CHECK(test::run_cli("bake --task 0 " + q(farm + "/bad.jsonl"), &out) == 2);
   CHECK(out.find("bad.jsonl: line 4: not a JSON object") != std::string::npos);
-  text.replace(text.find("\"24\""), 4, "\"x\"");
+  text.replace(text.find("--fps=24"), 8, "--fps=x");
   volskin::write_file_atomic(farm + "/badargs.jsonl", text);
   CHECK(test::run_cli("bake --task 0 " + q(farm + "/badargs.jsonl"), &out) == 2);
   CHECK(out.find("badargs.jsonl: line 1: bake_args") != std::string::npos);
