@@ -57,7 +57,7 @@ TEST_CASE("farm: joined chunks keep fast+cgal only where a one-machine bake has 
   CHECK(keep_whole_bake_checks(rows) == std::vector<size_t>{0, 5});
 }
 
-TEST_CASE("farm: a manifest is read back as written; a bad line is named") {
+TEST_CASE("farm: a manifest is read back as written, a bad line is named") {
   const std::string dir = test::scratch_dir("farm_manifest");
   FarmPlan plan{dir + "/plan.jsonl", {"--fps", "24"}, "obj", {}};
   plan.tasks.push_back({0, "/in/a.gltf", "walk", 0, 9, dir + "/a"});

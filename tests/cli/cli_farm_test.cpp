@@ -123,7 +123,7 @@ TEST_CASE("farm CLI: merge refuses a missing and a duplicated frame, naming it, 
   CHECK(test::run_cli("merge " + q(farm), &out) == 0);
 }
 
-TEST_CASE("farm CLI: --skip-existing skips a finished chunk; a retried task replaces it whole") {
+TEST_CASE("farm CLI: --skip-existing skips a finished chunk, a retried task replaces it whole") {
   const std::string farm = test::scratch_dir("farm_retry");
   plan(elbow(), farm, 10, "--fps 24");
   const std::string manifest = q(farm + "/plan.jsonl");
@@ -144,7 +144,7 @@ TEST_CASE("farm CLI: --skip-existing skips a finished chunk; a retried task repl
     CHECK(e.path().filename().string()[0] != '.');
 }
 
-TEST_CASE("farm CLI: a bad manifest or task is exit 2 naming the file and line; cannot write is 75") {
+TEST_CASE("farm CLI: a bad manifest or task is exit 2 naming the file and line, cannot write is 75") {
   const std::string farm = test::scratch_dir("farm_bad");
   const size_t tasks = plan(elbow(), farm, 10, "--fps 24");
   const std::string manifest = farm + "/plan.jsonl";
@@ -170,7 +170,7 @@ TEST_CASE("farm CLI: a bad manifest or task is exit 2 naming the file and line; 
   CHECK(test::run_cli("bake " + elbow() + " -o " + q(test::scratch_dir("farm_bad_x")) + " --skip-existing", &out) == 2);
 }
 
-TEST_CASE("farm CLI: --frames takes a farm's list; its frames are the whole bake's") {
+TEST_CASE("farm CLI: --frames takes a farm list, its frames are the whole bake's") {
   const std::string list = test::scratch_dir("farm_list"), one = test::scratch_dir("farm_list_whole");
   std::string out;
   REQUIRE(test::run_cli("bake -q " + elbow() + " --fps 24 -o " + q(one), &out) == 0);
@@ -201,5 +201,29 @@ TEST_CASE("farm CLI: --frames takes a farm's list; its frames are the whole bake
   CHECK(tree(test::scratch_path("farm_list_range")).size() == 6);  // one run: a range, no chunks left
   CHECK(test::run_cli("bake -q " + elbow() + " --fps 24 --frames 1,3 --format vat -o " + q(test::scratch_dir("farm_list_vat")), &out) == 2);
   CHECK(test::run_cli("bake -q " + elbow() + " --fps 24 --frames 1,30 -o " + q(test::scratch_dir("farm_list_past")), &out) == 2);
+  CHECK(out.find("frame 30 is past the end of 'bend'") != std::string::npos);
   CHECK(!fs::exists(test::scratch_path("farm_list_past") + "/chunks"));
+}
+
+TEST_CASE("farm CLI: a textured character's OBJ materials and every clip merge as one bake writes them") {
+  if (!test::shared_assets_available("farm CLI with CesiumMan and Fox")) return;
+  const std::string farm = test::scratch_dir("farm_assets"), one = test::scratch_dir("farm_assets_one");
+  const std::string inputs = q(test::asset("CesiumMan/glTF-Binary/CesiumMan.glb")) + " " +
+                             q(test::asset("Fox/glTF-Binary/Fox.glb"));
+  const std::string opts = "--animation all --frames 0-4 --oracle off --fps 10";
+  run_tasks(farm, plan(inputs, farm, 2, opts));
+  std::string out;
+  REQUIRE(test::run_cli("merge " + q(farm), &out) == 0);
+  REQUIRE(test::run_cli("bake -q " + inputs + " -o " + q(one) + " --animation all --frames 0:4 --oracle off --fps 10", &out) == 0);
+  const auto merged = tree(farm), whole = tree(one);
+  size_t textures = 0, compared = 0;
+  for (const auto& [name, bytes] : whole) {
+    CAPTURE(name);
+    textures += name.find("texture_") != std::string::npos;
+    REQUIRE(merged.count(name));
+    CHECK(merged.at(name) == bytes);
+    ++compared;
+  }
+  CHECK(textures > 0);  // CesiumMan's base colour image, beside materials.mtl
+  CHECK(merged.size() == compared + 1);  // and plan.jsonl
 }

@@ -12,6 +12,7 @@
 #include "output/bake_folder.h"
 #include "volskin/errors.h"
 #include "volskin/farm.h"
+#include "volskin/pose.h"
 
 namespace fs = std::filesystem;
 
@@ -126,6 +127,8 @@ BakeSummary bake_frame_list(const Character& ch, const BakeOptions& options, con
     o.first_frame = runs[0].first, o.last_frame = runs[0].last;
     return bake(ch, o, progress);
   }
+  const Clip* clip = find_clip(ch, options.animation);
+  check_frames_in_grid(ch, clip, options.frames, sample_times(ch, clip, options).size());
   const std::unique_ptr<OutputDirLock> lock = prepare_output_dir(options.output_dir, options.force);
   const fs::path chunks = fs::path(options.output_dir) / kChunksFolderName;
   BakeSummary all;

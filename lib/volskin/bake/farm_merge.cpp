@@ -63,7 +63,7 @@ std::vector<Chunk> read_chunks(const fs::path& chunks) {
   std::vector<fs::path> dirs;
   std::error_code ec;
   for (const auto& e : fs::directory_iterator(chunks, ec))
-    if (e.is_directory() && e.path().filename().string()[0] != '.') dirs.push_back(e.path());
+    if (std::error_code is; e.is_directory(is) && e.path().filename().string()[0] != '.') dirs.push_back(e.path());
   if (ec) throw InputError(chunks.string(), "", "cannot read folder: " + ec.message());
   std::sort(dirs.begin(), dirs.end());
   std::vector<Chunk> parts;
@@ -133,9 +133,9 @@ void merge_chunks(const std::string& folder, const std::vector<size_t>& expected
   // the report last: a folder with its volume.csv is merged.
   for (const Chunk& c : parts)
     for (const auto& [k, path] : c.files) move_file(path, fs::path(folder) / fs::path(path).filename());
-  for (const auto& e : fs::directory_iterator(parts[0].dir)) {
+  for (const auto& e : fs::directory_iterator(parts[0].dir, ec)) {
     const std::string name = e.path().filename().string();
-    if (name != kReportFileName && name != kLockFileName && !fs::exists(fs::path(folder) / name))
+    if (name != kReportFileName && name != kLockFileName && !fs::exists(fs::path(folder) / name, ec))
       move_file(e.path(), fs::path(folder) / name);
   }
   write_file_atomic((fs::path(folder) / kReportFileName).string(), text);

@@ -48,10 +48,7 @@ std::vector<size_t> planned_frames(const Character& ch, const Clip* clip, const 
     for (size_t k = r.first; k <= r.last; ++k) frames.push_back(k);
     return frames;
   }
-  for (size_t k : o.frames)
-    if (k >= grid.size())
-      throw OptionError("frames", "frame " + std::to_string(k) + " is past the end of '" + (clip ? clip->name : "") +
-                                      "' in " + ch.source + " (frames 0-" + std::to_string(grid.size() - 1) + ")");
+  check_frames_in_grid(ch, clip, o.frames, grid.size());
   return o.frames;
 }
 
@@ -235,9 +232,15 @@ BakeSummary bake_task(const Character& ch, const BakeOptions& options, const Far
     throw;
   }
   // An earlier chunk (a retry) is moved aside first: rename() cannot replace a folder that is not empty.
-  if (fs::exists(chunk, ec)) fs::rename(chunk, old, ec);
-  fs::rename(tmp, chunk, ec);
-  if (ec) throw OutputError(chunk.string() + ": cannot rename the finished chunk into place: " + ec.message());
+  const bool earlier = fs::exists(chunk, ec);
+  if (earlier) fs::rename(chunk, old, ec);
+  if (!ec) fs::rename(tmp, chunk, ec);
+  if (ec) {
+    const std::string why = ec.message();
+    if (earlier && !fs::exists(chunk, ec)) fs::rename(old, chunk, ec);  // the earlier chunk back
+    fs::remove_all(tmp, ec);
+    throw OutputError(chunk.string() + ": cannot rename the finished chunk into place: " + why);
+  }
   fs::remove_all(old, ec);
   s.output = chunk.string();
   s.report_path = (chunk / kReportFileName).string();

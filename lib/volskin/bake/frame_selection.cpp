@@ -54,6 +54,13 @@ std::vector<size_t> keep_whole_bake_checks(std::vector<FrameRow>& rows) {
   return kept;
 }
 
+void check_frames_in_grid(const Character& ch, const Clip* clip, const std::vector<size_t>& frames, size_t grid_size) {
+  for (size_t k : frames)
+    if (k >= grid_size)
+      throw OptionError("frames", "frame " + std::to_string(k) + " is past the end of '" + (clip ? clip->name : "") +
+                                      "' in " + ch.source + " (frames 0-" + std::to_string(grid_size - 1) + ")");
+}
+
 void check_frame_list(const BakeOptions& opt, bool range_selected) {
   if (range_selected) throw OptionError("frames", "give the frames as a list or as a range, not both");
   for (size_t i = 1; i < opt.frames.size(); ++i)

@@ -36,6 +36,10 @@ std::vector<size_t> frames_to_check(const std::vector<FrameRow>& rows);
 /// the indices of the rows left fast+cgal.
 std::vector<size_t> keep_whole_bake_checks(std::vector<FrameRow>& rows);
 
+/// Throws OptionError("frames") naming the first of `frames` past the end of
+/// the clip's grid of `grid_size` frames, the clip and the file.
+void check_frames_in_grid(const Character& ch, const Clip* clip, const std::vector<size_t>& frames, size_t grid_size);
+
 /// BakeOptions::frames checked (validate()): increasing, not with a range
 /// (`range_selected`) or vat output; beyond one run, not with rig output, a
 /// report path or without an output folder. Throws OptionError("frames").
