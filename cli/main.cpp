@@ -18,6 +18,9 @@ std::atomic<bool> g_cancel{false};
 // frames), so every frame file left is complete. Any other time a signal ends
 // the process at once, with the same exit code.
 std::atomic<bool> g_bake_stops_itself{false};
+// The exit code of a signal that ends the process at once: 75 (worth
+// retrying) for `bake --task`, which a farm runs; 130 otherwise.
+std::atomic<int> g_signal_exit{130};
 
 extern "C" void on_signal(int) {
   g_cancel = true;
@@ -25,7 +28,7 @@ extern "C" void on_signal(int) {
   static const char message[] = "\nvolskin: interrupted\n";
   ssize_t ignored = ::write(STDERR_FILENO, message, sizeof message - 1);
   (void)ignored;
-  ::_exit(130);
+  ::_exit(g_signal_exit.load());
 }
 
 // Installed before main() (after the libraries' own initialisers), so that
@@ -75,6 +78,8 @@ int run(int argc, char** argv) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  for (int i = 2; i < argc && std::string(argv[1]) == "bake"; ++i)
+    if (std::string(argv[i]).rfind("--task", 0) == 0) g_signal_exit = 75;
   // For `diff`, 1 means "differs" (as diff(1)): any failure is trouble, 2.
   const bool diffing = argc > 1 && std::string(argv[1]) == "diff";
   try {

@@ -227,3 +227,16 @@ TEST_CASE("farm CLI: a textured character's OBJ materials and every clip merge a
   CHECK(textures > 0);  // CesiumMan's base colour image, beside materials.mtl
   CHECK(merged.size() == compared + 1);  // and plan.jsonl
 }
+
+TEST_CASE("farm CLI: a task ended by SIGTERM exits 75 and leaves no chunk") {
+  if (!test::shared_assets_available("farm CLI SIGTERM")) return;
+  const std::string farm = test::scratch_dir("farm_sigterm");
+  // Long enough to be running when the signal comes: CGAL on every frame, one thread.
+  plan(q(test::asset("CesiumMan/glTF-Binary/CesiumMan.glb")), farm, 1000, "--oracle cgal --fps 300 --threads 1");
+  std::string out;
+  const int rc = test::run_cli("bake -q --task 0 " + q(farm) + " 2>&1 & pid=$!; sleep 1; kill -TERM $pid; wait $pid", &out);
+  CHECK_MESSAGE(rc == 75, out);
+  CHECK(out.find("worth retrying") != std::string::npos);
+  const fs::path chunks = fs::path(farm) / "CesiumMan" / "chunks";
+  CHECK((!fs::exists(chunks) || fs::is_empty(chunks)));
+}
