@@ -13,6 +13,7 @@
 #include "bake_output.h"
 #include "volskin/bake.h"
 #include "volskin/diff.h"
+#include "volskin/farm.h"
 
 namespace cli {
 
@@ -35,6 +36,10 @@ void add_options(CLI::App* app, BakeArgs& a);
 
 /// a.options from the parsed names (--format obj -> OutputFormat::Obj, --frames).
 void to_options(BakeArgs& a);
+
+/// The plan's bake arguments parsed as `volskin bake` would, for task `t`.
+/// Throws InputError naming the manifest's line 1 when they do not parse.
+volskin::BakeOptions task_options(const volskin::FarmPlan& plan, const volskin::FarmTask& t);
 
 /// `volskin bake --task I MANIFEST`: task I of the plan with the plan's bake
 /// options. Exit 0 done (or skipped with --skip-existing), 2 bad manifest or

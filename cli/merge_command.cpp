@@ -3,6 +3,7 @@
 #include <cstdio>
 #include <memory>
 
+#include "bake_args.h"
 #include "commands.h"
 #include "volskin/farm.h"
 
@@ -13,7 +14,7 @@ Command add_merge(CLI::App& app) {
   CLI::App* merge = app.add_subcommand("merge", "Join the chunks of a farm plan (volskin plan) into its bake folders");
   merge->add_option("PLAN", *plan, "The plan's folder (the -o of volskin plan) or its plan.jsonl")->required();
   return [plan] {
-    const std::vector<std::string> merged = volskin::merge_farm(*plan);
+    const std::vector<std::string> merged = volskin::merge_farm(*plan, task_options);
     for (const std::string& folder : merged) std::printf("merged %s\n", folder.c_str());
     if (merged.empty()) std::printf("nothing to merge: every bake folder of %s is merged\n", plan->c_str());
     return 0;

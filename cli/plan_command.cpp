@@ -51,7 +51,8 @@ int run_plan(PlanArgs& a, const CLI::App& plan) {
   return 0;
 }
 
-// The plan's bake arguments parsed as `volskin bake` would, for task `t`.
+}  // namespace
+
 volskin::BakeOptions task_options(const volskin::FarmPlan& plan, const volskin::FarmTask& t) {
   BakeArgs b;
   CLI::App app;
@@ -67,6 +68,8 @@ volskin::BakeOptions task_options(const volskin::FarmPlan& plan, const volskin::
   to_options(b);
   return b.options;
 }
+
+namespace {
 
 int bake_one_task(const BakeArgs& a, const std::atomic<bool>& cancel) {
   if (a.inputs.size() != 1) throw volskin::OptionError("task", "takes one plan: volskin bake --task I MANIFEST");

@@ -79,6 +79,7 @@ add_library(volskin STATIC
   volskin/bake/farm_frames.cpp
   volskin/bake/farm_merge.cpp
   volskin/bake/farm_plan.cpp
+  volskin/bake/farm_rig.cpp
   volskin/bake/frame_selection.cpp
   volskin/bake/frame_pool.cpp
   volskin/bake/info.cpp

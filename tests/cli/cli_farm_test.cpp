@@ -79,8 +79,8 @@ TEST_CASE("farm CLI: the plan's manifest lists tasks that cover every frame once
   CHECK(out.find("a plan is there already") != std::string::npos);
 }
 
-TEST_CASE("farm CLI: plan + every task + merge is the one-machine bake, byte for byte") {
-  for (const char* format : {"obj", "glb"}) {
+TEST_CASE("farm CLI: plan + every task + merge is the one-machine bake, byte for byte (obj, glb, rig)") {
+  for (const char* format : {"obj", "glb", "rig"}) {
     CAPTURE(format);
     const std::string farm = test::scratch_dir(std::string("farm_whole_") + format);
     const std::string one = test::scratch_dir(std::string("farm_one_") + format);
@@ -164,8 +164,10 @@ TEST_CASE("farm CLI: a bad manifest or task is exit 2 naming the file and line, 
   volskin::write_file_atomic(farm + "/elbow/chunks", "in the way");
   CHECK(test::run_cli("bake --task 0 " + q(manifest), &out) == 75);
   CHECK(out.find("worth retrying") != std::string::npos);
-  CHECK(test::run_cli("plan " + elbow() + " -o " + q(test::scratch_dir("farm_bad_rig")) + " --chunk 5 --format rig", &out) == 2);
-  CHECK(out.find("--format: rig and vat output") != std::string::npos);
+  CHECK(test::run_cli("plan " + elbow() + " -o " + q(test::scratch_dir("farm_bad_vat")) + " --chunk 5 --format vat", &out) == 2);
+  CHECK(out.find("--format: vat output is made from every frame") != std::string::npos);
+  CHECK(test::run_cli("plan " + elbow() + " -o " + q(test::scratch_dir("farm_bad_rig")) + " --chunk 5 --format rig --frames 1,3", &out) == 2);
+  CHECK(out.find("a rig holds the frames of one range") != std::string::npos);
   CHECK(test::run_cli("plan " + elbow() + " -o " + q(test::scratch_dir("farm_bad_zero")) + " --chunk 0", &out) == 2);
   CHECK(test::run_cli("bake " + elbow() + " -o " + q(test::scratch_dir("farm_bad_x")) + " --skip-existing", &out) == 2);
 }
@@ -226,6 +228,23 @@ TEST_CASE("farm CLI: a textured character's OBJ materials and every clip merge a
   }
   CHECK(textures > 0);  // CesiumMan's base colour image, beside materials.mtl
   CHECK(merged.size() == compared + 1);  // and plan.jsonl
+
+  // A rig of a selection of every clip, dense targets, only the baked clip kept: assembled at the merge.
+  const std::string rig = test::scratch_dir("farm_assets_rig"), rig_one = test::scratch_dir("farm_assets_rig_one");
+  const std::string rig_opts = "--animation all --oracle off --fps 10 --format rig --rig-targets dense --rig-clips baked";
+  run_tasks(rig, plan(inputs, rig, 2, rig_opts + " --frames 2-6"));
+  REQUIRE(test::run_cli("merge " + q(rig), &out) == 0);
+  REQUIRE(test::run_cli("bake -q " + inputs + " -o " + q(rig_one) + " " + rig_opts + " --frames 2:6", &out) == 0);
+  const auto rig_merged = tree(rig), rig_whole = tree(rig_one);
+  for (const auto& [name, bytes] : rig_whole) {
+    CAPTURE(name);
+    REQUIRE(rig_merged.count(name));
+    CHECK(rig_merged.at(name) == bytes);
+  }
+  CHECK(rig_merged.size() == rig_whole.size() + 1);
+  size_t rigs = 0;
+  for (const auto& [name, bytes] : rig_whole) rigs += name.size() > 4 && name.substr(name.size() - 4) == ".glb";
+  CHECK(rigs == 4);  // CesiumMan's clip and the Fox's three
 }
 
 TEST_CASE("farm CLI: a task ended by SIGTERM exits 75 and leaves no chunk") {

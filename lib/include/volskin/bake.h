@@ -8,6 +8,7 @@
 #include <cmath>
 #include <cstdint>
 #include <functional>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -63,6 +64,9 @@ struct BakeOptions {
   // parse_frame_spec in farm.h) instead of the above: its contiguous runs are
   // baked one after the other and merged (farm.h, bake_frame_list).
   std::vector<size_t> frames;
+  // The sink for the frames instead of the format's own (make_frame_sink); the
+  // farm's rig tasks write per-frame deltas through it (farm.h).
+  std::function<std::unique_ptr<FrameSink>(const SinkSpec&)> make_sink;
   bool rig_baked_clip_only = false;  // rig: keep only the corrected animation (else every animation)
   // Called once, after the set-up and before the first frame, with the
   // summary so far (clip, frames, the rest-time warnings, the verdict): lets a

@@ -376,7 +376,7 @@ BakeSummary bake(const Character& ch, const BakeOptions& opt, const ProgressFn& 
   spec.vat = opt.vat;
   spec.topology = &topo;
   spec.fps = opt.fps;
-  const std::unique_ptr<FrameSink> sink = make_frame_sink(spec);
+  const std::unique_ptr<FrameSink> sink = opt.make_sink ? opt.make_sink(spec) : make_frame_sink(spec);
   check_output_limit(ch, *sink, opt, times.size());
   const size_t setup_warnings = sink->warnings().size();
   for (const std::string& w : sink->warnings()) summary.warnings.push_back(w);

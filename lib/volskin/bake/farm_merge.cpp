@@ -3,13 +3,16 @@
 #include <algorithm>
 #include <filesystem>
 #include <map>
+#include <stdexcept>
 
+#include "bake/farm_rig.h"
 #include "bake/frame_selection.h"
 #include "core/file_util.h"
 #include "core/frame_list.h"
 #include "output/bake_folder.h"
 #include "volskin/errors.h"
 #include "volskin/farm.h"
+#include "volskin/gltf.h"
 
 namespace fs = std::filesystem;
 
@@ -48,7 +51,7 @@ Chunk read_chunk(const fs::path& dir) {
   c.header = lines.front();
   c.lines.assign(lines.begin() + 1, lines.end());
   if (c.lines.size() != c.rows.size()) throw InputError(c.csv, "", "blank lines among the rows: not a chunk's report");
-  c.files = list_frame_files(dir.string(), {".obj", ".glb"});
+  c.files = list_frame_files(dir.string(), {".obj", ".glb", ".rigdelta"});
   for (const auto& [k, path] : c.files)
     if (std::none_of(c.rows.begin(), c.rows.end(), [k = k](const FrameRow& r) { return r.frame == k; }))
       throw InputError(path, "", "frame " + std::to_string(k) + " has no row in the chunk's volume.csv");
@@ -143,24 +146,42 @@ void merge_chunks(const std::string& folder, const std::vector<size_t>& expected
   if (ec) throw OutputError(chunks.string() + ": cannot remove the merged chunks: " + ec.message());
 }
 
-std::vector<std::string> merge_farm(const std::string& path) {
+namespace {
+
+// A rig folder's rig, from the deltas its tasks wrote (the frames one range).
+void finish_rig(const FarmPlan& plan, const FarmTask& t, const std::vector<size_t>& frames, const TaskOptionsFn& options) {
+  if (!options) throw std::invalid_argument("merge_farm: a rig plan needs the tasks' options");
+  if (frame_runs(frames).size() != 1)
+    throw InputError(plan.manifest, "", t.folder + ": a rig's frames must be one range, the plan lists " + frame_list(frames));
+  BakeOptions o = options(plan, t);
+  o.animation = t.animation;
+  assemble_rig(t.folder, load_character(t.input), o, frames.front(), frames.back());
+}
+
+}  // namespace
+
+std::vector<std::string> merge_farm(const std::string& path, const TaskOptionsFn& options) {
   const FarmPlan plan = read_manifest(path);
-  std::vector<std::string> folders;
+  std::vector<const FarmTask*> folders;  // the first task of each folder
   std::map<std::string, std::vector<size_t>> expected;
   for (const FarmTask& t : plan.tasks) {
-    if (!expected.count(t.folder)) folders.push_back(t.folder);
+    if (!expected.count(t.folder)) folders.push_back(&t);
     for (size_t k = t.first; k <= t.last; ++k) expected[t.folder].push_back(k);
   }
   std::vector<std::string> merged;
-  for (const std::string& folder : folders) {
+  for (const FarmTask* t : folders) {
+    const std::string& folder = t->folder;
     std::vector<size_t>& frames = expected[folder];
     std::sort(frames.begin(), frames.end());
     std::error_code ec;
     const bool has_chunks = fs::is_directory(fs::path(folder) / kChunksFolderName, ec);
-    if (!has_chunks && fs::exists(fs::path(folder) / kReportFileName, ec)) continue;  // merged before
+    const bool rig = plan.format == "rig";
+    if (!has_chunks && fs::exists(fs::path(folder) / kReportFileName, ec) && !(rig && has_rig_deltas(folder)))
+      continue;  // merged before
     if (!fs::is_directory(folder, ec)) merge_chunks(folder, frames);  // names the missing frames
     const OutputDirLock lock(folder);
-    merge_chunks(folder, frames);
+    if (has_chunks || !rig) merge_chunks(folder, frames);
+    if (rig) finish_rig(plan, *t, frames, options);
     merged.push_back(folder);
   }
   return merged;

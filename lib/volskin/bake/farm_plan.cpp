@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <memory>
 
+#include "bake/farm_rig.h"
 #include "bake/frame_selection.h"
 #include "core/file_util.h"
 #include "output/bake_folder.h"
@@ -30,9 +31,9 @@ namespace {
 void check_plan_options(const BakeOptions& o, size_t chunk) {
   validate(o);
   if (chunk == 0) throw OptionError("chunk", "must be at least 1 frame");
-  if (o.format == OutputFormat::Rig || o.format == OutputFormat::Vat)
-    throw OptionError("format", "rig and vat output are made from every frame in one bake: a farm plan takes obj, glb "
-                                "or none (bake rig and vat on one machine)");
+  if (o.format == OutputFormat::Vat)
+    throw OptionError("format", "vat output is made from every frame in one bake: a farm plan takes obj, glb, rig or "
+                                "none (bake vat on one machine)");
   if (!o.report_path.empty() || !o.component_report_path.empty())
     throw OptionError("report", "a plan writes each volume.csv into its bake folder: leave --report and "
                                 "--report-components out");
@@ -216,6 +217,7 @@ BakeSummary bake_task(const Character& ch, const BakeOptions& options, const Far
   o.first_frame = t.first, o.last_frame = t.last, o.start_time = o.end_time = NAN;
   o.animation = t.animation;
   o.force = false;
+  if (o.format == OutputFormat::Rig) o.make_sink = make_rig_delta_sink;  // the rig is made at the merge
   const fs::path chunk = t.chunk(), parent = chunk.parent_path();
   const std::string suffix = chunk.filename().string() + "-" + std::to_string(::getpid());
   const fs::path tmp = parent / (".tmp-" + suffix), old = parent / (".old-" + suffix);

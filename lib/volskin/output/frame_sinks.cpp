@@ -106,11 +106,7 @@ public:
         clips_note_(rig_clips_note(*spec.character, spec.clip, spec.rig_baked_clip_only)) {}
   SinkNeeds needs() const override { return {.bind_deltas = true}; }
   void write(const FrameView& f, std::string&) override {
-    // The morph deltas are float32: one beyond its range would be written as inf.
-    for (size_t i = 0; i < size_t(vertices_) * 3; ++i)
-      if (!(std::abs(f.bind_deltas[i]) <= double(FLT_MAX)))
-        throw InputError(source_, "", "frame " + std::to_string(f.index) + ": the correction of vertex " +
-                                          std::to_string(i / 3) + " in bind space does not fit the rig's float32");
+    check_rig_deltas(source_, f.index, f.bind_deltas, vertices_);
     writer_.set_frame(f.index - first_, f.bind_deltas);
   }
   // Dense targets: 12 bytes per vertex and frame (sparse ones are smaller).
@@ -140,6 +136,14 @@ public:
 };
 
 }  // namespace
+
+void check_rig_deltas(const std::string& source, size_t frame, const double* deltas, uint32_t vertices) {
+  // The morph deltas are float32: one beyond its range would be written as inf.
+  for (size_t i = 0; i < size_t(vertices) * 3; ++i)
+    if (!(std::abs(deltas[i]) <= double(FLT_MAX)))
+      throw InputError(source, "", "frame " + std::to_string(frame) + ": the correction of vertex " +
+                                       std::to_string(i / 3) + " in bind space does not fit the rig's float32");
+}
 
 std::unique_ptr<FrameSink> make_frame_sink(const SinkSpec& spec) {
   if (spec.format != OutputFormat::None && !spec.character)

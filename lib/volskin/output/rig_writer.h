@@ -111,6 +111,10 @@ private:
   std::vector<std::string> warnings_;
 };
 
+/// Throws InputError naming `source`, the frame and the vertex when a
+/// bind-space delta (3 per vertex) does not fit the rig's float32.
+void check_rig_deltas(const std::string& source, size_t frame, const double* deltas, uint32_t vertices);
+
 /// Only the baked animation carries the correction, and a viewer plays the
 /// first one unless told otherwise: a note saying so when the rig keeps
 /// several animations (`clip` baked, of `ch`'s clips), else "".

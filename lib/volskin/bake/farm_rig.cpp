@@ -1,0 +1,83 @@
+// Rig bakes on a farm: a rig is made from every frame, so each task writes its
+// frames' bind-space deltas (frame_NNNN.rigdelta: 3 doubles per Character
+// vertex, as in memory) and the merge builds the rig from all of them with the
+// RigWriter a one-machine bake uses: the same bytes.
+#include <cstring>
+#include <filesystem>
+
+#include "bake/farm_rig.h"
+#include "bake/frame_selection.h"
+#include "core/file_util.h"
+#include "output/bake_folder.h"
+#include "output/rig_writer.h"
+#include "volskin/errors.h"
+#include "volskin/pose.h"
+
+namespace fs = std::filesystem;
+
+namespace volskin {
+namespace {
+
+class RigDeltaSink : public FrameSink {
+public:
+  explicit RigDeltaSink(const SinkSpec& spec)
+      : dir_(spec.output_dir), source_(spec.character->source), vertices_(spec.character->vertex_count()),
+        first_(spec.first_frame), frames_(spec.times.size()) {}
+  SinkNeeds needs() const override { return {.bind_deltas = true}; }
+  void write(const FrameView& f, std::string& scratch) override {
+    check_rig_deltas(source_, f.index, f.bind_deltas, vertices_);
+    scratch.assign(reinterpret_cast<const char*>(f.bind_deltas), size_t(vertices_) * 3 * sizeof(double));
+    write_file_atomic((fs::path(dir_) / frame_file_name(f.index, kRigDeltaExtension)).string(), scratch);
+  }
+  uint64_t estimated_bytes(size_t frames) const override { return uint64_t(frames) * vertices_ * 24; }
+  void discard_from(size_t first) override {
+    std::error_code ec;
+    for (size_t k = first; k < frames_; ++k)
+      fs::remove(fs::path(dir_) / frame_file_name(first_ + k, kRigDeltaExtension), ec);
+  }
+  std::string output() const override { return dir_; }
+
+private:
+  std::string dir_, source_;
+  uint32_t vertices_;
+  size_t first_, frames_;
+};
+
+}  // namespace
+
+std::unique_ptr<FrameSink> make_rig_delta_sink(const SinkSpec& spec) { return std::make_unique<RigDeltaSink>(spec); }
+
+bool has_rig_deltas(const std::string& folder) {
+  std::error_code ec;
+  return fs::is_directory(folder, ec) && !list_frame_files(folder, {".rigdelta"}).empty();
+}
+
+std::string assemble_rig(const std::string& folder, const Character& ch, const BakeOptions& o, size_t first,
+                         size_t last) {
+  const Clip* clip = find_clip(ch, o.animation);
+  const std::vector<double> grid = sample_times(ch, clip, o);
+  check_frames_in_grid(ch, clip, {last}, grid.size());
+  const std::vector<double> times(grid.begin() + long(first), grid.begin() + long(last) + 1);
+  const RigFrameSpan span{first, first > 0 ? grid[first - 1] : NAN, last + 1 < grid.size() ? grid[last + 1] : NAN,
+                          o.rig_baked_clip_only};
+  RigWriter writer(ch, clip ? int(clip - ch.clips.data()) : -1, times, span);
+  const std::map<size_t, std::string> files = list_frame_files(folder, {".rigdelta"});
+  std::vector<double> deltas(size_t(ch.vertex_count()) * 3);
+  for (size_t k = first; k <= last; ++k) {
+    const auto it = files.find(k);
+    if (it == files.end()) throw InputError(folder, "", "frame " + std::to_string(k) + "'s rig deltas are missing");
+    const std::string bytes = read_file(it->second);
+    if (bytes.size() != deltas.size() * sizeof(double))
+      throw InputError(it->second, "", "holds " + std::to_string(bytes.size()) + " bytes, not the " +
+                                           std::to_string(deltas.size() * sizeof(double)) + " of the rig's deltas");
+    std::memcpy(deltas.data(), bytes.data(), bytes.size());
+    writer.set_frame(k - first, deltas.data());
+  }
+  const std::string path = (fs::path(folder) / (fs::path(ch.source).stem().string() + ".glb")).string();
+  write_file_atomic(path, writer.finish(o.rig_storage));
+  std::error_code ec;
+  for (const auto& [k, file] : files) fs::remove(file, ec);
+  return path;
+}
+
+}  // namespace volskin

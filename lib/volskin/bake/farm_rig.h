@@ -1,0 +1,30 @@
+// Rig output on a farm (farm_rig.cpp): the tasks' per-frame deltas, and the
+// rig assembled from them at the merge.
+#pragma once
+
+#include <memory>
+#include <string>
+
+#include "volskin/bake.h"
+
+namespace volskin {
+
+/// The extension of a task's per-frame rig deltas (frame_NNNN.rigdelta).
+constexpr const char* kRigDeltaExtension = "rigdelta";
+
+/// The sink of a rig task (BakeOptions::make_sink): each frame's bind-space
+/// deltas as frame_NNNN.rigdelta in the chunk, checked as the rig checks them.
+std::unique_ptr<FrameSink> make_rig_delta_sink(const SinkSpec& spec);
+
+/// True when `folder` holds rig deltas (merged, not yet assembled).
+bool has_rig_deltas(const std::string& folder);
+
+/// The rig of frames first..last of `o`'s clip of `ch` from the .rigdelta
+/// files in `folder`, written as folder/<input stem>.glb (as a one-machine
+/// bake of those frames writes it, with o.rig_storage and
+/// o.rig_baked_clip_only); the .rigdelta files are removed. Returns its path.
+/// Throws InputError for a missing or short delta file, OutputError.
+std::string assemble_rig(const std::string& folder, const Character& ch, const BakeOptions& o, size_t first,
+                         size_t last);
+
+}  // namespace volskin
