@@ -29,6 +29,7 @@ add_executable(volskin_tests
   bake/diff_rig_test.cpp
   bake/bake_warnings_test.cpp
   bake/frame_pool_test.cpp
+  bake/farm_test.cpp
   bake/frame_selection_test.cpp
   bake/hardening_test.cpp
   cli/cli_test.cpp
@@ -36,6 +37,7 @@ add_executable(volskin_tests
   cli/cli_everyday_test.cpp
   cli/cli_hardening_test.cpp
   cli/cli_vat_test.cpp
+  cli/cli_farm_test.cpp
 )
 # White-box tests: the library's private headers and dependencies too.
 target_include_directories(volskin_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/lib/volskin)
@@ -69,3 +71,9 @@ set_tests_properties(render_compare PROPERTIES SKIP_REGULAR_EXPRESSION "SKIPPED:
 # filter that matches nothing (the case would silently not run).
 add_test(NAME test_names_are_ctest_safe
          COMMAND sh -c "! '$<TARGET_FILE:volskin_tests>' --list-test-cases --no-version | grep -n ';'")
+
+# A farm bake on a real single-node Slurm cluster (scripts/test_slurm.sh): the
+# merged chunks must be the one-machine bake byte for byte. Skipped (exit 77,
+# reason printed) where slurm-wlm and munge cannot be installed or started.
+add_test(NAME slurm_farm_bake COMMAND bash "${PROJECT_SOURCE_DIR}/scripts/test_slurm.sh" "$<TARGET_FILE:volskin_cli>")
+set_tests_properties(slurm_farm_bake PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600)
