@@ -82,6 +82,7 @@ add_library(volskin STATIC
   volskin/bake/farm_merge.cpp
   volskin/bake/farm_plan.cpp
   volskin/bake/farm_rig.cpp
+  volskin/bake/farm_vat.cpp
   volskin/bake/frame_selection.cpp
   volskin/bake/frame_pool.cpp
   volskin/bake/info.cpp

@@ -103,6 +103,60 @@ TEST_CASE("farm CLI: plan + every task + merge is the one-machine bake, byte for
   }
 }
 
+namespace {
+
+// plan + every task + merge of `inputs` (folders `names`) with `opts` against
+// a one-machine bake: every file the same bytes, and diff finds no difference.
+void check_farm_is_one_bake(const std::string& inputs, const std::vector<std::string>& names, const std::string& opts,
+                            const std::string& tag, size_t chunk) {
+  CAPTURE(opts);
+  const std::string farm = test::scratch_dir("farm_vat_" + tag), one = test::scratch_dir("farm_vat_one_" + tag);
+  run_tasks(farm, plan(inputs, farm, chunk, opts));
+  std::string out;
+  REQUIRE(test::run_cli("merge " + q(farm), &out) == 0);
+  REQUIRE(test::run_cli("bake -q " + inputs + " -o " + q(one) + " " + opts, &out) == 0);
+  for (const std::string& name : names) {
+    CAPTURE(name);
+    const std::string whole_dir = names.size() > 1 ? one + "/" + name : one;  // one input: no subfolder
+    const auto merged = tree(farm + "/" + name), whole = tree(whole_dir);
+    CHECK(whole.count("vat.json") == 1);
+    CHECK(merged.size() == whole.size());  // no chunks/, .vatframe or vat_errors.bin left
+    for (const auto& [file, bytes] : whole) {
+      CAPTURE(file);
+      REQUIRE(merged.count(file));
+      CHECK(merged.at(file) == bytes);
+    }
+    CHECK(test::run_cli("diff " + q(farm + "/" + name) + " " + q(whole_dir) +
+                            " --tolerance-position 0 --tolerance-volume 0", &out) == 0);
+  }
+  CHECK(test::run_cli("merge " + q(farm), &out) == 0);  // merged before: left as it is
+  CHECK(out.find("nothing to merge") != std::string::npos);
+}
+
+}  // namespace
+
+TEST_CASE("farm CLI: plan + every task + merge is the one-machine bake, byte for byte (vat)") {
+  const std::string inputs = elbow() + " " + arm();
+  check_farm_is_one_bake(inputs, {"elbow", "arm"}, "--fps 24 --format vat", "default", 6);
+  check_farm_is_one_bake(inputs, {"elbow", "arm"}, "--fps 24 --format vat --vat-precision float --vat-normals none",
+                         "float", 7);
+  // A chunk without its errors file (not a vat task's) is refused, naming it; nothing is moved.
+  const std::string farm = test::scratch_dir("farm_vat_refused");
+  run_tasks(farm, plan(elbow(), farm, 10, "--fps 24 --format vat"));
+  const fs::path chunk = fs::path(farm) / "elbow" / "chunks" / "0010-0019";
+  fs::remove(chunk / "vat_errors.bin");
+  std::string out;
+  CHECK(test::run_cli("merge " + q(farm), &out) == 2);
+  CHECK(out.find("0010-0019/vat_errors.bin: missing") != std::string::npos);
+  CHECK(fs::exists(chunk / "frame_0010.vatframe"));
+  CHECK(!fs::exists(fs::path(farm) / "elbow" / "vat.json"));
+  if (!test::shared_assets_available("farm CLI vat with CesiumMan")) return;
+  const std::string cesium = q(test::asset("CesiumMan/glTF-Binary/CesiumMan.glb"));
+  check_farm_is_one_bake(cesium, {"CesiumMan"}, "--fps 10 --oracle off --format vat", "cesium", 5);
+  check_farm_is_one_bake(cesium, {"CesiumMan"}, "--fps 10 --oracle off --format vat --vat-precision float --vat-normals none",
+                         "cesium_float", 8);
+}
+
 TEST_CASE("farm CLI: merge refuses a missing and a duplicated frame, naming it, and moves nothing") {
   const std::string farm = test::scratch_dir("farm_refusals");
   run_tasks(farm, plan(elbow(), farm, 10, "--fps 24"));
@@ -164,8 +218,8 @@ TEST_CASE("farm CLI: a bad manifest or task is exit 2 naming the file and line, 
   volskin::write_file_atomic(farm + "/elbow/chunks", "in the way");
   CHECK(test::run_cli("bake --task 0 " + q(manifest), &out) == 75);
   CHECK(out.find("worth retrying") != std::string::npos);
-  CHECK(test::run_cli("plan " + elbow() + " -o " + q(test::scratch_dir("farm_bad_vat")) + " --chunk 5 --format vat", &out) == 2);
-  CHECK(out.find("--format: vat output is made from every frame") != std::string::npos);
+  CHECK(test::run_cli("plan " + elbow() + " -o " + q(test::scratch_dir("farm_bad_vat")) + " --chunk 5 --format vat --frames 1-3", &out) == 2);
+  CHECK(out.find("a vertex animation texture holds the whole clip") != std::string::npos);
   CHECK(test::run_cli("plan " + elbow() + " -o " + q(test::scratch_dir("farm_bad_rig")) + " --chunk 5 --format rig --frames 1,3", &out) == 2);
   CHECK(out.find("a rig holds the frames of one range") != std::string::npos);
   CHECK(test::run_cli("plan " + elbow() + " -o " + q(test::scratch_dir("farm_bad_zero")) + " --chunk 0", &out) == 2);

@@ -84,8 +84,8 @@ constexpr const char* kManifestFileName = "plan.jsonl";
 /// for every clip; frames: options.frames or the range options select) into
 /// output_dir/<input stem>[/<clip>] in tasks of at most `chunk` frames (a task
 /// never spans two runs of a frame list). Loads each input. Throws
-/// OptionError (chunk 0, vat output, a report path, a frame past the
-/// clip's end) and what load_character throws.
+/// OptionError (chunk 0, a report path, a frame past the clip's end,
+/// a frame selection of vat output) and what load_character throws.
 FarmPlan plan_farm(const std::vector<std::string>& inputs, const BakeOptions& options, size_t chunk,
                    const std::vector<std::string>& bake_args);
 
@@ -105,7 +105,8 @@ FarmPlan read_manifest(const std::string& path);
 bool task_done(const FarmTask& t);
 
 /// Bakes task `t` with `options` (output, clip and frames replaced by the
-/// task's; rig output: the frames' deltas, the rig is made at the merge) into a temporary folder beside its chunk, then renames it to the
+/// task's; rig output: the frames' deltas, the rig is made at the merge; vat output: the
+/// frames quantized as the VAT sink does, the textures are made at the merge) into a temporary folder beside its chunk, then renames it to the
 /// chunk's name, replacing an earlier one: the chunk appears whole or not at
 /// all. Throws as bake(); the temporary folder is removed after a failure.
 BakeSummary bake_task(const Character& ch, const BakeOptions& options, const FarmTask& t,
@@ -117,9 +118,10 @@ using TaskOptionsFn = std::function<BakeOptions(const FarmPlan&, const FarmTask&
 
 /// Merges every bake folder of the plan in `path` (read_manifest): for each,
 /// the frames its tasks planned (merge_chunks), holding the folder's lock;
-/// for a rig plan then the rig, from the tasks' deltas with the options
+/// for a rig plan then the rig, from the tasks' deltas, for a vat plan the
+/// textures, mesh.glb and vat.json, from the tasks' frames, with the options
 /// `options` gives (loading the input). A folder already merged (no chunks,
-/// a volume.csv, no rig deltas left) is left as it is. Returns the folders
+/// a volume.csv, no rig deltas or VAT frames left) is left as it is. Returns the folders
 /// merged. Throws as read_manifest, merge_chunks and load_character.
 std::vector<std::string> merge_farm(const std::string& path, const TaskOptionsFn& options = {});
 

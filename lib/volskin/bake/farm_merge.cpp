@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "bake/farm_rig.h"
+#include "bake/farm_vat.h"
 #include "bake/frame_selection.h"
 #include "core/file_util.h"
 #include "core/frame_list.h"
@@ -51,7 +52,7 @@ Chunk read_chunk(const fs::path& dir) {
   c.header = lines.front();
   c.lines.assign(lines.begin() + 1, lines.end());
   if (c.lines.size() != c.rows.size()) throw InputError(c.csv, "", "blank lines among the rows: not a chunk's report");
-  c.files = list_frame_files(dir.string(), {".obj", ".glb", ".rigdelta"});
+  c.files = list_frame_files(dir.string(), {".obj", ".glb", ".rigdelta", ".vatframe"});
   for (const auto& [k, path] : c.files)
     if (std::none_of(c.rows.begin(), c.rows.end(), [k = k](const FrameRow& r) { return r.frame == k; }))
       throw InputError(path, "", "frame " + std::to_string(k) + " has no row in the chunk's volume.csv");
@@ -148,14 +149,18 @@ void merge_chunks(const std::string& folder, const std::vector<size_t>& expected
 
 namespace {
 
-// A rig folder's rig, from the deltas its tasks wrote (the frames one range).
-void finish_rig(const FarmPlan& plan, const FarmTask& t, const std::vector<size_t>& frames, const TaskOptionsFn& options) {
-  if (!options) throw std::invalid_argument("merge_farm: a rig plan needs the tasks' options");
+// A rig folder's rig, from the deltas its tasks wrote, or a vat folder's
+// textures, from their frames (the frames one range).
+void finish_folder(const FarmPlan& plan, const FarmTask& t, const std::vector<size_t>& frames,
+                   const TaskOptionsFn& options) {
+  if (!options) throw std::invalid_argument("merge_farm: a " + plan.format + " plan needs the tasks' options");
   if (frame_runs(frames).size() != 1)
-    throw InputError(plan.manifest, "", t.folder + ": a rig's frames must be one range, the plan lists " + frame_list(frames));
+    throw InputError(plan.manifest, "", t.folder + ": a " + plan.format + "'s frames must be one range, the plan lists " +
+                                            frame_list(frames));
   BakeOptions o = options(plan, t);
   o.animation = t.animation;
-  assemble_rig(t.folder, load_character(t.input), o, frames.front(), frames.back());
+  if (plan.format == "rig") assemble_rig(t.folder, load_character(t.input), o, frames.front(), frames.back());
+  else assemble_vat(t.folder, load_character(t.input), o);
 }
 
 }  // namespace
@@ -175,13 +180,14 @@ std::vector<std::string> merge_farm(const std::string& path, const TaskOptionsFn
     std::sort(frames.begin(), frames.end());
     std::error_code ec;
     const bool has_chunks = fs::is_directory(fs::path(folder) / kChunksFolderName, ec);
-    const bool rig = plan.format == "rig";
-    if (!has_chunks && fs::exists(fs::path(folder) / kReportFileName, ec) && !(rig && has_rig_deltas(folder)))
-      continue;  // merged before
+    const bool rig = plan.format == "rig", vat = plan.format == "vat";
+    const bool unfinished = (rig && has_rig_deltas(folder)) || (vat && has_vat_frames(folder));
+    if (!has_chunks && fs::exists(fs::path(folder) / kReportFileName, ec) && !unfinished) continue;  // merged before
     if (!fs::is_directory(folder, ec)) merge_chunks(folder, frames);  // names the missing frames
     const OutputDirLock lock(folder);
-    if (has_chunks || !rig) merge_chunks(folder, frames);
-    if (rig) finish_rig(plan, *t, frames, options);
+    if (vat && has_chunks) gather_vat_errors(folder);
+    if (has_chunks || !(rig || vat)) merge_chunks(folder, frames);
+    if (rig || vat) finish_folder(plan, *t, frames, options);
     merged.push_back(folder);
   }
   return merged;

@@ -9,6 +9,7 @@
 #include <memory>
 
 #include "bake/farm_rig.h"
+#include "bake/farm_vat.h"
 #include "bake/frame_selection.h"
 #include "bake/work_limits.h"
 #include "core/file_util.h"
@@ -32,9 +33,6 @@ namespace {
 void check_plan_options(const BakeOptions& o, size_t chunk) {
   validate(o);
   if (chunk == 0) throw OptionError("chunk", "must be at least 1 frame");
-  if (o.format == OutputFormat::Vat)
-    throw OptionError("format", "vat output is made from every frame in one bake: a farm plan takes obj, glb, rig or "
-                                "none (bake vat on one machine)");
   if (!o.report_path.empty() || !o.component_report_path.empty())
     throw OptionError("report", "a plan writes each volume.csv into its bake folder: leave --report and "
                                 "--report-components out");
@@ -115,6 +113,7 @@ void prepare_plan_folder(const FarmPlan& plan, bool force) {
     const std::unique_ptr<OutputDirLock> lock = prepare_output_dir(t.folder, true);
     fs::remove_all(fs::path(t.folder) / kChunksFolderName, ec);
     fs::remove(fs::path(t.folder) / kReportFileName, ec);
+    fs::remove(fs::path(t.folder) / kVatErrorsFileName, ec);  // an unfinished vat merge's
   }
 }
 
@@ -219,6 +218,10 @@ BakeSummary bake_task(const Character& ch, const BakeOptions& options, const Far
   o.animation = t.animation;
   o.force = false;
   if (o.format == OutputFormat::Rig) o.make_sink = make_rig_delta_sink;  // the rig is made at the merge
+  if (o.format == OutputFormat::Vat) {  // the textures are made at the merge, from every frame
+    o.make_sink = make_vat_frame_sink;
+    o.format = OutputFormat::None;  // a VAT bake takes no frame selection; the task's sink bakes one
+  }
   const fs::path chunk = t.chunk(), parent = chunk.parent_path();
   const std::string suffix = chunk.filename().string() + "-" + std::to_string(::getpid());
   const fs::path tmp = parent / (".tmp-" + suffix), old = parent / (".old-" + suffix);

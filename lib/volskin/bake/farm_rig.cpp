@@ -6,6 +6,7 @@
 #include <filesystem>
 
 #include "bake/farm_rig.h"
+#include "bake/frame_file_sink.h"
 #include "bake/frame_selection.h"
 #include "bake/work_limits.h"
 #include "core/file_util.h"
@@ -19,29 +20,22 @@ namespace fs = std::filesystem;
 namespace volskin {
 namespace {
 
-class RigDeltaSink : public FrameSink {
+class RigDeltaSink : public FrameFileSink {
 public:
   explicit RigDeltaSink(const SinkSpec& spec)
-      : dir_(spec.output_dir), source_(spec.character->source), vertices_(spec.character->vertex_count()),
-        first_(spec.first_frame), frames_(spec.times.size()) {}
+      : FrameFileSink(spec, kRigDeltaExtension), source_(spec.character->source),
+        vertices_(spec.character->vertex_count()) {}
   SinkNeeds needs() const override { return {.bind_deltas = true}; }
   void write(const FrameView& f, std::string& scratch) override {
     check_rig_deltas(source_, f.index, f.bind_deltas, vertices_);
     scratch.assign(reinterpret_cast<const char*>(f.bind_deltas), size_t(vertices_) * 3 * sizeof(double));
-    write_file_atomic((fs::path(dir_) / frame_file_name(f.index, kRigDeltaExtension)).string(), scratch);
+    write_frame_file(f.index, scratch);
   }
   uint64_t estimated_bytes(size_t frames) const override { return uint64_t(frames) * vertices_ * 24; }
-  void discard_from(size_t first) override {
-    std::error_code ec;
-    for (size_t k = first; k < frames_; ++k)
-      fs::remove(fs::path(dir_) / frame_file_name(first_ + k, kRigDeltaExtension), ec);
-  }
-  std::string output() const override { return dir_; }
 
 private:
-  std::string dir_, source_;
+  std::string source_;
   uint32_t vertices_;
-  size_t first_, frames_;
 };
 
 }  // namespace

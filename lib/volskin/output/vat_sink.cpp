@@ -42,7 +42,7 @@ std::vector<float> lookup_uvs(const VatLayout& layout) {
 
 class VatSink : public FrameSink {
 public:
-  explicit VatSink(const SinkSpec& spec);
+  VatSink(const SinkSpec& spec, const VatErrorStats& measured);
   SinkNeeds needs() const override {
     return {.normals = options_.normals, .quantized_positions = true, .in_order = true};
   }
@@ -93,7 +93,7 @@ const Topology& topology_of(const SinkSpec& spec) {
   return *spec.topology;
 }
 
-VatSink::VatSink(const SinkSpec& spec)
+VatSink::VatSink(const SinkSpec& spec, const VatErrorStats& measured)
     : ch_(*spec.character),
       topo_(topology_of(spec)),
       dir_(spec.output_dir),
@@ -101,7 +101,8 @@ VatSink::VatSink(const SinkSpec& spec)
       options_(spec.vat),
       layout_(layout_for(spec)),
       uv1_(lookup_uvs(layout_)),
-      mesh_(ch_, &uv1_) {
+      mesh_(ch_, &uv1_),
+      errors_(measured) {
   clip_.clip_name = spec.clip >= 0 ? ch_.clips.at(size_t(spec.clip)).name : "";
   clip_.fps = spec.fps;
   clip_.start_time = spec.times.front();
@@ -187,6 +188,12 @@ std::vector<std::string> VatSink::warnings() const {
 
 }  // namespace
 
-std::unique_ptr<FrameSink> make_vat_sink(const SinkSpec& spec) { return std::make_unique<VatSink>(spec); }
+std::unique_ptr<FrameSink> make_vat_sink(const SinkSpec& spec) { return std::make_unique<VatSink>(spec, VatErrorStats{}); }
+
+std::unique_ptr<FrameSink> make_vat_sink(const SinkSpec& spec, const VatErrorStats& measured) {
+  return std::make_unique<VatSink>(spec, measured);
+}
+
+VatLayout make_vat_sink_layout(const SinkSpec& spec) { return layout_for(spec); }
 
 }  // namespace volskin

@@ -5,6 +5,7 @@
 
 #include <memory>
 
+#include "output/vat_layout.h"
 #include "volskin/frame_sink.h"
 
 namespace volskin {
@@ -26,5 +27,13 @@ namespace volskin {
 /// texture over OpenEXR's 2^30 rows), OptionError ("vat.max_width" of 0) and
 /// OutputError (the folder cannot be written).
 std::unique_ptr<FrameSink> make_vat_sink(const SinkSpec& spec);
+
+/// The same sink for positions quantized elsewhere (a farm's tasks:
+/// farm_vat.h): vat.json reports `measured`, what their quantize() measured,
+/// besides what this sink's own quantize() adds.
+std::unique_ptr<FrameSink> make_vat_sink(const SinkSpec& spec, const VatErrorStats& measured);
+
+/// The layout make_vat_sink(spec) uses; throws as make_vat_sink.
+VatLayout make_vat_sink_layout(const SinkSpec& spec);
 
 }  // namespace volskin
