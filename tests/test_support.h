@@ -9,6 +9,15 @@
 
 namespace test {
 
+// Shell: waits (at most 5 s) until process $pid catches SIGINT and SIGTERM
+// (SigCgt in /proc/$pid/status): volskin installs its handlers before main(),
+// but a loaded machine (or ASan's start-up) can take longer than any fixed
+// sleep to get there, and a signal before it kills the process (143).
+inline constexpr const char* kWaitForSignalHandlers =
+    "for i in $(seq 1 500); do c=$(awk '/^SigCgt/ {print $2}' /proc/$pid/status 2>/dev/null); "
+    "[ -z \"$c\" ] && break; [ $(( 0x$c & 0x4002 )) -eq $(( 0x4002 )) ] && break; sleep 0.01; done; ";
+
+
 std::string testdata(const std::string& name);
 std::string asset(const std::string& relative);  // under ../shared/assets
 /// True when ../shared/assets exists; otherwise prints why `what` is skipped.

@@ -307,7 +307,8 @@ TEST_CASE("farm CLI: a task ended by SIGTERM exits 75 and leaves no chunk") {
   // Long enough to be running when the signal comes: CGAL on every frame, one thread.
   plan(q(test::asset("CesiumMan/glTF-Binary/CesiumMan.glb")), farm, 1000, "--oracle cgal --fps 300 --threads 1");
   std::string out;
-  const int rc = test::run_cli("bake -q --task 0 " + q(farm) + " 2>&1 & pid=$!; sleep 1; kill -TERM $pid; wait $pid", &out);
+  const int rc = test::run_cli("bake -q --task 0 " + q(farm) + " 2>&1 & pid=$!; " + test::kWaitForSignalHandlers +
+                                   "sleep 1; kill -TERM $pid; wait $pid", &out);
   CHECK_MESSAGE(rc == 75, out);
   CHECK(out.find("worth retrying") != std::string::npos);
   const fs::path chunks = fs::path(farm) / "CesiumMan" / "chunks";

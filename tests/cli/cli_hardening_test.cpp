@@ -185,7 +185,8 @@ TEST_CASE("CLI: SIGTERM or SIGINT while a large file loads exits 130 and writes 
       fs::remove_all(dir + "/out");
       const std::string cmd = in_quotes(VOLSKIN_CLI) + " " + command + " " + in_quotes(dir + "/big.gltf") +
                               (command == "bake" ? " -q -o " + in_quotes(dir + "/out") : std::string()) +
-                              " >/dev/null 2>&1 & pid=$!; sleep 0.1; kill -" + sig + " $pid; wait $pid; echo rc=$?";
+                              " >/dev/null 2>&1 & pid=$!; " + test::kWaitForSignalHandlers + "kill -" + sig +
+                              " $pid; wait $pid; echo rc=$?";
       FILE* p = popen(cmd.c_str(), "r");
       REQUIRE(p);
       char buf[64] = {0};
