@@ -92,6 +92,7 @@ void to_options(BakeArgs& a) {
                                                     {"morphed", ReferenceVolume::Morphed},
                                                     {"bind", ReferenceVolume::Bind},
                                                     {"first-frame", ReferenceVolume::FirstFrame}});
+  o.correction.follow_bend = a.bend == "on";
   o.rig_baked_clip_only = a.rig_clips == "baked";
   parse_frames(a.frames, o);
 }
@@ -152,8 +153,8 @@ void add_options(CLI::App* bake, BakeArgs& a) {
       ->check(CLI::IsMember({"fast", "on", "cgal", "off"}));
   bake->add_option("--threads", o.threads, "Worker threads (default: one per core)");
   bake->add_option("--skinning", a.skinning,
-                   "Base skinning under the correction: lbs (glTF's linear blend), dqs (dual quaternions) or cor "
-                   "(optimized centres of rotation; default)")
+                   "Base skinning under the correction: lbs (glTF's linear blend; default), dqs (dual quaternions) or "
+                   "cor (optimized centres of rotation; folds the backs of knees on real characters: README, Shape)")
       ->check(CLI::IsMember({"lbs", "dqs", "cor"}));
   bake->add_option("--cor-sigma", o.skinning.cor_sigma,
                    "cor: width of the weight-similarity kernel of the centres of rotation (default 0.1)");
@@ -168,6 +169,11 @@ void add_options(CLI::App* bake, BakeArgs& a) {
                    "Smooth correction: one volume constraint per closed part, or per joint region of a part "
                    "(region: volume lost at a joint is restored at that joint); default part")
       ->check(CLI::IsMember({"part", "region"}));
+  bake->add_option("--bend", a.bend,
+                   "Smooth correction: on scales each vertex's share by how much its two main joints bent in the frame "
+                   "(1 - cos of their relative rotation), so a blended region that did not bend takes none; off "
+                   "(default): the rest-time weighting alone")
+      ->check(CLI::IsMember({"on", "off"}));
   bake->add_option("--weighting", a.weighting,
                    "Who moves: joint (gamma = (1 - w_max^q)^p; default), uniform, attribute (painted per vertex, "
                    "--gamma-attribute) or joint*attribute (both)")
@@ -186,11 +192,12 @@ void add_options(CLI::App* bake, BakeArgs& a) {
                    "mesh with the frame's morph weights), bind (constant), first-frame (frame 0's volume)")
       ->check(CLI::IsMember({"scaled", "morphed", "bind", "first-frame"}));
   bake->add_option("--report-components", o.component_report_path, "CSV with one row per frame and closed component");
-  bake->add_flag("--close-holes", o.close_holes,
-                 "Cap the boundary loops of nearly-closed parts with virtual triangles (CGAL hole filling) so their volume is kept");
+  bake->add_flag("--close-holes,!--no-close-holes", o.close_holes,
+                 "Cap the boundary loops of nearly-closed parts with virtual triangles (CGAL hole filling, never "
+                 "written) so their volume is kept (default on; --no-close-holes leaves open parts uncorrected)");
   bake->add_flag("--quality", o.quality,
                  "Shape measures per frame as extra volume.csv columns: share, idle, roughness, tangential, "
-                 "new_inversions, pop, max_displacement_ratio (README: definitions); costs about a second evaluation "
+                 "new_inversions, pop, max_displacement_ratio, misplaced, self_intersections, new_inversions_base (README: definitions); costs about a second evaluation "
                  "per frame");
   bake->add_flag("--strict", o.strict, "Fail when a component is open instead of leaving it uncorrected");
   bake->add_flag("--force", o.force, "Write into a non-empty output folder, replacing earlier frames");

@@ -69,6 +69,15 @@ void print_start(const volskin::BakeSummary& s, const Verbosity& v) {
   for (size_t i = 0; i < s.early_warnings && i < s.warnings.size(); ++i) std::cerr << "warning: " << s.warnings[i] << "\n";
 }
 
+// "2 of 3 parts corrected (98.5 % of the vertices)": how much of the character the correction reached.
+std::string parts_text(const volskin::BakeOptions& o, const volskin::BakeSummary& s) {
+  const bool correcting = o.correction.method != volskin::CorrectionMethod::None;
+  char text[128];
+  std::snprintf(text, sizeof text, "%zu of %zu part%s %s (%.1f %% of the vertices)", s.closed_parts, s.parts,
+                s.parts == 1 ? "" : "s", correcting ? "corrected" : "closed", 100 * s.closed_vertex_share);
+  return text;
+}
+
 void print_end(const volskin::BakeOptions& o, const volskin::BakeSummary& s, const Verbosity& v,
                const std::string& label) {
   if (v.warnings())
@@ -80,9 +89,9 @@ void print_end(const volskin::BakeOptions& o, const volskin::BakeSummary& s, con
   if (subset && s.frames) std::snprintf(range, sizeof range, " (frames %zu-%zu)", s.first_frame, s.first_frame + s.frames - 1);
   const bool rig = o.format == volskin::OutputFormat::Rig;
   const bool frames = o.format != volskin::OutputFormat::None;
-  std::printf("%sbaked %zu frames%s%s in %.2f s: %s; report %s%s%s%s\n", label.c_str(), s.frames, clip.c_str(), range,
-              s.seconds, drift_text(o, s).c_str(), s.report_path.c_str(), rig ? ", rig " : frames ? ", frames in " : "",
-              frames ? s.output.c_str() : "", exact_time_text(s).c_str());
+  std::printf("%sbaked %zu frames%s%s in %.2f s: %s; report %s%s%s%s; %s\n", label.c_str(), s.frames, clip.c_str(),
+              range, s.seconds, drift_text(o, s).c_str(), s.report_path.c_str(), rig ? ", rig " : frames ? ", frames in " : "",
+              frames ? s.output.c_str() : "", exact_time_text(s).c_str(), parts_text(o, s).c_str());
 }
 
 }  // namespace cli

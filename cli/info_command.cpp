@@ -12,7 +12,7 @@ namespace {
 
 struct InfoArgs {
   std::string input;
-  bool no_exact = false, close_holes = false, json = false, summary = false;
+  bool no_exact = false, close_holes = true, json = false, summary = false;
 };
 
 }  // namespace
@@ -22,7 +22,8 @@ Command add_info(CLI::App& app) {
   CLI::App* info = app.add_subcommand("info", "Describe a character: meshes, skins, animations, components");
   info->add_option("INPUT", args->input, "Rigged glTF 2.0 character (.gltf or .glb)")->required();
   info->add_flag("--no-exact", args->no_exact, "Skip CGAL's exact rest volumes");
-  info->add_flag("--close-holes", args->close_holes, "Cap nearly-closed parts as bake --close-holes does");
+  info->add_flag("--close-holes,!--no-close-holes", args->close_holes,
+                 "Cap nearly-closed parts as bake does (default on, as bake's)");
   auto* json = info->add_flag("--json", args->json, "The same content as one JSON object");
   info->add_flag("--summary", args->summary, "A few lines: counts, animations, parts, extent")->excludes(json);
   return [args] {

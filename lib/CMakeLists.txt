@@ -4,7 +4,8 @@
 
 # CGAL is slow to compile: it is confined to the oracle and the hole filling,
 # built as their own object library so that edits elsewhere never recompile it.
-add_library(volskin_cgal OBJECT volskin/mesh/exact_volume.cpp volskin/mesh/hole_filling.cpp)
+add_library(volskin_cgal OBJECT volskin/mesh/exact_volume.cpp volskin/mesh/hole_filling.cpp
+  volskin/mesh/self_intersections.cpp)
 target_include_directories(volskin_cgal PRIVATE include volskin)
 target_link_libraries(volskin_cgal PRIVATE CGAL::CGAL)
 set_target_properties(volskin_cgal PROPERTIES POSITION_INDEPENDENT_CODE ON)
@@ -40,6 +41,7 @@ add_library(volskin STATIC
   volskin/gltf/reader.cpp
   volskin/gltf/vertex_scalar.cpp
 
+  volskin/correction/bend.cpp
   volskin/correction/corrector.cpp
   volskin/correction/gamma.cpp
   volskin/correction/joint_regions.cpp
@@ -87,6 +89,7 @@ add_library(volskin STATIC
   volskin/bake/frame_pool.cpp
   volskin/bake/info.cpp
   volskin/bake/rig_replay.cpp
+  volskin/bake/misplaced_volume.cpp
   volskin/bake/quality.cpp
   $<TARGET_OBJECTS:volskin_cgal>
 )

@@ -3,15 +3,21 @@
 ../shared/assets when present) with every correction method and base skinning,
 with `volskin bake --quality`, and prints one table per character:
 
-  max |drift| (fast, and the exact check's); share, idle and roughness at the worst
-  frame (the largest plain-LBS volume loss, the same frame for every row); tangential (the largest); inversions and new inversions (summed over the clip,
-  frames before the last), pop (worst), max |u| / diagonal, and ms per frame
+  max |drift| (fast, and the exact check's); misplaced (the mean over the frames where
+  plain LBS loses at least half the clip's worst loss); share, idle and roughness at the worst
+  frame (the largest plain-LBS volume loss, the same frame for every row); tangential (the
+  largest); inversions, new inversions against plain LBS and against the row's own base
+  skinning (summed over the clip, frames before the last); self-intersections beyond plain
+  LBS's in the same frame (the worst frame's excess); pop (worst, from frame 1), max |u| /
+  diagonal, and ms per frame
   (a second bake at 300 fps, one thread, no quality measures, no exact check, no
   output: its wall time, loading and precomputes included, over its frame count).
 
 Python 3 standard library only. Usage:
   scripts/quality_table.py [--volskin build/bin/volskin] [--out DIR] [--quick] [--markdown FILE]
---quick bakes only the bundled characters with a few configurations.
+      [--only REGEX] [--configs REGEX] [--no-timing]
+--quick bakes only the bundled characters with a few configurations. The real
+characters come first: the default is judged on them.
 """
 import argparse
 import csv
@@ -26,37 +32,40 @@ ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 
 # (label, extra bake options). u is always measured against plain LBS.
 LBS = ["--skinning", "lbs"]  # the corrections over glTF's own skinning
+OFF, ON = ["--bend", "off"], ["--bend", "on"]
 CORRECTIONS = [
     ("LBS (no correction)", LBS + ["--correction", "none"]),
     ("axis, joint", LBS + ["--correction", "axis"]),
     ("axis, uniform", LBS + ["--correction", "axis", "--weighting", "uniform"]),
     ("normal, joint", LBS + ["--correction", "normal"]),
     ("normal, uniform", LBS + ["--correction", "normal", "--weighting", "uniform"]),
-    ("smooth mu=1, part", LBS + ["--correction", "smooth", "--mu", "1"]),
-    ("smooth mu=10, part", LBS + ["--correction", "smooth", "--mu", "10"]),
-    ("smooth mu=100, part", LBS + ["--correction", "smooth", "--mu", "100"]),
-    ("smooth mu=10, region", LBS + ["--correction", "smooth", "--mu", "10", "--constraint", "region"]),
-    ("smooth mu=100, region", LBS + ["--correction", "smooth", "--mu", "100", "--constraint", "region"]),
+    ("smooth mu=1, part, no bend", LBS + OFF + ["--correction", "smooth", "--mu", "1"]),
+    ("smooth mu=10, part, no bend (default)", LBS + OFF + ["--correction", "smooth", "--mu", "10"]),
+    ("smooth mu=10, part, bend", LBS + ON + ["--correction", "smooth", "--mu", "10"]),
+    ("smooth mu=100, part, bend", LBS + ON + ["--correction", "smooth", "--mu", "100"]),
+    ("smooth mu=10, region, no bend", LBS + OFF + ["--correction", "smooth", "--mu", "10", "--constraint", "region"]),
+    ("smooth mu=10, region, bend", LBS + ON + ["--correction", "smooth", "--mu", "10", "--constraint", "region"]),
+    ("smooth mu=100, region, bend", LBS + ON + ["--correction", "smooth", "--mu", "100", "--constraint", "region"]),
 ]
 BASES = [
     ("DQS (no correction)", ["--skinning", "dqs", "--correction", "none"]),
-    ("DQS + smooth mu=10, part", ["--skinning", "dqs", "--correction", "smooth", "--mu", "10"]),
-    ("DQS + smooth mu=10, region", ["--skinning", "dqs", "--correction", "smooth", "--mu", "10", "--constraint", "region"]),
+    ("DQS + smooth mu=10, part, bend", ["--skinning", "dqs"] + ON + ["--correction", "smooth", "--mu", "10"]),
+    ("DQS + smooth mu=10, region, bend", ["--skinning", "dqs"] + ON + ["--correction", "smooth", "--mu", "10", "--constraint", "region"]),
     ("CoR (no correction)", ["--skinning", "cor", "--correction", "none"]),
-    ("CoR + normal, joint", ["--skinning", "cor", "--correction", "normal"]),
-    ("CoR + smooth mu=10, part (default)", ["--skinning", "cor", "--correction", "smooth", "--mu", "10"]),
-    ("CoR + smooth mu=10, region", ["--skinning", "cor", "--correction", "smooth", "--mu", "10", "--constraint", "region"]),
+    ("CoR + smooth mu=10, part, no bend (the old default)", ["--skinning", "cor", "--correction", "smooth", "--mu", "10"] + OFF),
+    ("CoR + smooth mu=10, region, bend", ["--skinning", "cor"] + ON + ["--correction", "smooth", "--mu", "10", "--constraint", "region"]),
 ]
-QUICK = [0, 1, 3, 4, 6, 8]  # indices into CORRECTIONS for --quick
+QUICK = [0, 1, 3, 4, 6, 7, 10]  # indices into CORRECTIONS for --quick
 
 
 def characters(quick):
     td = os.path.join(ROOT, "testdata")
-    out = [("elbow", os.path.join(td, "elbow.gltf"), None), ("twist", os.path.join(td, "twist.glb"), None),
-           ("arm", os.path.join(td, "arm.glb"), None), ("creature", os.path.join(td, "creature.gltf"), None)]
+    tubes = [("elbow", os.path.join(td, "elbow.gltf"), None), ("twist", os.path.join(td, "twist.glb"), None),
+             ("arm", os.path.join(td, "arm.glb"), None), ("creature", os.path.join(td, "creature.gltf"), None)]
     shared = os.path.join(ROOT, "..", "shared", "assets")
     if quick:
-        return out
+        return tubes
+    out = []  # the real characters first: the default is judged on them
     if os.path.isdir(shared):
         out += [("CesiumMan", os.path.join(shared, "CesiumMan", "glTF-Binary", "CesiumMan.glb"), None),
                 ("RiggedFigure", os.path.join(shared, "RiggedFigure", "glTF-Binary", "RiggedFigure.glb"), None),
@@ -65,7 +74,7 @@ def characters(quick):
             out.append(("Fox " + clip, os.path.join(shared, "Fox", "glTF-Binary", "Fox.glb"), clip))
     else:
         print("note: ../shared/assets is absent: bundled characters only", file=sys.stderr)
-    return out
+    return out + tubes
 
 
 def number(s):
@@ -102,8 +111,21 @@ def worst_frame(rows):
     return max(range(len(rows)), key=lambda i: -1 if math.isnan(losses[i]) else losses[i])
 
 
-def summarise(rows, k):
+def lossy_frames(plain):
+    """The frames where plain LBS loses at least half the clip's worst loss."""
+    losses = [-number(r["skinned_drift"]) for r in plain]
+    worst_loss = max([x for x in losses if not math.isnan(x)] + [0])
+    return [i for i, x in enumerate(losses) if worst_loss > 0 and x >= 0.5 * worst_loss]
+
+
+def mean(values):
+    values = [v for v in values if not math.isnan(v)]
+    return sum(values) / len(values) if values else math.nan
+
+
+def summarise(rows, k, plain):
     before_last = rows[:-1] if len(rows) > 1 else rows
+    lossy = lossy_frames(plain)
     at_worst = [rows[min(k, len(rows) - 1)]]
     return {
         "drift": worst(rows, "corrected_drift", lambda v: max(abs(x) for x in v)),
@@ -116,6 +138,10 @@ def summarise(rows, k):
         "newinv": sum(number(r["new_inversions"]) for r in before_last),
         "pop": worst(rows, "pop", max),
         "maxu": worst(rows, "max_displacement_ratio", max),
+        "newbase": sum(number(r["new_inversions_base"]) for r in before_last),
+        "misplaced": mean([number(rows[i]["misplaced"]) for i in lossy]),
+        # Crossing triangle pairs beyond plain LBS's in the same frame (the worst frame's excess).
+        "selfint": max(number(r["self_intersections"]) - number(p["self_intersections"]) for r, p in zip(rows, plain)),
     }
 
 
@@ -131,9 +157,10 @@ def fmt(x, kind):
     return "%.3f" % x
 
 
-COLUMNS = [("max drift", "drift", "e"), ("exact", "exact", "e"), ("share", "share", "f"), ("idle", "idle", "f"),
-           ("rough", "rough", "f"), ("tang", "tang", "f"), ("inv", "inv", "i"), ("new inv", "newinv", "i"),
-           ("pop", "pop", "p"), ("max u", "maxu", "p"), ("ms/frame", "ms", "f")]
+COLUMNS = [("max drift", "drift", "e"), ("exact", "exact", "e"), ("misplaced", "misplaced", "f"),
+           ("share", "share", "f"), ("idle", "idle", "f"), ("rough", "rough", "f"), ("tang", "tang", "f"),
+           ("inv", "inv", "i"), ("new inv", "newinv", "i"), ("new inv (base)", "newbase", "i"),
+           ("self-int > LBS", "selfint", "i"), ("pop", "pop", "p"), ("max u", "maxu", "p"), ("ms/frame", "ms", "f")]
 
 
 def table(name, results):
@@ -150,21 +177,31 @@ def main():
     ap.add_argument("--out", default=os.path.join(ROOT, "build", "quality_table"))
     ap.add_argument("--quick", action="store_true")
     ap.add_argument("--markdown", help="also write the tables to this file")
+    ap.add_argument("--only", help="characters whose name matches this regular expression")
+    ap.add_argument("--configs", help="configurations whose label matches this regular expression "
+                    "(plain LBS, the first, is always baked: the others are measured against it)")
+    ap.add_argument("--no-timing", action="store_true", help="leave out the ms/frame bakes")
     args = ap.parse_args()
     configs = [CORRECTIONS[i] for i in QUICK] if args.quick else CORRECTIONS + BASES
+    if args.configs:
+        configs = configs[:1] + [c for c in configs[1:] if re.search(args.configs, c[0])]
     text = []
     for name, path, clip in characters(args.quick):
+        if args.only and not re.search(args.only, name):
+            continue
         results = []
-        k = None  # the worst frame of plain LBS (the first configuration), for every row
+        k = plain = None  # the worst frame of plain LBS (the first configuration), for every row
         for label, options in configs:
             out = os.path.join(args.out, name.replace(" ", "_"),
                                re.sub(r"[^A-Za-z0-9_.-]", "", label.replace(" ", "_")))
             rows, _ = bake(args.volskin, path, clip, options, out)
             if k is None:
-                k = worst_frame(rows)
-            s = summarise(rows, k)
-            timed, seconds = bake(args.volskin, path, clip, options, out + "_timing", quality=False)
-            s["ms"] = 1000 * seconds / max(1, len(timed))
+                k, plain = worst_frame(rows), rows
+            s = summarise(rows, k, plain)
+            s["ms"] = math.nan
+            if not args.no_timing:
+                timed, seconds = bake(args.volskin, path, clip, options, out + "_timing", quality=False)
+                s["ms"] = 1000 * seconds / max(1, len(timed))
             results.append((label, s))
         t = table(name, results)
         print(t, flush=True)

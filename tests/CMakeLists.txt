@@ -14,6 +14,7 @@ add_executable(volskin_tests
   gltf/hardening_test.cpp
   correction/correction_test.cpp
   correction/smooth_test.cpp
+  correction/shape_test.cpp
   output/gltf_out_support.cpp
   output/glb_sequence_test.cpp
   output/rig_writer_test.cpp

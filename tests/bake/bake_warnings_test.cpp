@@ -38,6 +38,7 @@ BakeOptions report_only(const std::string& name) {
   BakeOptions opt;
   opt.output_dir = test::scratch_dir(name);
   opt.format = OutputFormat::None;
+  opt.close_holes = false;  // these tests are about parts left open
   return opt;
 }
 

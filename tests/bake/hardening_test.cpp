@@ -97,6 +97,7 @@ TEST_CASE("the summary says whether any drift was defined") {
   const Character open = test::rigid_character(p, t);
   BakeOptions opt = obj_into(test::scratch_dir("drift_undefined"));
   opt.format = OutputFormat::None;
+  opt.close_holes = false;  // capped, the box would be closed
   const BakeSummary s = bake(open, opt);
   CHECK_FALSE(s.drift_defined);
   CHECK(std::isnan(s.rows[0].skinned_drift));

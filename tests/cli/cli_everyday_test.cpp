@@ -63,10 +63,11 @@ TEST_CASE("CLI: -q hides progress and the summary but not warnings, -qq and --qu
   const std::string creature = "\"" + test::testdata("creature.gltf") + "\"";
   const std::string dir = test::scratch_dir("cli_quiet");
   std::string out;
-  REQUIRE(test::run_cli("bake " + creature + " --force --format none -o \"" + dir + "\"", &out) == 0);
+  // --no-close-holes: the creature's open part is then left open, with a warning.
+  REQUIRE(test::run_cli("bake " + creature + " --force --format none --no-close-holes -o \"" + dir + "\"", &out) == 0);
   CHECK(lines_starting(out, "warning: open component") == 1);
   CHECK(lines_starting(out, "baked 61 frames") == 1);
-  REQUIRE(test::run_cli("bake " + creature + " --force --format none -q -o \"" + dir + "\"", &out) == 0);
+  REQUIRE(test::run_cli("bake " + creature + " --force --format none --no-close-holes -q -o \"" + dir + "\"", &out) == 0);
   CHECK(lines_starting(out, "warning: open component") == 1);
   CHECK(out.find("baked") == std::string::npos);
   for (const char* flags : {"-qq", "-q -q", "-q --quiet-warnings"}) {
@@ -150,9 +151,13 @@ TEST_CASE("CLI: --animation all bakes every clip into a folder named after it, o
 
 TEST_CASE("CLI info --json holds the same content as the text, --summary a few lines, both the extent") {
   std::string text, js, summary;
-  REQUIRE(test::run_cli("info \"" + test::testdata("creature.gltf") + "\"", &text) == 0);
-  REQUIRE(test::run_cli("info --json \"" + test::testdata("creature.gltf") + "\"", &js) == 0);
-  REQUIRE(test::run_cli("info --summary \"" + test::testdata("creature.gltf") + "\"", &summary) == 0);
+  // --no-close-holes: the creature's nearly-closed part counted open (by default it is capped).
+  std::string capped;
+  REQUIRE(test::run_cli("info \"" + test::testdata("creature.gltf") + "\"", &capped) == 0);
+  CHECK(capped.find("components: 3 (3 closed)") != std::string::npos);
+  REQUIRE(test::run_cli("info --no-close-holes \"" + test::testdata("creature.gltf") + "\"", &text) == 0);
+  REQUIRE(test::run_cli("info --no-close-holes --json \"" + test::testdata("creature.gltf") + "\"", &js) == 0);
+  REQUIRE(test::run_cli("info --no-close-holes --summary \"" + test::testdata("creature.gltf") + "\"", &summary) == 0);
   const nlohmann::json j = nlohmann::json::parse(js);
   CHECK(j["components"].size() == 3);
   CHECK(j["closed_components"] == 2);

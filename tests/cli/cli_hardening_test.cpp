@@ -142,8 +142,11 @@ TEST_CASE("CLI: the summary says undefined when no drift is defined") {
   const std::string dir = test::scratch_dir("cli_drift_summary");
   std::ofstream(dir + "/open.gltf") << doc.dump();
   std::string out;
-  REQUIRE(test::run_cli("bake " + in_quotes(dir + "/open.gltf") + " -o " + in_quotes(dir + "/out"), &out) == 0);
+  REQUIRE(test::run_cli("bake " + in_quotes(dir + "/open.gltf") + " --no-close-holes -o " + in_quotes(dir + "/out"), &out) == 0);
   CHECK(out.find("drift undefined (no closed part)") != std::string::npos);
+  CHECK(out.find("0 of 1 part corrected (0.0 % of the vertices)") != std::string::npos);
+  REQUIRE(test::run_cli("bake " + in_quotes(dir + "/open.gltf") + " -o " + in_quotes(dir + "/capped") + " --correction none", &out) == 0);
+  CHECK(out.find("1 of 1 part closed (100.0 % of the vertices)") != std::string::npos);  // capped by default
   REQUIRE(test::run_cli("bake " + in_quotes(test::testdata("features/bind_only.gltf")) + " -o " + in_quotes(dir + "/closed"), &out) == 0);
   CHECK(out.find("undefined") == std::string::npos);
 }

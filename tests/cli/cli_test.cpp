@@ -166,15 +166,15 @@ TEST_CASE("CLI: --cor-sigma and --cor-subdivision reach the CoR skinning, and ba
   const std::string dir = test::scratch_dir("cli_cor_flags");
   auto skinned_loss = [&](const std::string& flags) {
     REQUIRE(test::run_cli("bake \"" + test::testdata("elbow.gltf") + "\" -o \"" + dir + "\" --force -q --format none "
-                          "--correction none " + flags) == 0);
+                          "--correction none --skinning cor " + flags) == 0);
     return read_report(dir + "/volume.csv").back().skinned_drift;
   };
   const double base = skinned_loss("");
   CHECK(skinned_loss("--cor-sigma 0.1 --cor-subdivision 0.1") == base);  // the defaults
   CHECK(skinned_loss("--cor-sigma 0.3") != base);
   std::string out;
-  CHECK(test::run_cli("bake \"" + test::testdata("elbow.gltf") + "\" -o \"" + dir + "\" --force --cor-sigma -1", &out) == 2);
+  CHECK(test::run_cli("bake \"" + test::testdata("elbow.gltf") + "\" -o \"" + dir + "\" --force --skinning cor --cor-sigma -1", &out) == 2);
   CHECK(out.find("--cor-sigma") != std::string::npos);
-  CHECK(test::run_cli("bake \"" + test::testdata("elbow.gltf") + "\" -o \"" + dir + "\" --force --cor-subdivision 0", &out) == 2);
+  CHECK(test::run_cli("bake \"" + test::testdata("elbow.gltf") + "\" -o \"" + dir + "\" --force --skinning cor --cor-subdivision 0", &out) == 2);
   CHECK(out.find("--cor-subdivision") != std::string::npos);
 }

@@ -296,10 +296,17 @@ TEST_CASE("degenerate cases: at rest, inside-out, huge change, no free vertex") 
   }
 }
 
-TEST_CASE("open parts: left alone by default, an error with --strict, capped with --close-holes") {
+TEST_CASE("open parts: capped by default, left alone with --no-close-holes, an error then with --strict") {
   const Character ch = load_character(test::testdata("creature.gltf"));
   BakeOptions opt;
+  CHECK(opt.close_holes);
   opt.output_dir = test::scratch_dir("open_default");
+  const BakeSummary capped = bake(ch, opt);
+  CHECK(capped.closed_parts == 3);
+  CHECK(capped.parts == 3);
+  for (const auto& w : capped.warnings) CHECK(w.find("open component") == std::string::npos);
+  opt.close_holes = false;
+  opt.output_dir = test::scratch_dir("open_left");
   const BakeSummary s = bake(ch, opt);
   bool named = false;
   for (const auto& w : s.warnings) named |= w.find("open component") != std::string::npos && w.find("primitive 2") != std::string::npos;
@@ -307,6 +314,8 @@ TEST_CASE("open parts: left alone by default, an error with --strict, capped wit
   opt.strict = true;
   opt.output_dir = test::scratch_dir("open_strict");
   CHECK_THROWS_WITH_AS(bake(ch, opt), doctest::Contains("--strict"), InputError);
+  CHECK(s.closed_parts == 2);
+  CHECK(s.closed_vertex_share < 1);
   opt.strict = false;
   opt.close_holes = true;
   opt.output_dir = test::scratch_dir("open_capped");

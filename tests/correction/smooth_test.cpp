@@ -22,6 +22,7 @@ struct SmoothConfig {
   SkinningMethod base;
   VolumeConstraint constraint;
   Weighting weighting;
+  bool bend = false;
 };
 
 const SmoothConfig kConfigs[] = {
@@ -30,6 +31,8 @@ const SmoothConfig kConfigs[] = {
     {"lbs/part/uniform", SkinningMethod::Lbs, VolumeConstraint::Part, Weighting::Uniform},
     {"dqs/region/joint", SkinningMethod::Dqs, VolumeConstraint::Region, Weighting::Joint},
     {"cor/region/joint", SkinningMethod::Cor, VolumeConstraint::Region, Weighting::Joint},
+    {"lbs/region/joint/bend", SkinningMethod::Lbs, VolumeConstraint::Region, Weighting::Joint, true},
+    {"lbs/part/joint/bend", SkinningMethod::Lbs, VolumeConstraint::Part, Weighting::Joint, true},
 };
 
 // Every frame of every clip, every closed component: CGAL's exact volume of the
@@ -44,6 +47,7 @@ double check_smooth_exact(const Character& ch, double mu) {
     co.mu = mu;
     co.constraint = config.constraint;
     co.weighting = config.weighting;
+    co.follow_bend = config.bend;
     SkinningOptions so;
     so.method = config.base;
     const Skinner skinner(ch, so);

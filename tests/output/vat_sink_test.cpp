@@ -111,7 +111,7 @@ Figures check_against_obj(const Character& ch, const std::string& name, const Va
   const BakeSummary s = bake_to(ch, dir, OutputFormat::Vat, vat);
   REQUIRE(s.frames == frames);
   const Rebuilt r = rebuild(dir);
-  const Topology topo = build_topology(ch);
+  const Topology topo = build_topology(ch, {.close_holes = BakeOptions{}.close_holes});  // the bake's parts
   const size_t n = ch.vertex_count();
   REQUIRE(r.rest.size() == n * 3);
   REQUIRE(r.positions.size() == frames);

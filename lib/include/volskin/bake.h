@@ -46,7 +46,7 @@ struct BakeOptions {
   CorrectionOptions correction;    // method None: plain skinning, bit for bit
   ReferenceVolume reference = ReferenceVolume::Scaled;
   bool strict = false;             // an open component is an error
-  bool close_holes = false;        // cap nearly-closed parts (virtual triangles, never written)
+  bool close_holes = true;         // cap nearly-closed parts (virtual triangles, never written) so they are corrected
   bool quality = false;            // shape measures per frame as extra report columns (bake/quality.h);
                                    // evaluates the previous frame again for the pop measure
   const std::atomic<bool>* cancel = nullptr;  // set (e.g. from a signal handler) to stop: throws Interrupted
@@ -100,6 +100,8 @@ struct BakeSummary {
   double max_abs_exact_drift = 0;  // over frames, of exact_drift (exact check on)
   bool drift_defined = false;      // some frame has a drift (a closed part with a target): else the maxima mean nothing
   double seconds = 0;
+  size_t parts = 0, closed_parts = 0;  // the character's parts, and those closed (corrected unless the correction is none)
+  double closed_vertex_share = 0;      // the share of the vertices in closed parts
   // Time in exact volumes: the per-frame ones (summed over the workers, divided
   // by their number) plus the CGAL check after the frames (wall clock).
   double exact_seconds = 0;

@@ -54,6 +54,10 @@ struct CorrectionOptions {
   // "COLOR_0.r" (gltf/vertex_scalar.h); primitives without it count as 1.
   std::string gamma_attribute = "_VOLSKIN_GAMMA";
   VolumeConstraint constraint = VolumeConstraint::Part;  // Smooth: per part or per joint region
+  // Smooth: the correction follows the bend: each free vertex's share scaled by
+  // 1 - cos of the relative rotation of its two main joints in the frame
+  // (correction/bend.h), so a blended region that did not bend takes none.
+  bool follow_bend = false;  // off by default: README, "Choosing the default" (it folds more in part mode)
 };
 
 /// Checks `options` in library terms. Throws OptionError naming the field
@@ -83,6 +87,7 @@ public:
     std::vector<double> directions;  // Smooth: free vertices x (regions + 1)
     std::vector<double> dense;       // Smooth: the regions' small systems
     std::vector<double> saved;       // Smooth: the free vertices before the step, and the base triangle normals
+    std::vector<uint32_t> order;     // Smooth: the regions' pivot order
   };
   Workspace make_workspace() const;
 

@@ -33,6 +33,7 @@ struct EvaluatorOptions {
   // The base skinning (rig/skinner.h), null: LBS. Must outlive the evaluator.
   const Skinner* skinner = nullptr;
   bool keep_lbs = false;        // keep the plain LBS positions of every frame (lbs_positions())
+  bool keep_base = false;       // keep the base skinning's positions before the correction (base_positions())
 };
 
 class FrameEvaluator {
@@ -53,6 +54,9 @@ public:
   /// options.keep_lbs, or whenever the base skinning is not LBS and bind
   /// deltas are wanted (the rig plays over glTF's LBS); empty otherwise.
   const std::vector<double>& lbs_positions() const { return lbs_; }
+  /// The base skinning's positions of the last frame before the correction
+  /// (3 per vertex): kept with options.keep_base; empty otherwise.
+  const std::vector<double>& base_positions() const { return base_; }
   /// With options.bind_deltas: the final shape's offset from plain LBS mapped to bind space
   /// (bind_space_delta), 3 per vertex, zero where nothing moved.
   const std::vector<double>& bind_deltas() const { return deltas_; }
@@ -77,7 +81,7 @@ private:
   const VolumeCorrector* corrector_;
   EvaluatorOptions options_;
   Pose pose_;
-  std::vector<double> positions_, welded_, normals_, normal_scratch_, exact_, lbs_;
+  std::vector<double> positions_, welded_, normals_, normal_scratch_, exact_, lbs_, base_;
   std::vector<ComponentRow> components_;
   std::vector<uint32_t> closed_index_;  // component -> index in closed_components, or UINT32_MAX
   std::unique_ptr<TargetVolumes> targets_;

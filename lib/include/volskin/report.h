@@ -15,6 +15,7 @@ namespace volskin {
 struct QualityRow {
   double share = NAN, idle = NAN, roughness = NAN, tangential = NAN;
   double inversions = 0, new_inversions = 0, pop = 0, max_displacement_ratio = 0;
+  double misplaced = NAN, self_intersections = 0, new_inversions_base = 0;
 };
 
 /// What produced a row's exact_volume (the CSV's exact_method column).

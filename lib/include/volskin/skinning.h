@@ -12,7 +12,7 @@ enum class SkinningMethod {
 };
 
 struct SkinningOptions {
-  SkinningMethod method = SkinningMethod::Cor;  // the default: README, "Choosing the default"
+  SkinningMethod method = SkinningMethod::Lbs;  // the default: README, "Choosing the default"
   double cor_sigma = 0.1;        // width of the weight similarity kernel (Le & Hodgins: 0.1)
   double cor_subdivision = 0.1;  // subdivide triangles until corner weights differ by less than this
   unsigned threads = 0;          // for the CoR precompute; 0 = hardware concurrency

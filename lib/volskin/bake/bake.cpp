@@ -69,7 +69,6 @@ struct QualityJob {
   const FrameSetup& s;
   FrameEvaluator previous;
   QualityMeter::Workspace now, before;
-  QualityRow unused;
 
   explicit QualityJob(const FrameSetup& setup, const EvaluatorOptions& eo)
       : s(setup), previous(setup.ch, setup.topo, setup.corrector, eo), now(setup.quality->make_workspace()),
@@ -80,10 +79,9 @@ struct QualityJob {
     if (has_previous) {
       FrameRow r;
       previous.evaluate(s.clip, k > 0 ? s.times[k - 1] : s.time_before, r);
-      s.quality->measure(previous.pose(), previous.lbs_positions().data(), previous.positions().data(), nullptr, before,
-                         unused);
+      s.quality->displacement(previous.lbs_positions().data(), previous.positions().data(), before);
     }
-    s.quality->measure(eval.pose(), eval.lbs_positions().data(), eval.positions().data(),
+    s.quality->measure(eval.pose(), eval.lbs_positions().data(), eval.base_positions().data(), eval.positions().data(),
                        has_previous ? &before.u : nullptr, now, row);
   }
 };
@@ -99,7 +97,7 @@ void run_all_frames(const FrameSetup& s, const ProgressFn& progress, FrameResult
   const SinkNeeds needs = s.sink.needs();
   auto make_job = [&]() -> FrameJob {
     EvaluatorOptions eo = s.eo;
-    eo.keep_lbs = s.quality != nullptr;
+    eo.keep_lbs = eo.keep_base = s.quality != nullptr;
     auto eval = std::make_shared<FrameEvaluator>(s.ch, s.topo, s.corrector, eo);
     auto buffer = std::make_shared<std::string>();
     std::shared_ptr<QualityJob> quality;
@@ -186,6 +184,18 @@ double cgal_check(const FrameSetup& s, FrameResults& out, std::vector<size_t>& c
   };
   run_frames(checked.size(), unsigned(std::min<size_t>(out.threads, checked.size())), make_job, s.opt.cancel, {});
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+// How much of the character the correction can reach: its closed parts.
+void count_parts(const Character& ch, const Topology& topo, BakeSummary& s) {
+  s.parts = topo.components.size();
+  s.closed_parts = topo.closed_components.size();
+  size_t closed = 0;
+  for (uint32_t v = 0; v < ch.vertex_count(); ++v) {
+    const uint32_t c = topo.welded_component[topo.weld[v]];
+    closed += c != UINT32_MAX && topo.components[c].closed;
+  }
+  s.closed_vertex_share = ch.vertex_count() ? double(closed) / ch.vertex_count() : 0;
 }
 
 void summarise(const std::vector<FrameRow>& rows, BakeSummary& s) {
@@ -315,6 +325,7 @@ BakeSummary bake(const Character& ch, const BakeOptions& opt, const ProgressFn& 
   check_work_limits(ch, opt, summary.frames);
   const Topology topo = build_topology(ch, {.close_holes = opt.close_holes});
   const bool correcting = opt.correction.method != CorrectionMethod::None;
+  count_parts(ch, topo, summary);
   add_topology_warnings(ch, topo, {correcting, opt.strict, opt.close_holes}, summary.warnings);
   // Rigid parts keep their volume only where the target scales with the joint.
   const bool scaled = opt.reference == ReferenceVolume::Scaled || opt.reference == ReferenceVolume::Morphed;

@@ -57,6 +57,7 @@ FrameEvaluator::FrameEvaluator(const Character& ch, const Topology& topo, const 
   if (!plain_lbs(options.skinner))
     skin_scratch_ = std::make_unique<SkinScratch>(SkinScratch{options.skinner->make_workspace()});
   if (options.keep_lbs || (options.bind_deltas && !plain_lbs(options.skinner))) lbs_.resize(positions_.size());
+  if (options.keep_base) base_.resize(positions_.size());
 }
 
 FrameEvaluator::~FrameEvaluator() = default;
@@ -106,6 +107,7 @@ void FrameEvaluator::skin() {
   const bool lbs_base = plain_lbs(options_.skinner);
   if (lbs_base) skin_positions(ch_, pose_, positions_.data());
   else options_.skinner->skin(pose_, skin_scratch_->ws, positions_.data());
+  if (!base_.empty()) std::copy(positions_.begin(), positions_.end(), base_.begin());
   if (lbs_.empty()) return;
   if (lbs_base) std::copy(positions_.begin(), positions_.end(), lbs_.begin());
   else skin_positions(ch_, pose_, lbs_.data());

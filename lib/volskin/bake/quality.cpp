@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "mesh/normals.h"
+#include "mesh/self_intersections.h"
 #include "rig/skinner.h"
 #include "volskin/math.h"
 
@@ -57,7 +58,7 @@ void for_each_real_triangle(const Topology& topo, F&& f) {
 
 }  // namespace
 
-QualityMeter::QualityMeter(const Character& ch, const Topology& topo) : ch_(ch), topo_(topo) {
+QualityMeter::QualityMeter(const Character& ch, const Topology& topo) : ch_(ch), topo_(topo), misplaced_(ch, topo) {
   double lo[3] = {INFINITY, INFINITY, INFINITY}, hi[3] = {-INFINITY, -INFINITY, -INFINITY};
   for (size_t i = 0; i < ch.rest_positions.size(); ++i) {
     lo[i % 3] = std::min(lo[i % 3], ch.rest_positions[i]);
@@ -92,7 +93,10 @@ QualityMeter::QualityMeter(const Character& ch, const Topology& topo) : ch_(ch),
     const double l = length(n);
     const Vec3 unit = l > 0 ? (1 / l) * n : Vec3{0, 0, 0};
     rest_normals_.insert(rest_normals_.end(), {unit.x, unit.y, unit.z});
+    real_triangles_.insert(real_triangles_.end(), t, t + 3);
   });
+  rest_self_intersections_ =
+      count_self_intersections(real_triangles_.data(), real_triangles_.size() / 3, topo.welded_rest.data());
   adjacency_start_.push_back(0);
   for (auto& list : nb) {
     std::sort(list.begin(), list.end());
@@ -105,7 +109,8 @@ QualityMeter::QualityMeter(const Character& ch, const Topology& topo) : ch_(ch),
 QualityMeter::Workspace QualityMeter::make_workspace() const {
   Workspace ws;
   const size_t n = size_t(topo_.welded_count()) * 3;
-  ws.u.assign(n, 0.0), ws.lbs.resize(n), ws.final_.resize(n), ws.normals.resize(n);
+  ws.u.assign(n, 0.0), ws.lbs.resize(n), ws.final_.resize(n), ws.base.resize(n), ws.normals.resize(n);
+  ws.centres.resize(misplaced_.centre_count());
   ws.rotations.resize(size_t(ch_.joint_count) * 4);
   ws.scratch.resize(size_t(topo_.welded_count()) * 4);
   return ws;
@@ -123,7 +128,7 @@ void QualityMeter::joint_rotations(const Pose& pose, double* quats) const {
 // Per welded vertex its blended rotation (in ws.scratch, 4 each), then per
 // triangle the normalised sum of its corners' as the expected turn of its rest normal.
 void QualityMeter::count_inversions(const Workspace& ws, QualityRow& row) const {
-  size_t count = 0, fresh = 0, t = 0;
+  size_t count = 0, fresh = 0, fresh_base = 0, t = 0;
   for_each_real_triangle(topo_, [&](const uint32_t* tri) {
     double q[4] = {0, 0, 0, 0};
     const double* q0 = ws.scratch.data() + size_t(tri[0]) * 4;
@@ -140,19 +145,30 @@ void QualityMeter::count_inversions(const Workspace& ws, QualityRow& row) const 
     const Vec3 expected = rotate(q, Vec3{n0[0], n0[1], n0[2]});
     const bool plain = dot(face_normal(ws.lbs.data(), tri), expected) < 0;
     const bool moved = dot(face_normal(ws.final_.data(), tri), expected) < 0;
+    const bool base = dot(face_normal(ws.base.data(), tri), expected) < 0;
     count += moved;
     fresh += moved && !plain;
+    fresh_base += moved && !base;
   });
   row.inversions = double(count);
   row.new_inversions = double(fresh);
+  row.new_inversions_base = double(fresh_base);
 }
 
-void QualityMeter::measure(const Pose& pose, const double* lbs, const double* final_positions,
-                           const std::vector<double>* previous_u, Workspace& ws, QualityRow& row) const {
-  const uint32_t nw = topo_.welded_count();
+void QualityMeter::displacement(const double* lbs, const double* final_positions, Workspace& ws) const {
   gather_welded(topo_, lbs, ws.lbs.data());
   gather_welded(topo_, final_positions, ws.final_.data());
-  for (size_t i = 0; i < size_t(nw) * 3; ++i) ws.u[i] = ws.final_[i] - ws.lbs[i];
+  for (size_t i = 0; i < ws.u.size(); ++i) ws.u[i] = ws.final_[i] - ws.lbs[i];
+}
+
+void QualityMeter::measure(const Pose& pose, const double* lbs, const double* base, const double* final_positions,
+                           const std::vector<double>* previous_u, Workspace& ws, QualityRow& row) const {
+  const uint32_t nw = topo_.welded_count();
+  displacement(lbs, final_positions, ws);
+  gather_welded(topo_, base ? base : lbs, ws.base.data());
+  row.misplaced = misplaced_.measure(pose, ws.lbs.data(), ws.final_.data(), ws.centres.data());
+  const size_t crossing = count_self_intersections(real_triangles_.data(), real_triangles_.size() / 3, ws.final_.data());
+  row.self_intersections = double(crossing) - double(rest_self_intersections_);
   std::fill(ws.normals.begin(), ws.normals.end(), 0.0);
   for_each_real_triangle(topo_, [&](const uint32_t* t) { add_face_normals(t, 1, ws.lbs.data(), nullptr, ws.normals.data()); });
 

@@ -108,6 +108,10 @@ VolumeCorrector::VolumeCorrector(const Character& ch, const Topology& topo, cons
       CorrectorPart& part = impl->parts[ci];
       part.smooth = std::make_unique<SmoothSystem>(topo, c, impl->gamma, options.mu);
       part.regions = make_joint_regions(ch, topo, c, part.smooth->free(), options.constraint == VolumeConstraint::Region);
+      part.bend = make_bend_pairs(ch, topo, *part.smooth);
+      std::vector<uint32_t> free_index(topo.welded_count(), UINT32_MAX);
+      for (size_t i = 0; i < part.smooth->free().size(); ++i) free_index[part.smooth->free()[i]] = uint32_t(i);
+      for (uint32_t w : part.regions.triangles) part.region_corner_free.push_back(free_index[w]);
       impl->uniform.assign(topo.welded_count(), 1.0);
       part.wide = std::make_unique<CorrectorPart>(make_part(c, topo, impl->uniform, sole_joint));
     }
@@ -125,17 +129,19 @@ VolumeCorrector::Workspace VolumeCorrector::make_workspace() const {
   Workspace ws;
   ws.gradient.assign(size_t(impl_->topo.welded_count()) * 3, 0.0);
   ws.normal.assign(size_t(impl_->topo.welded_count()) * 3, 0.0);
-  size_t directions = 0, dense = 0, saved = 0;
+  size_t directions = 0, dense = 0, saved = 0, order = 0;
   for (const CorrectorPart& p : impl_->parts)
-    if (p.smooth) {
+    if (p.smooth) {  // the layout of solve_smooth.cpp's SmoothFrame
       const size_t r = p.regions.regions.size();
-      directions = std::max(directions, p.smooth->free().size() * (r + 3));
+      directions = std::max(directions, p.smooth->free().size() * (2 * r + 5));
       saved = std::max(saved, p.smooth->free().size() * 3 + p.active_tris.size());
-      dense = std::max(dense, r * (r + 4));
+      dense = std::max(dense, r * (r + 6) + p.bend.pairs.size());
+      order = std::max(order, 2 * r);
     }
   ws.directions.assign(directions, 0.0);
   ws.dense.assign(dense, 0.0);
   ws.saved.assign(saved, 0.0);
+  ws.order.assign(order, 0);
   return ws;
 }
 

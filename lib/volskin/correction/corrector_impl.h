@@ -5,6 +5,7 @@
 #include <memory>
 #include <vector>
 
+#include "correction/bend.h"
 #include "correction/joint_regions.h"
 #include "correction/smooth_system.h"
 #include "volskin/correction.h"
@@ -32,6 +33,8 @@ struct CorrectorPart {
   std::vector<RigidGroup> rigid;
   std::unique_ptr<SmoothSystem> smooth;  // Smooth only
   JointRegions regions;                  // Smooth only (one region unless VolumeConstraint::Region)
+  BendPairs bend;                        // Smooth only: the free vertices' main-joint pairs
+  std::vector<uint32_t> region_corner_free;  // Smooth: per corner of regions.triangles, its free index or UINT32_MAX
   std::unique_ptr<CorrectorPart> wide;   // Smooth only: the whole part free, for the uniform fallback
 };
 

@@ -8,10 +8,7 @@
 #include "volskin/math.h"
 
 namespace volskin {
-namespace {
 
-// The two largest-weight joints of vertex v, smaller index first; a vertex
-// with one joint gets it twice.
 std::pair<uint32_t, uint32_t> dominant_joints(const Character& ch, uint32_t v) {
   const size_t width = size_t(ch.influences_per_vertex);
   const double* w = ch.influence_weights.data() + size_t(v) * width;
@@ -25,21 +22,7 @@ std::pair<uint32_t, uint32_t> dominant_joints(const Character& ch, uint32_t v) {
   return {std::min(a, b), std::max(a, b)};
 }
 
-// Applies the 3x4 matrix blend (m_a + m_b) / 2 to `p`.
-void mid_transform(const Pose& pose, const JointRegion& r, const double* p, double* out) {
-  const double* a = pose.joint_matrices.data() + size_t(r.joint_a) * 12;
-  const double* b = pose.joint_matrices.data() + size_t(r.joint_b) * 12;
-  for (int row = 0; row < 3; ++row)
-    out[row] = 0.5 * ((a[row] + b[row]) * p[0] + (a[3 + row] + b[3 + row]) * p[1] + (a[6 + row] + b[6 + row]) * p[2] +
-                      a[9 + row] + b[9 + row]);
-}
-
-double cone_volume6(const JointRegions& rs, const JointRegion& r, const double* pos, const double* o) {
-  double v = 0;
-  for (uint32_t t = r.first_triangle; t < r.first_triangle + r.triangle_count; ++t)
-    v += rs.corner_share[t] * volume6_about(rs.triangles.data() + size_t(t) * 3, 1, pos, o);
-  return v;
-}
+namespace {
 
 void add_shares(const Character& ch, const Topology& topo, uint32_t w, std::vector<double>& share, double& area) {
   const size_t width = size_t(ch.influences_per_vertex);
@@ -66,6 +49,7 @@ JointRegions make_joint_regions(const Character& ch, const Topology& topo, const
       out.regions.push_back(r);
     }
     welded_region[w] = ins.first->second;
+    out.vertices.push_back(w);
     out.region_of.push_back(ins.first->second);
   }
   // Centres, joint shares and, per region, the triangles that touch it.
@@ -79,6 +63,7 @@ JointRegions make_joint_regions(const Character& ch, const Topology& topo, const
   const uint32_t* tris = topo.component_triangles.data() + size_t(c.first_triangle) * 3;
   for (size_t ri = 0; ri < out.regions.size(); ++ri) {
     JointRegion& r = out.regions[ri];
+    r.area = area[ri];
     for (int a = 0; a < 3; ++a) r.centre_rest[a] = area[ri] > 0 ? r.centre_rest[a] / area[ri] : 0;
     for (size_t j = 0; j < share[ri].size(); ++j)
       if (share[ri][j] != 0 && area[ri] > 0) r.shares.emplace_back(uint32_t(j), share[ri][j] / area[ri]);
@@ -91,30 +76,50 @@ JointRegions make_joint_regions(const Character& ch, const Topology& topo, const
       out.corner_share.push_back(corners / 3.0);
     }
     r.triangle_count = uint32_t(out.corner_share.size()) - r.first_triangle;
-    r.rest_volume6 = cone_volume6(out, r, topo.welded_rest.data(), r.centre_rest);
+    r.rest_volume6 = region_cone_volume6(out, r, topo.welded_rest.data(), r.centre_rest);
   }
   return out;
 }
 
-void region_deficits6(const JointRegions& rs, const Pose& pose, const double* welded, double* deficit6) {
-  for (size_t i = 0; i < rs.regions.size(); ++i) {
-    const JointRegion& r = rs.regions[i];
-    double centre[3];
-    mid_transform(pose, r, r.centre_rest, centre);
-    double scale = 1.0;  // as TargetVolumes: exactly 1 for rigid motions
-    for (const auto& [joint, share] : r.shares) scale += share * (det3(pose.joint_matrices.data() + size_t(joint) * 12) - 1);
-    deficit6[i] = r.rest_volume6 * scale - cone_volume6(rs, r, welded, centre);
+double region_cone_volume6(const JointRegions& rs, const JointRegion& r, const double* pos, const double* o) {
+  double v = 0;
+  for (uint32_t t = r.first_triangle; t < r.first_triangle + r.triangle_count; ++t)
+    v += rs.corner_share[t] * volume6_about(rs.triangles.data() + size_t(t) * 3, 1, pos, o);
+  return v;
+}
+
+void region_centroids(const JointRegions& rs, const Topology& topo, const double* welded, double* centres) {
+  const size_t nr = rs.regions.size();
+  std::fill(centres, centres + nr * 3, 0.0);
+  for (size_t i = 0; i < rs.vertices.size(); ++i) {
+    const uint32_t w = rs.vertices[i];
+    double* c = centres + size_t(rs.region_of[i]) * 3;
+    for (int a = 0; a < 3; ++a) c[a] += topo.vertex_area[w] * welded[size_t(w) * 3 + size_t(a)];
+  }
+  for (size_t r = 0; r < nr; ++r) {
+    const double area = rs.regions[r].area;
+    for (int a = 0; a < 3; ++a) centres[r * 3 + size_t(a)] = area > 0 ? centres[r * 3 + size_t(a)] / area : 0;
   }
 }
 
+double region_target6(const JointRegion& r, const Pose& pose) {
+  double scale = 1.0;  // as TargetVolumes: exactly 1 for rigid motions
+  for (const auto& [joint, share] : r.shares) scale += share * (det3(pose.joint_matrices.data() + size_t(joint) * 12) - 1);
+  return r.rest_volume6 * scale;
+}
+
+void region_deficits6(const JointRegions& rs, const Topology& topo, const Pose& pose, const double* welded,
+                      double* centres, double* deficit6) {
+  region_centroids(rs, topo, welded, centres);
+  for (size_t i = 0; i < rs.regions.size(); ++i)
+    deficit6[i] = region_target6(rs.regions[i], pose) - region_cone_volume6(rs, rs.regions[i], welded, centres + i * 3);
+}
+
 void share_deficit(const double* d, size_t n, double total6, double negligible, double* share6) {
-  // Only regions whose own change goes the way of the part's deficit take a
-  // share, in proportion: a region that gained while the part lost is not
-  // pushed in (opposite bulges side by side fold the surface).
-  double sum = 0;
-  for (size_t i = 0; i < n; ++i) sum += std::max(0.0, total6 > 0 ? d[i] : -d[i]);
+  double sum = 0, magnitude = 0;
+  for (size_t i = 0; i < n; ++i) sum += d[i], magnitude += std::abs(d[i]);
   for (size_t i = 0; i < n; ++i)
-    share6[i] = sum > negligible ? total6 * std::max(0.0, total6 > 0 ? d[i] : -d[i]) / sum : total6 / double(n);
+    share6[i] = magnitude > negligible ? d[i] + (total6 - sum) * std::abs(d[i]) / magnitude : total6 / double(n);
 }
 
 }  // namespace volskin

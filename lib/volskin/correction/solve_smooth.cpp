@@ -8,11 +8,15 @@
 #include <algorithm>
 #include <cmath>
 
+#include "correction/bend.h"
 #include "correction/corrector_impl.h"
 #include "correction/surface_terms.h"
 
 namespace volskin {
 namespace {
+
+constexpr double kRidge = 1e-3;
+constexpr int kBendSmoothing = 4;  // Jacobi steps spreading the bend over the free vertices
 
 // The root of c0 - target6 + c1 s + c2 s^2 + c3 s^3 nearest s0, by Newton steps.
 double cubic_step(const double* c, double target6, double s0) {
@@ -28,39 +32,39 @@ double cubic_step(const double* c, double target6, double s0) {
   return std::isfinite(s) ? s : s0;
 }
 
-// Solves the symmetric positive semidefinite n x n system a x = b (a, b
-// overwritten) by Cholesky with dropped pivots: a region whose direction adds
-// nothing new (pivot below 1e-12 of the diagonal's largest) gets x = 0.
-void solve_dense(double* a, double* b, size_t n, double* x) {
+// Solves the n x n system a x = b (a, b overwritten) by Gaussian elimination
+// with complete pivoting, which reveals the rank: once no pivot is left above
+// 1e-12 of the largest entry, the remaining unknowns are 0 (a region whose
+// direction adds nothing new gets no multiplier). `order`: 2 n scratch.
+void solve_dense(double* a, double* b, size_t n, double* x, uint32_t* order) {
+  uint32_t* row = order;
+  uint32_t* col = order + n;
   double largest = 0;
-  for (size_t i = 0; i < n; ++i) largest = std::max(largest, a[i * n + i]);
-  std::vector<char> dropped(n, 0);
-  for (size_t j = 0; j < n; ++j) {
-    double d = a[j * n + j];
-    for (size_t k = 0; k < j; ++k) d -= a[j * n + k] * a[j * n + k];
-    if (!(d > 1e-12 * largest)) {
-      dropped[j] = 1;
-      for (size_t i = j; i < n; ++i) a[i * n + j] = 0;
-      continue;
-    }
-    a[j * n + j] = std::sqrt(d);
-    for (size_t i = j + 1; i < n; ++i) {
-      double v = a[i * n + j];
-      for (size_t k = 0; k < j; ++k) v -= a[i * n + k] * a[j * n + k];
-      a[i * n + j] = v / a[j * n + j];
+  for (size_t i = 0; i < n; ++i) {
+    row[i] = col[i] = uint32_t(i);
+    for (size_t j = 0; j < n; ++j) largest = std::max(largest, std::abs(a[i * n + j]));
+  }
+  auto at = [&](size_t i, size_t j) -> double& { return a[size_t(row[i]) * n + col[j]]; };
+  size_t rank = 0;
+  for (size_t k = 0; k < n; ++k, ++rank) {
+    size_t p = k, q = k;
+    for (size_t i = k; i < n; ++i)
+      for (size_t j = k; j < n; ++j)
+        if (std::abs(at(i, j)) > std::abs(at(p, q))) p = i, q = j;
+    if (!(std::abs(at(p, q)) > 1e-12 * largest)) break;
+    std::swap(row[k], row[p]);
+    std::swap(col[k], col[q]);
+    for (size_t i = k + 1; i < n; ++i) {
+      const double f = at(i, k) / at(k, k);
+      for (size_t j = k; j < n; ++j) at(i, j) -= f * at(k, j);
+      b[row[i]] -= f * b[row[k]];
     }
   }
-  for (size_t i = 0; i < n; ++i) {  // L y = b
-    if (dropped[i]) { b[i] = 0; continue; }
-    double v = b[i];
-    for (size_t k = 0; k < i; ++k) v -= a[i * n + k] * b[k];
-    b[i] = v / a[i * n + i];
-  }
-  for (size_t i = n; i-- > 0;) {  // L^T x = y
-    if (dropped[i]) { x[i] = 0; continue; }
-    double v = b[i];
-    for (size_t k = i + 1; k < n; ++k) v -= a[k * n + i] * x[k];
-    x[i] = v / a[i * n + i];
+  for (size_t j = 0; j < n; ++j) x[j] = 0;
+  for (size_t k = rank; k-- > 0;) {
+    double v = b[row[k]];
+    for (size_t j = k + 1; j < rank; ++j) v -= at(k, j) * x[col[j]];
+    x[col[k]] = v / at(k, k);
   }
 }
 
@@ -108,9 +112,9 @@ void save_base(const CorrectorPart& part, const double* welded, double* saved) {
 
 // True when the step turned over (normal against the base frame's) more than
 // a few of the active triangles -- more than max(2, 1 %): the local bulge
-// folds; the positions are then put back. (A sliver or two turning is left:
-// widening for them would make the correction jump between frames.)
-bool turned_over(const CorrectorPart& part, double* welded, const double* saved) {
+// folds. (A sliver or two turning is left: widening for them would make the
+// correction jump between frames.)
+bool turned_over(const CorrectorPart& part, const double* welded, const double* saved) {
   const std::vector<uint32_t>& free = part.smooth->free();
   const double* normals = saved + free.size() * 3;
   const size_t triangles = part.active_tris.size() / 3, allowed = std::max<size_t>(2, triangles / 100);
@@ -121,11 +125,139 @@ bool turned_over(const CorrectorPart& part, double* welded, const double* saved)
     const double* b = normals + t * 3;
     count += n[0] * b[0] + n[1] * b[1] + n[2] * b[2] < 0;
   }
-  const bool flipped = count > allowed;
-  if (flipped)
-    for (size_t i = 0; i < free.size(); ++i)
-      for (int a = 0; a < 3; ++a) welded[free[i] * 3 + uint32_t(a)] = saved[i * 3 + size_t(a)];
-  return flipped;
+  return count > allowed;
+}
+
+// Puts the free vertices back where save_base found them.
+void restore_base(const CorrectorPart& part, double* welded, const double* saved) {
+  const std::vector<uint32_t>& free = part.smooth->free();
+  for (size_t i = 0; i < free.size(); ++i)
+    for (int a = 0; a < 3; ++a) welded[free[i] * 3 + uint32_t(a)] = saved[i * 3 + size_t(a)];
+}
+
+// The frame's views into the workspace (sizes: VolumeCorrector::make_workspace).
+struct SmoothFrame {
+  double *gn, *d, *rho, *scratch, *beta, *beta_tmp, *rows;      // per free vertex (d, rows: per region too)
+  double *gram, *share, *lambda, *deficit, *centres, *pair_beta;  // the regions' small system
+};
+
+SmoothFrame frame_views(VolumeCorrector::Workspace& ws, size_t nf, size_t nr) {
+  SmoothFrame f;
+  f.gn = ws.directions.data(), f.d = f.gn + nf, f.rho = f.d + nf * nr, f.scratch = f.rho + nf;
+  f.beta = f.scratch + nf, f.beta_tmp = f.beta + nf, f.rows = nr > 1 ? f.beta_tmp + nf : f.gn;
+  f.gram = ws.dense.data(), f.share = f.gram + nr * nr, f.lambda = f.share + nr, f.deficit = f.lambda + nr;
+  f.centres = f.deficit + nr, f.pair_beta = f.centres + 3 * nr;
+  return f;
+}
+
+// The constraints' gradients along the normals, one row per region: the
+// region's cone volume about its centre (f.centres) differentiated at each
+// free corner of its triangles, 6 dV_r/dx_i . n_i.
+void cone_rows(const CorrectorPart& part, const double* welded, const double* n, SmoothFrame& f) {
+  const JointRegions& rs = part.regions;
+  const size_t nf = part.smooth->free().size(), nr = rs.regions.size();
+  std::fill(f.rows, f.rows + nf * nr, 0.0);
+  for (size_t r = 0; r < nr; ++r) {
+    const JointRegion& region = rs.regions[r];
+    const double* c = f.centres + r * 3;
+    double* row = f.rows + r * nf;
+    for (uint32_t t = region.first_triangle; t < region.first_triangle + region.triangle_count; ++t)
+      for (int k = 0; k < 3; ++k) {
+        const uint32_t fi = part.region_corner_free[size_t(t) * 3 + size_t(k)];
+        if (fi == UINT32_MAX) continue;
+        const double* p = welded + size_t(rs.triangles[size_t(t) * 3 + size_t((k + 1) % 3)]) * 3;
+        const double* q = welded + size_t(rs.triangles[size_t(t) * 3 + size_t((k + 2) % 3)]) * 3;
+        const double a[3] = {p[0] - c[0], p[1] - c[1], p[2] - c[2]}, b[3] = {q[0] - c[0], q[1] - c[1], q[2] - c[2]};
+        const double* nv = n + size_t(part.smooth->free()[fi]) * 3;
+        row[fi] += rs.corner_share[t] * (nv[0] * (a[1] * b[2] - a[2] * b[1]) + nv[1] * (a[2] * b[0] - a[0] * b[2]) +
+                                         nv[2] * (a[0] * b[1] - a[1] * b[0]));
+      }
+  }
+}
+
+// Each constraint's direction d_r = K^-1 (beta c_r), c_r its row (one region:
+// the part's gradient along the normals), and the small system
+// sum_s (c_r . d_s) lambda_s = share_r for the multipliers; rho = sum lambda_s d_s.
+void combine_regions(const CorrectorPart& part, SmoothFrame& f, uint32_t* order) {
+  const size_t nf = part.smooth->free().size(), nr = part.regions.regions.size();
+  for (size_t r = 0; r < nr; ++r) {
+    double* dr = f.d + r * nf;
+    const double* row = f.rows + r * nf;
+    for (size_t i = 0; i < nf; ++i) dr[i] = f.beta[i] * row[i];
+    part.smooth->solve(dr, f.scratch);
+  }
+  for (size_t r = 0; r < nr; ++r)
+    for (size_t s = 0; s < nr; ++s) {
+      const double* row = f.rows + r * nf;
+      const double* ds = f.d + s * nf;
+      double v = 0;
+      for (size_t i = 0; i < nf; ++i) v += row[i] * ds[i];
+      f.gram[r * nr + s] = v;
+    }
+  // A ridge on the regions' system: a region with little freedom of its own
+  // (few free vertices, all near its border) gets less than its share instead
+  // of a large multiplier; the exact step then makes up the part's total.
+  if (nr > 1) {
+    double largest = 0;
+    for (size_t r = 0; r < nr; ++r) largest = std::max(largest, std::abs(f.gram[r * nr + r]));
+    for (size_t r = 0; r < nr; ++r) f.gram[r * nr + r] += kRidge * largest;
+  }
+  solve_dense(f.gram, f.share, nr, f.lambda, order);
+  for (size_t i = 0; i < nf; ++i) {
+    double v = 0;
+    for (size_t r = 0; r < nr; ++r) v += f.lambda[r] * f.d[r * nf + i];
+    f.rho[i] = v;
+  }
+}
+
+// rho for the part's one constraint: K^-1 (beta gn), scaled to the deficit.
+void single_direction(const CorrectorPart& part, SmoothFrame& f, double total6) {
+  const size_t nf = part.smooth->free().size();
+  for (size_t i = 0; i < nf; ++i) f.d[i] = f.beta[i] * f.gn[i];
+  part.smooth->solve(f.d, f.scratch);
+  double dot = 0;
+  for (size_t i = 0; i < nf; ++i) dot += f.gn[i] * f.d[i];
+  const double lambda = dot != 0 ? total6 / dot : 0;
+  for (size_t i = 0; i < nf; ++i) f.rho[i] = lambda * f.d[i];
+}
+
+// The exact step along dir: the cubic V(x + s dir) = target, again from there
+// while the rounding leaves more than 1e-15 (three steps at most). False when
+// it did not get there (the cubic has no root near the direction's scale).
+bool exact_step(const CorrectorPart& part, double fixed6, double target, const double* origin, const double* dir,
+                double* welded) {
+  double s = 1, residual = 0;
+  for (int pass = 0; pass < 4; ++pass) {
+    double c[4];
+    volume6_polynomial(part, welded, origin, dir, c);
+    c[0] += fixed6;
+    residual = std::abs(c[0] - 6 * target);
+    if ((pass > 0 && residual <= 6e-15 * std::abs(target)) || pass == 3) break;
+    s = cubic_step(c, 6 * target, pass == 0 ? s : 0.0);
+    for (uint32_t w : part.smooth->free())
+      for (int a = 0; a < 3; ++a) welded[w * 3 + uint32_t(a)] += s * dir[w * 3 + uint32_t(a)];
+  }
+  return residual <= 6e-12 * std::abs(target);
+}
+
+// dir = rho n on the free vertices (zero elsewhere on the touched ones), the
+// exact step along it, and the fold check: true when the step stands; else
+// the free vertices are put back.
+bool step_along(const CorrectorPart& part, const SmoothFrame& f, const double* n, double fixed6, double target,
+                const double* origin, double* dir, double* welded, const double* saved) {
+  const std::vector<uint32_t>& free = part.smooth->free();
+  for (uint32_t w : part.touched) dir[w * 3] = dir[w * 3 + 1] = dir[w * 3 + 2] = 0;
+  bool any = false;
+  for (size_t i = 0; i < free.size(); ++i) {
+    const double* nv = n + size_t(free[i]) * 3;
+    double* dv = dir + size_t(free[i]) * 3;
+    for (int a = 0; a < 3; ++a) dv[a] = f.rho[i] * nv[a];
+    any |= f.rho[i] != 0;
+  }
+  if (!any) return false;
+  if (exact_step(part, fixed6, target, origin, dir, welded) && !turned_over(part, welded, saved)) return true;
+  restore_base(part, welded, saved);
+  return false;
 }
 
 }  // namespace
@@ -145,72 +277,39 @@ CorrectionSkip VolumeCorrector::Impl::solve_smooth(const CorrectorPart& part, do
 
   const std::vector<uint32_t>& free = part.smooth->free();
   const size_t nf = free.size(), nr = part.regions.regions.size();
-  double* gn = ws.directions.data();  // the constraint's gradient along the normals
-  double* d = gn + nf;                // per region: K^-1 of its part of gn
-  double* rho = d + nf * nr;
-  double* scratch = rho + nf;
+  SmoothFrame f = frame_views(ws, nf, nr);
   for (size_t i = 0; i < nf; ++i) {
     const double* gv = g + size_t(free[i]) * 3;
     const double* nv = n + size_t(free[i]) * 3;
-    gn[i] = nv[0] * gv[0] + nv[1] * gv[1] + nv[2] * gv[2];
+    f.gn[i] = nv[0] * gv[0] + nv[1] * gv[1] + nv[2] * gv[2];
   }
-  for (size_t r = 0; r < nr; ++r) {
-    double* dr = d + r * nf;
-    for (size_t i = 0; i < nf; ++i) dr[i] = part.regions.region_of[i] == r ? gn[i] : 0.0;
-    part.smooth->solve(dr, scratch);
-  }
-  // Each region's share of the deficit, and the multipliers meeting them all:
-  // sum_s (b_r . K^-1 b_s) lambda_s = share_r.
-  double* gram = ws.dense.data();
-  double* share = gram + nr * nr;
-  double* lambda = share + nr;
-  double* deficit = lambda + nr;
-  double* rhs = deficit + nr;
-  for (size_t r = 0; r < nr; ++r)
-    for (size_t s = 0; s < nr; ++s) {
-      double v = 0;
-      const double* ds = d + s * nf;
-      for (size_t i = 0; i < nf; ++i)
-        if (part.regions.region_of[i] == r) v += gn[i] * ds[i];
-      gram[r * nr + s] = v;
-    }
+  if (options.follow_bend) bend_factors(part.bend, *part.smooth, pose, kBendSmoothing, f.beta, f.pair_beta, f.beta_tmp);
+  else std::fill(f.beta, f.beta + nf, 1.0);
   const double total6 = 6 * target - volume6;
-  if (nr > 1) {
-    region_deficits6(part.regions, pose, welded, deficit);
-    share_deficit(deficit, nr, total6, 1e-12 * std::abs(6 * target), share);
-  } else {
-    share[0] = total6;
-  }
-  for (size_t r = 0; r < nr; ++r) rhs[r] = share[r];
-  solve_dense(gram, rhs, nr, lambda);
-  for (size_t i = 0; i < nf; ++i) {
-    double v = 0;
-    for (size_t r = 0; r < nr; ++r) v += lambda[r] * d[r * nf + i];
-    rho[i] = v;
-  }
-  // The direction d = rho n (in ws.gradient, now free), then the exact step.
-  double* dir = g;
-  for (uint32_t w : part.touched) dir[w * 3] = dir[w * 3 + 1] = dir[w * 3 + 2] = 0;
-  bool any = false;
-  for (size_t i = 0; i < nf; ++i) {
-    const double* nv = n + size_t(free[i]) * 3;
-    double* dv = dir + size_t(free[i]) * 3;
-    for (int a = 0; a < 3; ++a) dv[a] = rho[i] * nv[a];
-    any |= rho[i] != 0;
-  }
-  if (!any) return CorrectionSkip::NoFreedom;
   save_base(part, welded, ws.saved.data());
-  double s = 1;
-  for (int pass = 0; pass < 3; ++pass) {
-    double c[4];
-    volume6_polynomial(part, welded, origin, dir, c);
-    c[0] += fixed6;
-    if (pass > 0 && std::abs(c[0] - 6 * target) <= 6e-15 * std::abs(target)) break;
-    s = cubic_step(c, 6 * target, pass == 0 ? s : 0.0);
-    for (uint32_t w : free)
-      for (int a = 0; a < 3; ++a) welded[w * 3 + uint32_t(a)] += s * dir[w * 3 + uint32_t(a)];
+  double* dir = g;  // the gradient is no longer needed: the step's direction goes there
+  if (nr > 1) {
+    // Each region gets back what it lost; if that folds the surface, the
+    // part's one constraint over the same band, then the whole part.
+    region_deficits6(part.regions, topo, pose, welded, f.centres, f.deficit);
+    share_deficit(f.deficit, nr, total6, 1e-12 * std::abs(6 * target), f.share);
+    cone_rows(part, welded, n, f);
+    combine_regions(part, f, ws.order.data());
+    if (step_along(part, f, n, fixed6, target, origin, dir, welded, ws.saved.data())) return CorrectionSkip::None;
   }
-  if (!turned_over(part, welded, ws.saved.data())) return CorrectionSkip::None;
+  // The part's one constraint over the same band; with regions, blended with
+  // theirs as far as it does not fold, so that the shape changes gradually.
+  double* regional = f.beta_tmp;  // free after the bend factors
+  if (nr > 1) std::copy(f.rho, f.rho + nf, regional);
+  single_direction(part, f, total6);
+  if (std::all_of(f.rho, f.rho + nf, [](double r) { return r == 0; })) return CorrectionSkip::NoFreedom;
+  double* single = f.scratch;
+  std::copy(f.rho, f.rho + nf, single);
+  for (double alpha : {0.75, 0.5, 0.25, 0.0}) {
+    if (nr == 1 && alpha > 0) continue;
+    for (size_t i = 0; i < nf; ++i) f.rho[i] = alpha * regional[i] + (1 - alpha) * single[i];
+    if (step_along(part, f, n, fixed6, target, origin, dir, welded, ws.saved.data())) return CorrectionSkip::None;
+  }
   // Too much volume for the joint band to take without folding: spread it
   // over the whole part (uniform weighting along the normals).
   const CorrectionSkip wide = solve_normal(*part.wide, target, pose, welded, ws, uniform);

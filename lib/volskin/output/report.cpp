@@ -31,7 +31,8 @@ const char* report_header() {
 }
 
 const char* quality_header() {
-  return "share,idle,roughness,tangential,inversions,new_inversions,pop,max_displacement_ratio";
+  return "share,idle,roughness,tangential,inversions,new_inversions,pop,max_displacement_ratio,misplaced,"
+         "self_intersections,new_inversions_base";
 }
 
 std::string format_report(const std::vector<FrameRow>& rows) {
@@ -52,7 +53,7 @@ std::string format_report(const std::vector<FrameRow>& rows) {
     if (quality) {
       const QualityRow& q = r.quality;
       for (double x : {q.share, q.idle, q.roughness, q.tangential, q.inversions, q.new_inversions, q.pop,
-                       q.max_displacement_ratio}) {
+                       q.max_displacement_ratio, q.misplaced, q.self_intersections, q.new_inversions_base}) {
         s += ',';
         if (r.has_quality) append_optional(s, x);
       }
