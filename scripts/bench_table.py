@@ -83,8 +83,8 @@ COMPUTE = {
     "axis": NONE + LBS + ["--correction", "axis"],
     "normal": NONE + LBS + ["--correction", "normal"],
     "smooth": NONE + LBS + ["--correction", "smooth"],
-    "cor": NONE + ["--correction", "none"],
-    "default": NONE,  # CoR + smooth
+    "cor": NONE + ["--skinning", "cor", "--correction", "none"],
+    "default": NONE,  # LBS + smooth, per part
     "plain+exact": ["--format", "none", "--oracle", "fast"] + LBS + ["--correction", "none"],
     "default+exact": ["--format", "none", "--oracle", "fast"],
 }
@@ -95,7 +95,7 @@ WRITERS = {
 }
 CGAL = {"cgal": ["--format", "none", "--oracle", "cgal"] + LBS + ["--correction", "none"],
         "plain": NONE + LBS + ["--correction", "none"]}
-DEFAULT = {"default": []}  # obj, CoR + smooth, fast exact with the CGAL check: the defaults
+DEFAULT = {"default": []}  # obj, LBS + smooth per part, fast exact with the CGAL check: the defaults
 
 
 def characters(build, quick):
@@ -186,7 +186,7 @@ def memory_and_threads(bench, quick):
         run([str(bench.build / "bin" / "volskin_make_character"), str(path), "34000", "59", "33.3"])
     r = {}
     if not quick:
-        # Default bake (OBJ, CoR + smooth, fast exact + CGAL check): fps 3 -> 101 frames, fps 30 -> 1000.
+        # Default bake (OBJ, LBS + smooth, fast exact + CGAL check): fps 3 -> 101 frames, fps 30 -> 1000.
         r["rss_100"] = bench.bake(path, 3, [], threads=0)
         r["rss_1000"] = bench.bake(path, 30, [], threads=0)
     ratios, walls = [], {1: [], 2: []}
@@ -230,7 +230,7 @@ def table(chars, res, mem):
     row("LBS + normal", lambda r: ms * r["normal"])
     row("LBS + smooth", lambda r: ms * r["smooth"])
     row("CoR, no correction", lambda r: ms * r["cor"])
-    row("CoR + smooth (default)", lambda r: ms * r["default"])
+    row("default (LBS + smooth)", lambda r: ms * r["default"])
     row("default + fast exact volume", lambda r: ms * r["default+exact"])
     row("fast exact volume in the bake", lambda r: ms * (r["plain+exact"] - r["plain"]))
     row("CGAL volume in the bake (--oracle cgal)", lambda r: ms * r["cgal"])
@@ -238,7 +238,7 @@ def table(chars, res, mem):
     row("OBJ writer, MB/s", lambda r: r["obj_bytes"] / r["obj"] / 1e6, 4)
     row("glb writer (normals, float32, file)", lambda r: ms * r["glb"])
     row("glb writer, MB/s", lambda r: r["glb_bytes"] / r["glb"] / 1e6, 4)
-    row("default bake (OBJ + CoR + smooth + exact check), default threads, wall", lambda r: ms * r["default_wall"])
+    row("default bake (OBJ + LBS + smooth + exact check), default threads, wall", lambda r: ms * r["default_wall"])
     row("plain LBS + its volume, wall", lambda r: ms * r["plain_wall"])
     row("kernel: LBS (skin_positions)", lambda r: r["kernels"]["lbs"])
     row("kernel: Skinner LBS", lambda r: r["kernels"]["skinner_lbs"])

@@ -28,7 +28,7 @@ paste -d, "$plain/volume.csv" "$corrected/volume.csv" |
   awk -F, -v p="$plain_drift" -v c="$((width + drift))" -v u="$((width + moved))" \
     'NR > 1 && (NR - 2) % 5 == 0 { printf "%6d %7.3f %+15.4f%% %+15.2e%% %12.5f\n", $1, $2, 100 * $p, 100 * $c, $u }'
 echo
-echo "Frames: $corrected/frame_*.obj (corrected: CoR skinning + smooth correction), $plain/frame_*.obj (plain LBS)"
+echo "Frames: $corrected/frame_*.obj (corrected: the default, LBS skinning + smooth correction), $plain/frame_*.obj (plain LBS)"
 echo "Reports: $corrected/volume.csv, $plain/volume.csv"
 
 plot="$root/out/elbow_drift.png"

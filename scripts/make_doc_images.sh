@@ -28,21 +28,21 @@ bake elbow_axis_uniform "$E" "${L[@]}" --correction axis --weighting uniform
 bake elbow_normal_uniform "$E" "${L[@]}" --correction normal --weighting uniform
 bake elbow_dqs "$E" --skinning dqs --correction none
 bake elbow_cor "$E" --skinning cor --correction none
-bake elbow_default "$E"
+bake elbow_default "$E" --skinning cor  # CoR + smooth: the default until the shape round
 bake twist_none "$T" "${L[@]}" --correction none
 bake twist_axis "$T" "${L[@]}" --correction axis
 bake twist_normal "$T" "${L[@]}" --correction normal
 bake twist_smooth "$T" "${L[@]}" --correction smooth
 bake twist_dqs "$T" --skinning dqs --correction none
 bake twist_cor "$T" --skinning cor --correction none
-bake twist_default "$T"
+bake twist_default "$T" --skinning cor
 
 # The commands below are the ones docs/img/README.md quotes: run in out/doc_bakes.
 cd "$b"
 render=("$py" ../../scripts/render_compare.py)
 "${render[@]}" frames --out ../../docs/img/elbow_120.png --title "elbow at 120 deg: corrections on plain LBS, joint weighting" \
   LBS=elbow_none axis=elbow_axis normal=elbow_normal smooth=elbow_smooth
-"${render[@]}" frames --out ../../docs/img/elbow_120_bases.png --title "elbow at 120 deg: base skinnings, and the default (CoR + smooth)" \
+"${render[@]}" frames --out ../../docs/img/elbow_120_bases.png --title "elbow at 120 deg: base skinnings, and CoR + smooth (the old default)" \
   LBS=elbow_none DQS=elbow_dqs CoR=elbow_cor default=elbow_default
 "${render[@]}" frames --out ../../docs/img/elbow_120_uniform.png --title "elbow at 120 deg, uniform weighting" \
   LBS=elbow_none axis-uniform=elbow_axis_uniform normal-uniform=elbow_normal_uniform
