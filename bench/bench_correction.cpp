@@ -193,7 +193,8 @@ void evaluator_cost(const char* label, const Character& ch, int rounds) {
   std::printf("whole frame (skin + measure%s), %s, %u vertices:\n", "", label, ch.vertex_count());
   std::printf("  plain      %8.3f ms\n  axis       %8.3f ms   ratio %.2f\n  normal     %8.3f ms   ratio %.2f\n",
               1e3 * t[0] / frames, 1e3 * t[1] / frames, t[1] / t[0], 1e3 * t[2] / frames, t[2] / t[0]);
-  std::printf("  smooth     %8.3f ms   ratio %.2f\n  CoR+smooth %8.3f ms   ratio %.2f (the default)\n",
+  std::printf("  smooth     %8.3f ms   ratio %.2f (the default: LBS + smooth, creases spared)\n"
+              "  CoR+smooth %8.3f ms   ratio %.2f (the old default)\n",
               1e3 * t[3] / frames, t[3] / t[0], 1e3 * t[4] / frames, t[4] / t[0]);
   std::printf("  set-up: axis + normal %.3f s, smooth (factorisation) %.3f s, CoR centres %.3f s\n", setup_other,
               setup_smooth, setup_cor);

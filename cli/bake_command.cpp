@@ -93,6 +93,7 @@ void to_options(BakeArgs& a) {
                                                     {"bind", ReferenceVolume::Bind},
                                                     {"first-frame", ReferenceVolume::FirstFrame}});
   o.correction.follow_bend = a.bend == "on";
+  o.correction.spare_creases = a.creases == "spare";
   o.rig_baked_clip_only = a.rig_clips == "baked";
   parse_frames(a.frames, o);
 }
@@ -174,6 +175,10 @@ void add_options(CLI::App* bake, BakeArgs& a) {
                    "(1 - cos of their relative rotation), so a blended region that did not bend takes none; off "
                    "(default): the rest-time weighting alone")
       ->check(CLI::IsMember({"on", "off"}));
+  bake->add_option("--creases", a.creases,
+                   "Smooth correction: spare (default) scales each vertex's share by (its 1-ring area now / at "
+                   "rest)^2 (at most 1), so the squeezed inside of a bend takes less and folds less; off: not")
+      ->check(CLI::IsMember({"off", "spare"}));
   bake->add_option("--weighting", a.weighting,
                    "Who moves: joint (gamma = (1 - w_max^q)^p; default), uniform, attribute (painted per vertex, "
                    "--gamma-attribute) or joint*attribute (both)")

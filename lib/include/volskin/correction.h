@@ -57,7 +57,11 @@ struct CorrectionOptions {
   // Smooth: the correction follows the bend: each free vertex's share scaled by
   // 1 - cos of the relative rotation of its two main joints in the frame
   // (correction/bend.h), so a blended region that did not bend takes none.
-  bool follow_bend = false;  // off by default: README, "Choosing the default" (it folds more in part mode)
+  bool follow_bend = false;
+  // Smooth: a free vertex's share scaled by (its 1-ring area now / at rest)^2,
+  // at most 1: the squeezed inside of a bend (the back of a knee) takes less,
+  // so the restored volume bulges out of the sides rather than into the crease.
+  bool spare_creases = true;  // the default: fewer folds behind bent knees (README, Shape)  // off by default: README, "Choosing the default" (it folds more in part mode)
 };
 
 /// Checks `options` in library terms. Throws OptionError naming the field

@@ -112,6 +112,8 @@ VolumeCorrector::VolumeCorrector(const Character& ch, const Topology& topo, cons
       std::vector<uint32_t> free_index(topo.welded_count(), UINT32_MAX);
       for (size_t i = 0; i < part.smooth->free().size(); ++i) free_index[part.smooth->free()[i]] = uint32_t(i);
       for (uint32_t w : part.regions.triangles) part.region_corner_free.push_back(free_index[w]);
+      for (uint32_t w : part.active_tris) part.active_corner_free.push_back(free_index[w]);
+      part.free_rest_area = free_areas(part, topo.welded_rest.data());
       impl->uniform.assign(topo.welded_count(), 1.0);
       part.wide = std::make_unique<CorrectorPart>(make_part(c, topo, impl->uniform, sole_joint));
     }
@@ -133,7 +135,7 @@ VolumeCorrector::Workspace VolumeCorrector::make_workspace() const {
   for (const CorrectorPart& p : impl_->parts)
     if (p.smooth) {  // the layout of solve_smooth.cpp's SmoothFrame
       const size_t r = p.regions.regions.size();
-      directions = std::max(directions, p.smooth->free().size() * (2 * r + 5));
+      directions = std::max(directions, p.smooth->free().size() * (2 * r + 6));
       saved = std::max(saved, p.smooth->free().size() * 3 + p.active_tris.size());
       dense = std::max(dense, r * (r + 6) + p.bend.pairs.size());
       order = std::max(order, 2 * r);

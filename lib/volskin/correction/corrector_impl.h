@@ -34,7 +34,9 @@ struct CorrectorPart {
   std::unique_ptr<SmoothSystem> smooth;  // Smooth only
   JointRegions regions;                  // Smooth only (one region unless VolumeConstraint::Region)
   BendPairs bend;                        // Smooth only: the free vertices' main-joint pairs
-  std::vector<uint32_t> region_corner_free;  // Smooth: per corner of regions.triangles, its free index or UINT32_MAX
+  std::vector<uint32_t> region_corner_free;
+  std::vector<uint32_t> active_corner_free;  // Smooth: per corner of active_tris, its free index or UINT32_MAX
+  std::vector<double> free_rest_area;        // Smooth: per free vertex, a third of its active triangles' rest area  // Smooth: per corner of regions.triangles, its free index or UINT32_MAX
   std::unique_ptr<CorrectorPart> wide;   // Smooth only: the whole part free, for the uniform fallback
 };
 
@@ -62,6 +64,11 @@ struct VolumeCorrector::Impl {
   CorrectionSkip solve_smooth(const CorrectorPart& part, double target, const Pose& pose, double* welded,
                               Workspace& ws) const;
 };
+
+/// Per free vertex of a smooth part, a third of the area of its active
+/// triangles with positions `pos`.
+std::vector<double> free_areas(const CorrectorPart& part, const double* pos);
+void free_areas(const CorrectorPart& part, const double* pos, double* area);
 
 /// gamma per welded vertex: 1 (uniform) or joint_gamma of its largest weight,
 /// then `options.smooth_iterations` Laplacian smoothing steps over the rest mesh.

@@ -16,6 +16,7 @@ namespace volskin {
 namespace {
 
 constexpr double kRidge = 1e-3;
+constexpr double kCreaseExponent = 2;  // 4 and 8 fold less but pop more (README, Shape)
 constexpr int kBendSmoothing = 4;  // Jacobi steps spreading the bend over the free vertices
 
 // The root of c0 - target6 + c1 s + c2 s^2 + c3 s^3 nearest s0, by Newton steps.
@@ -137,14 +138,14 @@ void restore_base(const CorrectorPart& part, double* welded, const double* saved
 
 // The frame's views into the workspace (sizes: VolumeCorrector::make_workspace).
 struct SmoothFrame {
-  double *gn, *d, *rho, *scratch, *beta, *beta_tmp, *rows;      // per free vertex (d, rows: per region too)
+  double *gn, *d, *rho, *scratch, *beta, *beta_tmp, *area, *rows;  // per free vertex (d, rows: per region too)
   double *gram, *share, *lambda, *deficit, *centres, *pair_beta;  // the regions' small system
 };
 
 SmoothFrame frame_views(VolumeCorrector::Workspace& ws, size_t nf, size_t nr) {
   SmoothFrame f;
   f.gn = ws.directions.data(), f.d = f.gn + nf, f.rho = f.d + nf * nr, f.scratch = f.rho + nf;
-  f.beta = f.scratch + nf, f.beta_tmp = f.beta + nf, f.rows = nr > 1 ? f.beta_tmp + nf : f.gn;
+  f.beta = f.scratch + nf, f.beta_tmp = f.beta + nf, f.area = f.beta_tmp + nf, f.rows = nr > 1 ? f.area + nf : f.gn;
   f.gram = ws.dense.data(), f.share = f.gram + nr * nr, f.lambda = f.share + nr, f.deficit = f.lambda + nr;
   f.centres = f.deficit + nr, f.pair_beta = f.centres + 3 * nr;
   return f;
@@ -285,6 +286,13 @@ CorrectionSkip VolumeCorrector::Impl::solve_smooth(const CorrectorPart& part, do
   }
   if (options.follow_bend) bend_factors(part.bend, *part.smooth, pose, kBendSmoothing, f.beta, f.pair_beta, f.beta_tmp);
   else std::fill(f.beta, f.beta + nf, 1.0);
+  if (options.spare_creases) {
+    free_areas(part, welded, f.area);
+    for (size_t i = 0; i < nf; ++i) {
+      const double squeeze = part.free_rest_area[i] > 0 ? std::min(1.0, f.area[i] / part.free_rest_area[i]) : 1.0;
+      f.beta[i] *= std::pow(squeeze, kCreaseExponent);
+    }
+  }
   const double total6 = 6 * target - volume6;
   save_base(part, welded, ws.saved.data());
   double* dir = g;  // the gradient is no longer needed: the step's direction goes there

@@ -69,4 +69,24 @@ void volume6_polynomial(const CorrectorPart& part, const double* welded, const d
   }
 }
 
+void free_areas(const CorrectorPart& part, const double* pos, double* area) {
+  std::fill(area, area + part.smooth->free().size(), 0.0);
+  for (size_t t = 0; t * 3 < part.active_tris.size(); ++t) {
+    const double* a = pos + size_t(part.active_tris[t * 3]) * 3;
+    const double* b = pos + size_t(part.active_tris[t * 3 + 1]) * 3;
+    const double* c = pos + size_t(part.active_tris[t * 3 + 2]) * 3;
+    const double e[3] = {b[0] - a[0], b[1] - a[1], b[2] - a[2]}, f[3] = {c[0] - a[0], c[1] - a[1], c[2] - a[2]};
+    const double n[3] = {e[1] * f[2] - e[2] * f[1], e[2] * f[0] - e[0] * f[2], e[0] * f[1] - e[1] * f[0]};
+    const double third = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]) / 6;
+    for (int k = 0; k < 3; ++k)
+      if (const uint32_t fi = part.active_corner_free[t * 3 + size_t(k)]; fi != UINT32_MAX) area[fi] += third;
+  }
+}
+
+std::vector<double> free_areas(const CorrectorPart& part, const double* pos) {
+  std::vector<double> area(part.smooth->free().size());
+  free_areas(part, pos, area.data());
+  return area;
+}
+
 }  // namespace volskin
