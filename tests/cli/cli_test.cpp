@@ -7,6 +7,7 @@
 #include <fstream>
 
 #include "test_support.h"
+#include "core/file_util.h"
 #include "mesh/exact_volume.h"
 #include "volskin/gltf.h"
 #include "output/obj_reader.h"
@@ -177,4 +178,20 @@ TEST_CASE("CLI: --cor-sigma and --cor-subdivision reach the CoR skinning, and ba
   CHECK(out.find("--cor-sigma") != std::string::npos);
   CHECK(test::run_cli("bake \"" + test::testdata("elbow.gltf") + "\" -o \"" + dir + "\" --force --skinning cor --cor-subdivision 0", &out) == 2);
   CHECK(out.find("--cor-subdivision") != std::string::npos);
+}
+
+TEST_CASE("CLI: --bend and --creases reach the smooth correction, and bad values are refused") {
+  const std::string dir = test::scratch_dir("cli_bend_creases");
+  auto corrected = [&](const std::string& flags) {
+    REQUIRE(test::run_cli("bake \"" + test::testdata("arm.glb") + "\" -o \"" + dir + "\" --force -q --format none " +
+                          flags) == 0);
+    return volskin::read_file(dir + "/volume.csv");
+  };
+  const std::string base = corrected("");
+  CHECK(corrected("--bend off --creases spare") == base);  // the defaults
+  CHECK(corrected("--bend on") != base);
+  CHECK(corrected("--creases off") != base);
+  std::string out;
+  CHECK(test::run_cli("bake \"" + test::testdata("arm.glb") + "\" -o \"" + dir + "\" --force --bend maybe", &out) == 2);
+  CHECK(out.find("--bend") != std::string::npos);
 }

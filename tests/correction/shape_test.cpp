@@ -123,3 +123,23 @@ TEST_CASE("misplaced volume: the region constraint puts the volume back where it
   for (const BakeSummary* s : {&fox_region, &fox_part})
     for (const FrameRow& r : s->rows) CHECK(std::abs(r.exact_drift) < 1e-12);  // CGAL-checked frames included
 }
+
+TEST_CASE("spared creases: the squeezed inside of CesiumMan's knees folds less than without") {
+  if (!test::shared_assets_available("spared creases on CesiumMan")) return;
+  const Character man = load_character(test::asset("CesiumMan/glTF-Binary/CesiumMan.glb"));
+  auto folds = [&](bool spare) {
+    BakeOptions opt;
+    opt.output_dir = test::scratch_dir(spare ? "shape_creases_spared" : "shape_creases_kept");
+    opt.format = OutputFormat::None;
+    opt.quality = true;
+    opt.correction.spare_creases = spare;
+    const BakeSummary s = bake(man, opt);
+    double sum = 0;
+    for (size_t k = 0; k + 1 < s.rows.size(); ++k) sum += s.rows[k].quality.new_inversions;
+    for (const FrameRow& r : s.rows) CHECK(std::abs(r.exact_drift) < 1e-12);
+    return sum;
+  };
+  const double spared = folds(true), kept = folds(false);
+  MESSAGE("CesiumMan new inversions over the clip: creases spared " << spared << ", not " << kept);
+  CHECK(spared < kept);
+}
