@@ -93,6 +93,7 @@ void to_options(BakeArgs& a) {
                                                     {"bind", ReferenceVolume::Bind},
                                                     {"first-frame", ReferenceVolume::FirstFrame}});
   o.correction.follow_bend = a.bend == "on";
+  o.skinning.cor_slide = a.cor_slide == "on";
   o.correction.spare_creases = a.creases == "spare";
   o.rig_baked_clip_only = a.rig_clips == "baked";
   parse_frames(a.frames, o);
@@ -159,6 +160,9 @@ void add_options(CLI::App* bake, BakeArgs& a) {
       ->check(CLI::IsMember({"lbs", "dqs", "cor"}));
   bake->add_option("--cor-sigma", o.skinning.cor_sigma,
                    "cor: width of the weight-similarity kernel of the centres of rotation (default 0.1)");
+  bake->add_option("--cor-slide", a.cor_slide,
+                   "cor: slide each centre along its bone to its vertex's level (default on; off: Le & Hodgins' centres)")
+      ->check(CLI::IsMember({"on", "off"}));
   bake->add_option("--cor-subdivision", o.skinning.cor_subdivision,
                    "cor: subdivide rest triangles until their corner weights differ by less than this (default 0.1)");
   bake->add_option("--correction", a.correction, "Volume correction: smooth (default), axis, normal or none")

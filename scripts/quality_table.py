@@ -58,7 +58,10 @@ BASES = [
     ("DQS + smooth mu=10, part, bend", ["--skinning", "dqs"] + ON + KEEP + ["--correction", "smooth", "--mu", "10"]),
     ("DQS + smooth mu=10, region, bend", ["--skinning", "dqs"] + ON + KEEP + ["--correction", "smooth", "--mu", "10", "--constraint", "region"]),
     ("CoR (no correction)", ["--skinning", "cor", "--correction", "none"]),
-    ("CoR + smooth mu=10, part, no bend (the old default)", ["--skinning", "cor", "--correction", "smooth", "--mu", "10"] + OFF + KEEP),
+    ("CoR, Le & Hodgins' centres (no correction)", ["--skinning", "cor", "--cor-slide", "off", "--correction", "none"]),
+    ("CoR + smooth mu=10, part, creases spared", ["--skinning", "cor", "--correction", "smooth", "--mu", "10"]),
+    ("CoR + smooth mu=10, part, no bend (the old default)", ["--skinning", "cor", "--cor-slide", "off", "--correction",
+                                                             "smooth", "--mu", "10"] + OFF + KEEP),
     ("CoR + smooth mu=10, region, bend", ["--skinning", "cor"] + ON + KEEP + ["--correction", "smooth", "--mu", "10", "--constraint", "region"]),
 ]
 QUICK = [0, 1, 3, 6, 9, 12, 13]  # indices into CORRECTIONS for --quick

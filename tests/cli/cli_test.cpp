@@ -171,8 +171,12 @@ TEST_CASE("CLI: --cor-sigma and --cor-subdivision reach the CoR skinning, and ba
     return read_report(dir + "/volume.csv").back().skinned_drift;
   };
   const double base = skinned_loss("");
-  CHECK(skinned_loss("--cor-sigma 0.1 --cor-subdivision 0.1") == base);  // the defaults
-  CHECK(skinned_loss("--cor-sigma 0.3") != base);
+  CHECK(skinned_loss("--cor-slide on") == base);  // the default
+  // On the elbow's tube the slid centres hardly depend on sigma: compare the paper's.
+  const double paper = skinned_loss("--cor-slide off");
+  CHECK(paper != base);
+  CHECK(skinned_loss("--cor-slide off --cor-sigma 0.1 --cor-subdivision 0.1") == paper);  // the defaults
+  CHECK(skinned_loss("--cor-slide off --cor-sigma 0.3") != paper);
   std::string out;
   CHECK(test::run_cli("bake \"" + test::testdata("elbow.gltf") + "\" -o \"" + dir + "\" --force --skinning cor --cor-sigma -1", &out) == 2);
   CHECK(out.find("--cor-sigma") != std::string::npos);

@@ -143,3 +143,24 @@ TEST_CASE("spared creases: the squeezed inside of CesiumMan's knees folds less t
   MESSAGE("CesiumMan new inversions over the clip: creases spared " << spared << ", not " << kept);
   CHECK(spared < kept);
 }
+
+TEST_CASE("CoR centres slid to their vertex's level along the bone fold CesiumMan's knees less") {
+  if (!test::shared_assets_available("CoR centre sliding on CesiumMan")) return;
+  const Character man = load_character(test::asset("CesiumMan/glTF-Binary/CesiumMan.glb"));
+  auto folds = [&](bool slide) {
+    BakeOptions opt;
+    opt.output_dir = test::scratch_dir(slide ? "shape_cor_slid" : "shape_cor_le_hodgins");
+    opt.format = OutputFormat::None;
+    opt.quality = true;
+    opt.skinning.method = SkinningMethod::Cor;
+    opt.skinning.cor_slide = slide;
+    opt.correction.method = CorrectionMethod::None;
+    const BakeSummary s = bake(man, opt);
+    double sum = 0;
+    for (size_t k = 0; k + 1 < s.rows.size(); ++k) sum += s.rows[k].quality.new_inversions;
+    return sum;
+  };
+  const double slid = folds(true), le_hodgins = folds(false);
+  MESSAGE("CesiumMan CoR new inversions over the clip: slid " << slid << ", Le & Hodgins' centres " << le_hodgins);
+  CHECK(slid < 0.5 * le_hodgins);
+}

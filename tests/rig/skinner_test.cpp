@@ -436,6 +436,7 @@ TEST_CASE("CoR centres match the definition evaluated directly") {
       o.method = SkinningMethod::Cor;
       o.cor_subdivision = eps;
       o.cor_sigma = sigma;
+      o.cor_slide = false;  // Le & Hodgins' definition, which naive_centers evaluates
       const Skinner skinner(*ch, o);
       std::vector<double> ref;
       naive_centers(*ch, o.cor_sigma, eps, ref);
@@ -549,3 +550,28 @@ TEST_CASE("A vertex without weights skins to the origin in every method, as in L
     for (int k = 6; k < 9; ++k) CHECK(out[size_t(k)] == lbs[size_t(k)]);
   }
 }
+
+TEST_CASE("CoR centres slid along the bone: only blended vertices' centres move, and some do") {
+  const Character ch = load_character(test::testdata("creature.gltf"));
+  SkinningOptions o;
+  o.method = SkinningMethod::Cor;
+  o.cor_slide = false;
+  const Skinner paper(ch, o);
+  o.cor_slide = true;
+  const Skinner slid(ch, o);
+  REQUIRE(paper.centers().size() == slid.centers().size());
+  const size_t width = size_t(ch.influences_per_vertex);
+  size_t moved = 0, single_moved = 0;
+  for (uint32_t v = 0; v < ch.vertex_count(); ++v) {
+    const double* a = paper.centers().data() + size_t(v) * 3;
+    const double* b = slid.centers().data() + size_t(v) * 3;
+    const bool differs = a[0] != b[0] || a[1] != b[1] || a[2] != b[2];
+    double w_max = 0;
+    for (size_t k = 0; k < width; ++k) w_max = std::max(w_max, ch.influence_weights[size_t(v) * width + k]);
+    moved += differs;
+    single_moved += differs && w_max == 1.0;
+  }
+  CHECK(moved > 0);
+  CHECK(single_moved == 0);
+}
+

@@ -5,20 +5,15 @@
 #include <map>
 
 #include "mesh/volume.h"
+#include "rig/skinning.h"
 #include "volskin/math.h"
 
 namespace volskin {
 
 std::pair<uint32_t, uint32_t> dominant_joints(const Character& ch, uint32_t v) {
-  const size_t width = size_t(ch.influences_per_vertex);
-  const double* w = ch.influence_weights.data() + size_t(v) * width;
-  const uint32_t* j = ch.influence_joints.data() + size_t(v) * width;
-  size_t first = 0, second = width;
-  for (size_t k = 1; k < width; ++k)
-    if (w[k] > w[first]) first = k;
-  for (size_t k = 0; k < width; ++k)
-    if (k != first && w[k] > 0 && (second == width || w[k] > w[second])) second = k;
-  const uint32_t a = j[first], b = second == width ? a : j[second];
+  const MainInfluences m = main_influences(ch, v);
+  const uint32_t* j = ch.influence_joints.data() + size_t(v) * size_t(ch.influences_per_vertex);
+  const uint32_t a = j[m.first], b = m.second == size_t(ch.influences_per_vertex) ? a : j[m.second];
   return {std::min(a, b), std::max(a, b)};
 }
 

@@ -8,6 +8,7 @@
 #include <thread>
 #include <unordered_map>
 
+#include "rig/skinning.h"
 #include "volskin/errors.h"
 #include "volskin/math.h"
 
@@ -299,6 +300,36 @@ void group_center(const Supports& s, const PairBuckets& b, const Groups& groups,
     for (int k = 0; k < 3; ++k) centers[size_t(groups.order[i]) * 3 + size_t(k)] = num[k] / den;
 }
 
+// The bind-space position of every flattened joint: its inverse bind matrix's
+// inverse applied to the origin.
+std::vector<Vec3> joint_bind_positions(const Character& ch) {
+  std::vector<Vec3> pos(size_t(ch.joint_count), Vec3{0, 0, 0});
+  for (const Skin& skin : ch.skins)
+    for (size_t k = 0; k < skin.inverse_bind.size(); ++k) {
+      Mat4 m;
+      if (invert_affine(skin.inverse_bind[k], m)) pos[size_t(skin.joint_offset) + k] = {m[12], m[13], m[14]};
+    }
+  return pos;
+}
+
+// Each blended vertex's centre moved along its bone to the vertex's own level.
+void slide_to_vertex_level(const Character& ch, std::vector<double>& centers) {
+  const std::vector<Vec3> joints = joint_bind_positions(ch);
+  const size_t width = size_t(ch.influences_per_vertex);
+  for (uint32_t v = 0; v < ch.vertex_count(); ++v) {
+    const MainInfluences m = main_influences(ch, v);
+    if (m.second == width) continue;
+    const Vec3 a = joints[ch.influence_joints[size_t(v) * width + m.first]];
+    const Vec3 axis = joints[ch.influence_joints[size_t(v) * width + m.second]] - a;
+    const double len2 = dot(axis, axis);
+    if (!(len2 > 0)) continue;
+    double* c = centers.data() + size_t(v) * 3;
+    const double* p = ch.rest_positions.data() + size_t(v) * 3;
+    const double shift = dot(Vec3{p[0] - c[0], p[1] - c[1], p[2] - c[2]}, axis) / len2;
+    for (int i = 0; i < 3; ++i) c[i] += shift * (i == 0 ? axis.x : i == 1 ? axis.y : axis.z);
+  }
+}
+
 }  // namespace
 
 CorCenters compute_cor_centers(const Character& ch, const SkinningOptions& options) {
@@ -336,6 +367,7 @@ CorCenters compute_cor_centers(const Character& ch, const SkinningOptions& optio
   for (unsigned i = 1; i < threads; ++i) pool.emplace_back(work);
   work();
   for (auto& th : pool) th.join();
+  if (options.cor_slide) slide_to_vertex_level(ch, out.centers);
   return out;
 }
 

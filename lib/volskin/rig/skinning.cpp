@@ -77,4 +77,15 @@ void skin_positions(const Character& ch, const Pose& pose, double* out) {
   }
 }
 
+MainInfluences main_influences(const Character& ch, uint32_t v) {
+  const size_t width = size_t(ch.influences_per_vertex);
+  const double* w = ch.influence_weights.data() + size_t(v) * width;
+  MainInfluences m{0, width};
+  for (size_t k = 1; k < width; ++k)
+    if (w[k] > w[m.first]) m.first = k;
+  for (size_t k = 0; k < width; ++k)
+    if (k != m.first && w[k] > 0 && (m.second == width || w[k] > w[m.second])) m.second = k;
+  return m;
+}
+
 }  // namespace volskin

@@ -21,6 +21,14 @@ inline void add_morph_deltas(const Instance& inst, const double* weights, uint32
   }
 }
 
+/// The influence slots of vertex v's largest and second-largest weights
+/// (0..influences_per_vertex-1); second is influences_per_vertex when the
+/// vertex has a single joint.
+struct MainInfluences {
+  size_t first = 0, second = 0;
+};
+MainInfluences main_influences(const Character& ch, uint32_t v);
+
 /// Skins every vertex of `ch` with `pose` (after evaluate_skeleton).
 /// `out`: 3 * vertex_count doubles, glTF vertex order.
 void skin_positions(const Character& ch, const Pose& pose, double* out);
