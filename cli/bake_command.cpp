@@ -4,6 +4,8 @@
 #include <unistd.h>
 
 #include <charconv>
+#include <cmath>
+#include <cstdlib>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
@@ -105,9 +107,12 @@ static void add_limit_options(CLI::App* bake, volskin::BakeOptions& o) {
   bake->add_option("--max-output-bytes", o.max_output_bytes,
                    "Refuse a bake whose files would take more bytes than this, as estimated first (default 2^40 = 1 TiB; "
                    "they must also fit the free space)");
+  bake->add_option("--max-vertices", o.max_vertices,
+                   "Refuse to skin more vertices than this in all, checked from the file's counts before loading them "
+                   "(a mesh shared by several skinned nodes counts once per node; default 16777216 = 2^24)");
   bake->add_option("--max-instancing", o.max_instancing,
-                   "Refuse to skin more than this many vertices per vertex the file holds (a mesh shared by several "
-                   "skinned nodes is skinned once per node; default 16)");
+                   "Refuse to skin more than this many vertices per vertex the file holds (default: no limit; "
+                   "--max-vertices bounds the work)");
 }
 
 void add_options(CLI::App* bake, BakeArgs& a) {
@@ -124,8 +129,12 @@ void add_options(CLI::App* bake, BakeArgs& a) {
   bake->add_option("--frames", a.frames,
                    "Bake only frames FIRST:LAST of the grid k = 0..K (inclusive; FIRST:, :LAST or K), or a farm's list "
                    "(1-10, 1-3,5,7-20:2: ranges A-B, steps A-B:S); files and rows keep their grid index");
-  bake->add_option("--start", o.start_time, "Bake only the frames at or after this time, seconds");
-  bake->add_option("--end", o.end_time, "Bake only the frames at or before this time, seconds");
+  // NaN is the library's "not given": refused here, as a time it selects nothing.
+  const CLI::Validator number([](std::string& s) {
+    return std::isnan(std::strtod(s.c_str(), nullptr)) ? std::string("is not a number of seconds") : std::string();
+  }, "SECONDS");
+  bake->add_option("--start", o.start_time, "Bake only the frames at or after this time, seconds")->check(number);
+  bake->add_option("--end", o.end_time, "Bake only the frames at or before this time, seconds")->check(number);
   bake->add_option("--format", a.format,
                    "Output: obj (frame_NNNN.obj, exact doubles), glb (frame_NNNN.glb, float32), rig (one .glb: the input "
                    "rig with the correction as morph targets), vat (vertex animation textures for game engines: "
@@ -251,7 +260,7 @@ int bake_job(const volskin::Character& ch, const BakeArgs& a, volskin::BakeOptio
 // The bakes of one input: its clips, each golden checked before any bakes.
 int bake_input(const BakeArgs& a, size_t i, const std::string& subdir, const std::string& input_label,
                const std::atomic<bool>& cancel) {
-  const volskin::Character ch = volskin::load_character(a.inputs[i]);
+  const volskin::Character ch = volskin::load_character(a.inputs[i], {a.options.max_vertices});
   // A signal during loading is seen here at the latest (bake() looks again).
   if (cancel) throw volskin::Interrupted("interrupted");
   const std::vector<Job> jobs = plan_clips(ch, a.options.animation, input_label);
@@ -336,6 +345,7 @@ std::string flag_for_option(const std::string& option) {
       {"report", "--report"},
       {"check", "--check"},
       {"correction.mu", "--mu"},
+      {"correction.normal_smoothing", "--normal-smoothing"},
       {"skinning.cor_sigma", "--cor-sigma"},
       {"skinning.cor_subdivision", "--cor-subdivision"},
       {"vat.max_width", "--vat-max-width"},
@@ -343,6 +353,7 @@ std::string flag_for_option(const std::string& option) {
       {"max_vertex_frames", "--max-vertex-frames"},
       {"max_output_bytes", "--max-output-bytes"},
       {"max_instancing", "--max-instancing"},
+      {"max_vertices", "--max-vertices"},
   };
   const auto it = flags.find(option);
   return it == flags.end() ? option : it->second;

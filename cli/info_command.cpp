@@ -13,6 +13,7 @@ namespace {
 struct InfoArgs {
   std::string input;
   bool no_exact = false, close_holes = false, json = false, summary = false;
+  volskin::LoadLimits limits;
 };
 
 }  // namespace
@@ -22,11 +23,13 @@ Command add_info(CLI::App& app) {
   CLI::App* info = app.add_subcommand("info", "Describe a character: meshes, skins, animations, components");
   info->add_option("INPUT", args->input, "Rigged glTF 2.0 character (.gltf or .glb)")->required();
   info->add_flag("--no-exact", args->no_exact, "Skip CGAL's exact rest volumes");
+  info->add_option("--max-vertices", args->limits.max_vertices,
+                   "Refuse a file whose skinned nodes hold more vertices than this in all (default 2^24)");
   info->add_flag("--close-holes", args->close_holes, "Cap nearly-closed parts as bake --close-holes does");
   auto* json = info->add_flag("--json", args->json, "The same content as one JSON object");
   info->add_flag("--summary", args->summary, "A few lines: counts, animations, parts, extent")->excludes(json);
   return [args] {
-    const volskin::Character ch = volskin::load_character(args->input);
+    const volskin::Character ch = volskin::load_character(args->input, args->limits);
     const volskin::Topology topo = volskin::build_topology(ch, {.close_holes = args->close_holes});
     const volskin::InfoFormat format = args->json      ? volskin::InfoFormat::Json
                                        : args->summary ? volskin::InfoFormat::Summary

@@ -51,9 +51,24 @@ int run_plan(PlanArgs& a, const CLI::App& plan) {
   return 0;
 }
 
+// The options a plan writes itself (its tasks' inputs, folders, frames) or
+// refuses: never in a header's bake_args.
+const std::set<std::string> kNotInBakeArgs = {"--output", "-o", "--frames", "--start", "--end", "--animation", "--force",
+                                              "--check", "--report", "--report-components", "--task", "--skip-existing",
+                                              "--help", "-h"};
+
+void check_bake_args(const volskin::FarmPlan& plan) {
+  for (const std::string& a : plan.bake_args) {
+    const std::string name = a.substr(0, a.find('='));
+    if (a.rfind("--", 0) != 0 || kNotInBakeArgs.count(name))
+      throw volskin::InputError(plan.manifest, "line 1", "bake_args: '" + a + "' is not an option a plan passes to its tasks");
+  }
+}
+
 }  // namespace
 
 volskin::BakeOptions task_options(const volskin::FarmPlan& plan, const volskin::FarmTask& t) {
+  check_bake_args(plan);
   BakeArgs b;
   CLI::App app;
   add_options(&app, b);
@@ -66,6 +81,7 @@ volskin::BakeOptions task_options(const volskin::FarmPlan& plan, const volskin::
     throw volskin::InputError(plan.manifest, "line 1", std::string("bake_args: ") + e.what());
   }
   to_options(b);
+  volskin::check_task_options(plan, t, b.options);
   return b.options;
 }
 
@@ -86,7 +102,7 @@ int bake_one_task(const BakeArgs& a, const std::atomic<bool>& cancel) {
   volskin::BakeOptions o = task_options(plan, t);
   o.cancel = &cancel;
   if (a.options.threads) o.threads = a.options.threads;
-  const volskin::Character ch = volskin::load_character(t.input);
+  const volskin::Character ch = volskin::load_character(t.input, {o.max_vertices});
   if (cancel) throw volskin::Interrupted("interrupted");
   const Verbosity& v = a.verbosity;
   Progress progress(v.progress() && ::isatty(STDERR_FILENO), label);

@@ -78,11 +78,14 @@ add_library(volskin STATIC
   volskin/bake/diff_side.cpp
   volskin/bake/frame_checks.cpp
   volskin/bake/frame_evaluator.cpp
+  volskin/bake/chunk_frames.cpp
+  volskin/bake/farm_checks.cpp
   volskin/bake/farm_frames.cpp
   volskin/bake/farm_merge.cpp
   volskin/bake/farm_plan.cpp
   volskin/bake/farm_rig.cpp
   volskin/bake/farm_vat.cpp
+  volskin/bake/output_guard.cpp
   volskin/bake/frame_selection.cpp
   volskin/bake/frame_pool.cpp
   volskin/bake/info.cpp

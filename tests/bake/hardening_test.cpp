@@ -149,6 +149,7 @@ TEST_CASE("a mesh instanced by many skinned nodes is refused beyond max_instanci
   BakeOptions opt;
   opt.output_dir = test::scratch_dir("instancing");
   opt.format = OutputFormat::None;
+  opt.max_instancing = 20;  // off by default: max_vertices bounds the work
   CHECK_THROWS_WITH_AS(bake(ch, opt), doctest::Contains("21 times over"), LimitError);
   opt.max_instancing = 21;
   CHECK(bake(ch, opt).frames > 1);
@@ -172,14 +173,14 @@ TEST_CASE("a bake into a folder another volskin is writing is refused, and --for
   // Released: the lock file is gone, and the folder counts as empty again.
   CHECK(names_in(dir).empty());
   CHECK(bake(unit_box(), obj_into(dir)).frames == 1);
-  CHECK(names_in(dir) == std::vector<std::string>{"frame_0000.obj", "volume.csv"});
+  CHECK(names_in(dir) == std::vector<std::string>{".volskin-bake.json", "frame_0000.obj", "volume.csv"});
 }
 
 TEST_CASE("a lock file left by a crashed bake takes nothing: the folder is empty and the next bake takes it over") {
   const std::string dir = test::scratch_dir("stale_lock");
   write_file_atomic(dir + "/" + kLockFileName, "12345");
   CHECK(bake(unit_box(), obj_into(dir)).frames == 1);
-  CHECK(names_in(dir) == std::vector<std::string>{"frame_0000.obj", "volume.csv"});
+  CHECK(names_in(dir) == std::vector<std::string>{".volskin-bake.json", "frame_0000.obj", "volume.csv"});
 }
 
 TEST_CASE("FrameSink::discard_from leaves frames 0..k-1") {

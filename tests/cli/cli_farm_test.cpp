@@ -19,11 +19,13 @@ std::string q(const std::string& s) { return "\"" + s + "\""; }
 std::string elbow() { return q(test::testdata("elbow.gltf")); }
 std::string arm() { return q(test::testdata("arm.glb")); }
 
-// Every file under `dir` by relative path, with its bytes.
+// Every file under `dir` by relative path, with its bytes; the folders'
+// records of what volskin wrote (.volskin-bake.json) left out: a frame list's
+// lists its frames, the whole bake's all of them.
 std::map<std::string, std::string> tree(const std::string& dir) {
   std::map<std::string, std::string> files;
   for (const auto& e : fs::recursive_directory_iterator(dir))
-    if (e.is_regular_file()) files[fs::relative(e.path(), dir).string()] = volskin::read_file(e.path().string());
+    if (e.is_regular_file() && e.path().filename() != ".volskin-bake.json") files[fs::relative(e.path(), dir).string()] = volskin::read_file(e.path().string());
   return files;
 }
 

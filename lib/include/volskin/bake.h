@@ -80,10 +80,13 @@ struct BakeOptions {
   size_t max_frames = 30000;                       // frames sampled: 16'40" at 30 fps (at most 1e9)
   uint64_t max_vertex_frames = uint64_t(1) << 32;  // vertices x frames
   uint64_t max_output_bytes = uint64_t(1) << 40;   // the sink's estimate of the bytes it writes (1 TiB)
-  // Vertices skinned per vertex the file holds: a mesh shared by several
-  // skinned nodes is skinned (and written, and measured) once per node, so a
-  // 40 KB file instancing a cube 1,536 times asks for 1,536 times the work.
-  uint32_t max_instancing = 16;
+  // Vertices skinned in all (LoadLimits::max_vertices: checked from the
+  // file's counts when it is loaded, and again here): a mesh shared by several
+  // skinned nodes is skinned (and written, and measured) once per node.
+  uint64_t max_vertices = uint64_t(1) << 24;
+  // Vertices skinned per vertex the file holds: off unless set (a real
+  // character may instance a small mesh 84 times; max_vertices bounds the work).
+  uint32_t max_instancing = UINT32_MAX;
 };
 
 /// Checks `options` in library terms. Throws OptionError naming the field

@@ -6,6 +6,7 @@
 #pragma once
 
 #include <cstddef>
+#include <cstdint>
 #include <functional>
 #include <set>
 #include <string>
@@ -65,9 +66,27 @@ struct FarmTask {
   std::string input;      // the character file, absolute
   std::string animation;  // BakeOptions::animation ("" for the bind pose of a file with no clip)
   size_t first = 0, last = 0;
-  std::string folder;     // the (input, clip)'s bake folder, absolute
+  std::string folder;     // the (input, clip)'s bake folder, absolute, under `farm`
+  std::string farm;       // the plan's folder, absolute
+  std::string manifest;   // the plan's file (messages name its line, index + 2)
+  uint64_t input_bytes = 0;  // the input's size and content hash when planned
+  std::string input_hash;    // "fnv1a64:<16 hex digits>" of its bytes
   std::string chunk() const;  // folder/chunks/<first>-<last>
 };
+
+/// "fnv1a64:<16 hex digits>" of the file's bytes, its size in `bytes`. Throws
+/// InputError naming the file when it cannot be read.
+std::string file_fingerprint(const std::string& path, uint64_t& bytes);
+
+/// Throws InputError naming the input and the manifest's line when task `t`'s
+/// input is not the file planned (its size or content hash differ): a bake
+/// folder never holds frames of two versions of an input.
+void check_task_input(const FarmTask& t);
+
+/// Throws InputError naming the manifest's line when task `t`'s folder, its
+/// chunks folder or its chunk resolves (through links) outside the plan's
+/// folder, or is a symbolic link: every path a manifest names stays under it.
+void check_task_paths(const FarmTask& t);
 
 /// A plan: the bake options (as `volskin bake` arguments, for every task) and the tasks.
 struct FarmPlan {
@@ -98,8 +117,16 @@ FarmPlan plan_farm(const std::vector<std::string>& inputs, const BakeOptions& op
 void write_manifest(const FarmPlan& plan, bool force);
 
 /// Reads a manifest (a file, or a folder holding plan.jsonl). Throws InputError
-/// naming the file and line of what is wrong.
+/// naming the file and line of what is wrong: also a folder that is absolute,
+/// holds a NUL byte, is longer than 1024 characters or resolves outside the
+/// manifest's folder, an unknown format, a frame past 1e9.
 FarmPlan read_manifest(const std::string& path);
+
+/// Checks a plan's bake options (its header's bake_args parsed) as `plan`
+/// checks its own: validate(), no --report or --report-components, the
+/// header's format. Throws InputError naming the manifest's line 1; and
+/// naming the task's line when its last frame is past options.max_frames.
+void check_task_options(const FarmPlan& plan, const FarmTask& t, const BakeOptions& options);
 
 /// True when task `t`'s chunk folder is complete (it only appears whole).
 bool task_done(const FarmTask& t);

@@ -16,6 +16,7 @@
 #include "bake/work_limits.h"
 #include "core/file_util.h"
 #include "core/float_format.h"
+#include "bake/output_guard.h"
 #include "output/bake_folder.h"
 #include "rig/skinner.h"
 #include "volskin/errors.h"
@@ -272,6 +273,8 @@ void validate(const BakeOptions& opt) {
   if (!(opt.fps > 0) || !std::isfinite(opt.fps) || opt.fps > 10000)
     throw OptionError("fps", "must be a positive number of frames per second (at most 10000)");
   validate(opt.correction);
+  if (opt.correction.normal_smoothing < 0 || opt.correction.normal_smoothing > 1000)
+    throw OptionError("correction.normal_smoothing", "must be between 0 and 1000 iterations");
   if (opt.output_dir.empty() && (opt.format != OutputFormat::None || opt.report_path.empty()))
     throw OptionError("output_dir", "an output folder is required");
   if (opt.format == OutputFormat::Vat && opt.vat.max_width == 0)
@@ -280,6 +283,7 @@ void validate(const BakeOptions& opt) {
   if (opt.max_vertex_frames < 1) throw OptionError("max_vertex_frames", "must be at least 1");
   if (opt.max_output_bytes < 1) throw OptionError("max_output_bytes", "must be at least 1");
   if (opt.max_instancing < 1) throw OptionError("max_instancing", "must be at least 1");
+  if (opt.max_vertices < 1) throw OptionError("max_vertices", "must be at least 1");
   if (opt.first_frame > opt.last_frame) throw OptionError("frames", "the first frame is after the last");
   if (std::isinf(opt.start_time) || std::isinf(opt.end_time) || opt.start_time > opt.end_time)
     throw OptionError("frames", "start and end times must be finite, the start not after the end");
@@ -345,7 +349,10 @@ BakeSummary bake(const Character& ch, const BakeOptions& opt, const ProgressFn& 
   summary.early_warnings = summary.warnings.size();
   check_cancel(opt);
   // Held until the report is written: a second bake into the folder is refused.
-  const std::unique_ptr<OutputDirLock> lock = opt.output_dir.empty() ? nullptr : prepare_output_dir(opt.output_dir, opt.force);
+  const std::vector<std::string> inputs = input_files(ch);
+  check_outputs_not_inputs(ch, opt, inputs);
+  const std::unique_ptr<OutputDirLock> lock =
+      opt.output_dir.empty() ? nullptr : prepare_output_dir(opt.output_dir, opt.force, inputs);
   summary.report_path = opt.report_path.empty()
                             ? (std::filesystem::path(opt.output_dir) / kReportFileName).string()
                             : opt.report_path;

@@ -9,6 +9,7 @@
 #include <memory>
 
 #include "bake/frame_selection.h"
+#include "bake/output_guard.h"
 #include "bake/work_limits.h"
 #include "output/bake_folder.h"
 #include "volskin/errors.h"
@@ -130,7 +131,9 @@ BakeSummary bake_frame_list(const Character& ch, const BakeOptions& options, con
   }
   const Clip* clip = find_clip(ch, options.animation);
   check_frames_in_grid(ch, clip, options.frames, sample_times(ch, clip, options).size());
-  const std::unique_ptr<OutputDirLock> lock = prepare_output_dir(options.output_dir, options.force);
+  const std::vector<std::string> inputs = input_files(ch);
+  check_outputs_not_inputs(ch, options, inputs);
+  const std::unique_ptr<OutputDirLock> lock = prepare_output_dir(options.output_dir, options.force, inputs);
   const fs::path chunks = fs::path(options.output_dir) / kChunksFolderName;
   BakeSummary all;
   size_t done = 0;

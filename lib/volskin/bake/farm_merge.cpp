@@ -3,8 +3,10 @@
 #include <algorithm>
 #include <filesystem>
 #include <map>
+#include <set>
 #include <stdexcept>
 
+#include "bake/chunk_frames.h"
 #include "bake/farm_rig.h"
 #include "bake/farm_vat.h"
 #include "bake/frame_selection.h"
@@ -41,7 +43,15 @@ std::vector<std::string> split(const std::string& text, char sep) {
   return parts;
 }
 
-Chunk read_chunk(const fs::path& dir) {
+constexpr std::initializer_list<const char*> kFrameExtensions = {".obj", ".glb", ".rigdelta", ".vatframe"};
+
+// Written before a merge moves its first frame, removed once the chunks are:
+// a merge cut short (a signal, a crash) is finished by the next.
+constexpr const char* kMergeMarkerName = ".volskin-merging";
+
+// `moved`: the folder's frame files when a merge was cut short (its frames
+// there count as the chunk's), else empty.
+Chunk read_chunk(const fs::path& dir, const std::map<size_t, std::string>& moved) {
   Chunk c{dir, (dir / kReportFileName).string()};
   uint64_t size = 0;
   if (const std::string problem = input_file_problem(c.csv, size); !problem.empty())
@@ -52,7 +62,9 @@ Chunk read_chunk(const fs::path& dir) {
   c.header = lines.front();
   c.lines.assign(lines.begin() + 1, lines.end());
   if (c.lines.size() != c.rows.size()) throw InputError(c.csv, "", "blank lines among the rows: not a chunk's report");
-  c.files = list_frame_files(dir.string(), {".obj", ".glb", ".rigdelta", ".vatframe"});
+  c.files = list_frame_files(dir.string(), kFrameExtensions);
+  for (const FrameRow& r : c.rows)
+    if (const auto it = moved.find(r.frame); it != moved.end() && !c.files.count(r.frame)) c.files.insert(*it);
   for (const auto& [k, path] : c.files)
     if (std::none_of(c.rows.begin(), c.rows.end(), [k = k](const FrameRow& r) { return r.frame == k; }))
       throw InputError(path, "", "frame " + std::to_string(k) + " has no row in the chunk's volume.csv");
@@ -63,15 +75,19 @@ Chunk read_chunk(const fs::path& dir) {
 }
 
 // The chunks under folder/chunks, by name; temporaries (".tmp-...") left out.
-std::vector<Chunk> read_chunks(const fs::path& chunks) {
+std::vector<Chunk> read_chunks(const fs::path& chunks, const std::map<size_t, std::string>& moved) {
   std::vector<fs::path> dirs;
   std::error_code ec;
-  for (const auto& e : fs::directory_iterator(chunks, ec))
-    if (std::error_code is; e.is_directory(is) && e.path().filename().string()[0] != '.') dirs.push_back(e.path());
+  for (const auto& e : fs::directory_iterator(chunks, ec)) {
+    if (e.path().filename().string()[0] == '.') continue;
+    if (std::error_code is; e.is_symlink(is))
+      throw InputError(e.path().string(), "", "is a symbolic link: a chunk is a folder its task wrote");
+    if (std::error_code is; e.is_directory(is)) dirs.push_back(e.path());
+  }
   if (ec) throw InputError(chunks.string(), "", "cannot read folder: " + ec.message());
   std::sort(dirs.begin(), dirs.end());
   std::vector<Chunk> parts;
-  for (const fs::path& d : dirs) parts.push_back(read_chunk(d));
+  for (const fs::path& d : dirs) parts.push_back(read_chunk(d, moved));
   return parts;
 }
 
@@ -114,17 +130,28 @@ std::string with_method(const std::string& line, size_t column, const FrameRow& 
 
 void move_file(const fs::path& from, const fs::path& to) {
   std::error_code ec;
+  if (from == to) return;  // moved by a merge cut short
   fs::rename(from, to, ec);
   if (ec) throw OutputError(to.string() + ": cannot move " + from.string() + " here: " + ec.message());
 }
 
 }  // namespace
 
-void merge_chunks(const std::string& folder, const std::vector<size_t>& expected) {
-  const fs::path chunks = fs::path(folder) / kChunksFolderName;
+namespace {
+
+// The chunks of `folder`, and the frames a merge cut short moved already; a
+// frame file in the folder that no such merge moved is refused.
+std::vector<Chunk> read_folder_chunks(const fs::path& folder, bool resuming) {
   std::error_code ec;
-  const std::vector<Chunk> parts = fs::is_directory(chunks, ec) ? read_chunks(chunks) : std::vector<Chunk>{};
-  const auto where = locate(folder, parts, expected);
+  const std::map<size_t, std::string> there = list_frame_files(folder.string(), kFrameExtensions);
+  if (!resuming && !there.empty())
+    throw InputError(there.begin()->second, "", "is in the bake folder before its merge: no chunk wrote it (remove it)");
+  const fs::path chunks = folder / kChunksFolderName;
+  return fs::is_directory(chunks, ec) ? read_chunks(chunks, there) : std::vector<Chunk>{};
+}
+
+// The merged report: the chunks' rows in frame order.
+std::string merged_report(const std::vector<Chunk>& parts, const std::map<size_t, std::pair<size_t, size_t>>& where) {
   std::vector<FrameRow> rows;
   for (const auto& [k, at] : where) rows.push_back(parts[at.first].rows[at.second]);
   keep_whole_bake_checks(rows);
@@ -133,18 +160,34 @@ void merge_chunks(const std::string& folder, const std::vector<size_t>& expected
   std::string text = parts[0].header + "\n";
   size_t i = 0;
   for (const auto& [k, at] : where) text += with_method(parts[at.first].lines[at.second], method, rows[i++]) + "\n";
+  return text;
+}
+
+}  // namespace
+
+void merge_chunks(const std::string& folder, const std::vector<size_t>& expected) {
+  const fs::path chunks = fs::path(folder) / kChunksFolderName, marker = fs::path(folder) / kMergeMarkerName;
+  std::error_code ec;
+  const std::vector<Chunk> parts = read_folder_chunks(folder, fs::exists(marker, ec));
+  const auto where = locate(folder, parts, expected);
+  std::map<size_t, std::string> frames;  // every frame file, checked before any is moved
+  for (const Chunk& c : parts) frames.insert(c.files.begin(), c.files.end());
+  check_chunk_frames(frames);
+  const std::string text = merged_report(parts, where);
+  write_file_atomic(marker.string(), "a volskin merge moves the frames of chunks/ here\n");
   // Frame files and the OBJ materials (the same in every chunk) moved up;
   // the report last: a folder with its volume.csv is merged.
-  for (const Chunk& c : parts)
-    for (const auto& [k, path] : c.files) move_file(path, fs::path(folder) / fs::path(path).filename());
+  for (const auto& [k, path] : frames) move_file(path, fs::path(folder) / fs::path(path).filename());
   for (const auto& e : fs::directory_iterator(parts[0].dir, ec)) {
     const std::string name = e.path().filename().string();
-    if (name != kReportFileName && name != kLockFileName && !fs::exists(fs::path(folder) / name, ec))
+    if (name != kReportFileName && name != kLockFileName && name != kBakeRecordFileName &&
+        !fs::exists(fs::path(folder) / name, ec))
       move_file(e.path(), fs::path(folder) / name);
   }
   write_file_atomic((fs::path(folder) / kReportFileName).string(), text);
   fs::remove_all(chunks, ec);
   if (ec) throw OutputError(chunks.string() + ": cannot remove the merged chunks: " + ec.message());
+  fs::remove(marker, ec);
 }
 
 namespace {
@@ -159,14 +202,34 @@ void finish_folder(const FarmPlan& plan, const FarmTask& t, const std::vector<si
                                             frame_list(frames));
   BakeOptions o = options(plan, t);
   o.animation = t.animation;
-  if (plan.format == "rig") assemble_rig(t.folder, load_character(t.input), o, frames.front(), frames.back());
-  else assemble_vat(t.folder, load_character(t.input), o);
+  const Character ch = load_character(t.input, {o.max_vertices});
+  if (plan.format == "rig") assemble_rig(t.folder, ch, o, frames.front(), frames.back());
+  else assemble_vat(t.folder, ch, o);
+}
+
+}  // namespace
+
+namespace {
+
+// Every task's paths, input and frames checked before a frame is counted.
+void check_plan_tasks(const FarmPlan& plan, const TaskOptionsFn& options) {
+  std::set<std::string> inputs;
+  BakeOptions o;
+  for (const FarmTask& t : plan.tasks) {
+    check_task_paths(t);
+    if (inputs.insert(t.input).second) check_task_input(t);
+    if (options && (&t == &plan.tasks.front() || t.input != (&t - 1)->input)) o = options(plan, t);
+    if (options) check_task_options(plan, t, o);
+    else if (t.last >= o.max_frames)
+      throw InputError(plan.manifest, "line " + std::to_string(t.index + 2), "'last' is past --max-frames");
+  }
 }
 
 }  // namespace
 
 std::vector<std::string> merge_farm(const std::string& path, const TaskOptionsFn& options) {
   const FarmPlan plan = read_manifest(path);
+  check_plan_tasks(plan, options);
   std::vector<const FarmTask*> folders;  // the first task of each folder
   std::map<std::string, std::vector<size_t>> expected;
   for (const FarmTask& t : plan.tasks) {
@@ -182,9 +245,14 @@ std::vector<std::string> merge_farm(const std::string& path, const TaskOptionsFn
     const bool has_chunks = fs::is_directory(fs::path(folder) / kChunksFolderName, ec);
     const bool rig = plan.format == "rig", vat = plan.format == "vat";
     const bool unfinished = (rig && has_rig_deltas(folder)) || (vat && has_vat_frames(folder));
-    if (!has_chunks && fs::exists(fs::path(folder) / kReportFileName, ec) && !unfinished) continue;  // merged before
+    if (!has_chunks && fs::exists(fs::path(folder) / kReportFileName, ec) && !unfinished) {  // merged before
+      fs::remove(fs::path(folder) / kMergeMarkerName, ec);  // that of a merge cut short at its very end
+      continue;
+    }
     if (!fs::is_directory(folder, ec)) merge_chunks(folder, frames);  // names the missing frames
-    const OutputDirLock lock(folder);
+    OutputDirLock lock(folder);
+    lock.track();  // what the merge moves in and writes is volskin's
+    remove_temporaries(folder);  // a merge cut short left them
     if (vat && has_chunks) gather_vat_errors(folder);
     if (has_chunks || !(rig || vat)) merge_chunks(folder, frames);
     if (rig || vat) finish_folder(plan, *t, frames, options);

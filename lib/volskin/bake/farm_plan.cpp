@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <memory>
 
+#include "bake/farm_checks.h"
 #include "bake/farm_rig.h"
 #include "bake/farm_vat.h"
 #include "bake/frame_selection.h"
@@ -55,22 +56,15 @@ std::vector<size_t> planned_frames(const Character& ch, const Clip* clip, const 
 // The tasks of one (input, clip): its runs cut into pieces of `chunk` frames.
 void add_tasks(FarmPlan& plan, const std::string& input, const std::string& animation, const std::string& folder,
                const std::vector<size_t>& frames, size_t chunk) {
+  uint64_t bytes = 0;
+  const std::string hash = file_fingerprint(input, bytes);
+  const std::string farm = fs::path(plan.manifest).parent_path().string();
   for (const FrameRun& run : frame_runs(frames))
     for (size_t a = run.first; a <= run.last; a += chunk) {
-      FarmTask t{plan.tasks.size(), input, animation, a, std::min(run.last, a + chunk - 1), folder};
+      FarmTask t{plan.tasks.size(), input, animation, a, std::min(run.last, a + chunk - 1), folder, farm, plan.manifest,
+                 bytes, hash};
       plan.tasks.push_back(t);
     }
-}
-
-std::string format_name(OutputFormat f) {
-  switch (f) {
-    case OutputFormat::Obj: return "obj";
-    case OutputFormat::Glb: return "glb";
-    case OutputFormat::Rig: return "rig";
-    case OutputFormat::Vat: return "vat";
-    case OutputFormat::None: return "none";
-  }
-  return "";
 }
 
 }  // namespace
@@ -82,7 +76,7 @@ FarmPlan plan_farm(const std::vector<std::string>& inputs, const BakeOptions& o,
   FarmPlan plan{(out / kManifestFileName).string(), bake_args, format_name(o.format), {}};
   std::set<std::string> used_inputs;
   for (size_t i = 0; i < inputs.size(); ++i) {
-    const Character ch = load_character(inputs[i]);
+    const Character ch = load_character(inputs[i], {o.max_vertices});
     const std::string input = fs::absolute(inputs[i]).lexically_normal().string();
     const fs::path folder = out / folder_name(fs::path(inputs[i]).stem().string(), "input_" + std::to_string(i), used_inputs);
     if (o.animation != "all" || ch.clips.empty()) {
@@ -125,8 +119,9 @@ void write_manifest(const FarmPlan& plan, bool force) {
   std::string text = json{{"volskin_plan", 1}, {"tasks", plan.tasks.size()}, {"format", plan.format},
                           {"bake_args", plan.bake_args}}.dump() + "\n";
   for (const FarmTask& t : plan.tasks)
-    text += json{{"task", t.index}, {"input", t.input}, {"animation", t.animation}, {"first", t.first},
-                 {"last", t.last}, {"folder", fs::path(t.folder).lexically_relative(dir).string()}}.dump() + "\n";
+    text += json{{"task", t.index}, {"input", t.input}, {"input_bytes", t.input_bytes}, {"input_hash", t.input_hash},
+                 {"animation", t.animation}, {"first", t.first}, {"last", t.last},
+                 {"folder", fs::path(t.folder).lexically_relative(dir).string()}}.dump() + "\n";
   std::error_code ec;
   fs::create_directories(dir, ec);
   if (ec) throw OutputError(dir.string() + ": cannot create the plan's folder: " + ec.message());
@@ -161,13 +156,19 @@ FarmTask read_task(const ManifestLine& l, const fs::path& dir, size_t index) {
   t.index = l.count("task");
   if (t.index != index) l.fail("task " + std::to_string(t.index) + " where task " + std::to_string(index) + " belongs");
   t.input = l.text("input");
+  if (t.input.find('\0') != std::string::npos || t.input.size() > 4096) l.fail("'input' is not a file name");
+  t.input_bytes = l.count("input_bytes");
+  t.input_hash = l.text("input_hash");
   t.animation = l.text("animation");
   t.first = l.count("first");
   t.last = l.count("last");
   if (t.first > t.last) l.fail("'first' is after 'last'");
-  const fs::path folder = l.text("folder");
-  if (folder.empty()) l.fail("'folder' is empty");
-  t.folder = (folder.is_absolute() ? folder : dir / folder).lexically_normal().string();
+  if (t.last >= 1000000000) l.fail("'last' is past frame 1e9, beyond any clip volskin bakes");
+  const std::string folder = l.text("folder");
+  if (const std::string problem = farm_folder_problem(dir, folder); !problem.empty()) l.fail(problem);
+  t.folder = (dir / folder).lexically_normal().string();
+  t.farm = dir.string();
+  t.manifest = l.path;
   return t;
 }
 
@@ -177,7 +178,7 @@ FarmPlan read_manifest(const std::string& given) {
   std::error_code ec;
   const std::string path = fs::is_directory(given, ec) ? (fs::path(given) / kManifestFileName).string() : given;
   const std::string text = read_file(path);
-  const fs::path dir = fs::absolute(path).parent_path();
+  const fs::path dir = fs::absolute(path).lexically_normal().parent_path();
   FarmPlan plan{path, {}, "", {}};
   size_t number = 0, declared = 0, from = 0;
   while (from < text.size()) {
@@ -194,6 +195,9 @@ FarmPlan read_manifest(const std::string& given) {
     if (!l.j.contains("volskin_plan") || l.j["volskin_plan"] != 1) l.fail("not a volskin plan (no \"volskin_plan\":1)");
     declared = l.count("tasks");
     plan.format = l.text("format");
+    if (plan.format != "obj" && plan.format != "glb" && plan.format != "rig" && plan.format != "vat" &&
+        plan.format != "none")
+      l.fail("'format' is " + plan.format + ", not obj, glb, rig, vat or none");
     for (const json& a : l.field("bake_args", json::value_t::array)) {
       if (!a.is_string()) l.fail("'bake_args' holds a value that is not a string");
       plan.bake_args.push_back(a.get<std::string>());
@@ -211,12 +215,29 @@ bool task_done(const FarmTask& t) {
   return fs::is_regular_file(fs::path(t.chunk()) / kReportFileName, ec);
 }
 
+namespace {
+
+// The task's frames in its clip, its input the file planned, its folders under the plan's.
+void check_task(const Character& ch, const BakeOptions& o, const FarmTask& t) {
+  check_task_input(t);
+  check_task_paths(t);
+  const Clip* clip = find_clip(ch, t.animation);
+  try {
+    check_frames_in_grid(ch, clip, {t.last}, sample_times(ch, clip, o).size());
+  } catch (const OptionError& e) {
+    throw InputError(t.manifest, "line " + std::to_string(t.index + 2), e.problem());
+  }
+}
+
+}  // namespace
+
 BakeSummary bake_task(const Character& ch, const BakeOptions& options, const FarmTask& t, const ProgressFn& progress) {
   BakeOptions o = options;
   o.frames.clear();
   o.first_frame = t.first, o.last_frame = t.last, o.start_time = o.end_time = NAN;
   o.animation = t.animation;
   o.force = false;
+  check_task(ch, o, t);
   if (o.format == OutputFormat::Rig) o.make_sink = make_rig_delta_sink;  // the rig is made at the merge
   if (o.format == OutputFormat::Vat) {  // the textures are made at the merge, from every frame
     o.make_sink = make_vat_frame_sink;

@@ -47,6 +47,10 @@ void check_work_limits(const Character& ch, const BakeOptions& opt, size_t frame
                      count_text(double(frames)) + " frames of " + count_text(ch.vertex_count()) + " vertices are " +
                          count_text(vertex_frames) + " vertex-frames, more than the limit of " +
                          count_text(double(opt.max_vertex_frames)));
+  if (ch.vertex_count() > opt.max_vertices)
+    throw LimitError(ch.source, "nodes", "max_vertices",
+                     count_text(ch.vertex_count()) + " vertices to skin, more than the limit of " +
+                         count_text(double(opt.max_vertices)));
   if (ch.file_vertex_count && double(ch.vertex_count()) > double(opt.max_instancing) * ch.file_vertex_count)
     throw LimitError(ch.source, "nodes", "max_instancing",
                      "its skinned nodes instance the " + count_text(ch.file_vertex_count) + " vertices the file holds " +

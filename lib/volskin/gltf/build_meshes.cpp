@@ -15,8 +15,28 @@ std::string quoted_name(const std::string& name) { return name.empty() ? "" : " 
 
 }  // namespace
 
+// The vertices the skinned nodes would build, from the accessors' counts:
+// refused before any is allocated (a 500 KB file can instance a mesh 4,095 times).
+void CharacterBuilder::check_vertex_budget(const std::vector<char>& in_scene) const {
+  uint64_t vertices = 0;
+  for (size_t i = 0; i < ch.nodes.size(); ++i) {
+    const Node& node = ch.nodes[i];
+    if (node.mesh < 0 || node.skin < 0 || !in_scene[i] || size_t(node.mesh) >= model.meshes.size()) continue;
+    for (const tinygltf::Primitive& prim : model.meshes[size_t(node.mesh)].primitives) {
+      const auto it = prim.attributes.find("POSITION");
+      if (it != prim.attributes.end() && it->second >= 0 && size_t(it->second) < model.accessors.size())
+        vertices += model.accessors[size_t(it->second)].count;
+    }
+  }
+  if (vertices > max_vertices)
+    throw LimitError(file, "nodes", "max_vertices",
+                     "its skinned nodes hold " + std::to_string(vertices) + " vertices in all (a mesh counts once per "
+                     "node that skins it), more than the limit of " + std::to_string(max_vertices));
+}
+
 void CharacterBuilder::read_instances() {
   const std::vector<char> in_scene = nodes_in_scene();
+  check_vertex_budget(in_scene);
   node_instance.assign(ch.nodes.size(), -1);
   std::vector<std::vector<Influence>> influences;
   size_t unnormalized = 0;

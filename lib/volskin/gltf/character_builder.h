@@ -6,6 +6,7 @@
 
 #include <tiny_gltf.h>
 
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -30,6 +31,8 @@ struct CharacterBuilder {
     double weight;
   };
 
+  uint64_t max_vertices = UINT64_MAX;  // LoadLimits::max_vertices
+
   [[noreturn]] void fail(const std::string& field, const std::string& problem) const {
     throw InputError(file, field, problem);
   }
@@ -43,6 +46,7 @@ struct CharacterBuilder {
   std::vector<char> nodes_in_scene() const;
 
   // build_meshes.cpp
+  void check_vertex_budget(const std::vector<char>& in_scene) const;
   void read_instances();
   AccessorData attribute(const tinygltf::Primitive& prim, const std::string& name, const std::string& pf,
                          size_t expected_count);

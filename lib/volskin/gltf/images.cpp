@@ -107,6 +107,20 @@ bool decode_data_uri(const std::string& uri, ImageBytes& out, std::string& probl
   return true;
 }
 
+// Is `file` (through any links) in the folder of `input` or below it?
+bool inside_input_folder(const std::string& input, const std::filesystem::path& file) {
+  namespace fs = std::filesystem;
+  if (file.string().find('\0') != std::string::npos) return false;
+  std::error_code ec;
+  const fs::path parent = fs::path(input).parent_path();
+  const fs::path root = fs::weakly_canonical(parent.empty() ? fs::path(".") : parent, ec);
+  if (ec) return false;
+  const fs::path target = fs::weakly_canonical(file, ec);
+  if (ec) return false;
+  const fs::path rel = target.lexically_relative(root);
+  return !rel.empty() && *rel.begin() != ".." && rel != ".";
+}
+
 }  // namespace
 
 std::string sniff_image_mime_type(const std::string& b) {
@@ -190,6 +204,10 @@ bool ImageReader::read(size_t index, ImageBytes& out, std::string& problem) {
   if (uri.rfind("data:", 0) == 0) return decode_data_uri(uri, out, problem);
   const std::string name = percent_decode(uri);
   const std::filesystem::path file = std::filesystem::path(input_path_).parent_path() / name;
+  if (!inside_input_folder(input_path_, file)) {
+    problem = "images[" + std::to_string(index) + "]: its uri names a file outside the input's folder, left out";
+    return false;
+  }
   try {
     out.bytes = read_file(file.string());
   } catch (const InputError&) {

@@ -60,8 +60,8 @@ bool refuse_write(std::string* err, const std::string&, const std::vector<unsign
   return false;
 }
 
-Character load(std::shared_ptr<GltfDocument> doc) {
-  Character ch = character_from_model(doc->model, doc->path);
+Character load(std::shared_ptr<GltfDocument> doc, const LoadLimits& limits) {
+  Character ch = character_from_model(doc->model, doc->path, limits);
   ch.document = std::move(doc);
   return ch;
 }
@@ -114,8 +114,9 @@ void read_gltf_model_from_memory(const std::string& bytes, const std::string& pa
   if (!ok) throw InputError(path, "", "cannot parse glTF: " + (err.empty() ? std::string("tinygltf gave no reason") : err));
 }
 
-Character character_from_model(const tinygltf::Model& model, const std::string& path) {
+Character character_from_model(const tinygltf::Model& model, const std::string& path, const LoadLimits& limits) {
   CharacterBuilder r{model, path, {}, {}, {}};
+  r.max_vertices = limits.max_vertices;
   r.ch.source = path;
   for (size_t i = 0; i < model.extensionsRequired.size(); ++i)
     if (!extension_is_harmless(model.extensionsRequired[i]))
@@ -129,18 +130,18 @@ Character character_from_model(const tinygltf::Model& model, const std::string& 
   return std::move(r.ch);
 }
 
-Character load_character_from_memory(const std::string& bytes, const std::string& path) {
+Character load_character_from_memory(const std::string& bytes, const std::string& path, const LoadLimits& limits) {
   auto doc = std::make_shared<GltfDocument>();
   doc->path = path;
   read_gltf_model_from_memory(bytes, path, doc->model);
-  return load(std::move(doc));
+  return load(std::move(doc), limits);
 }
 
-Character load_character(const std::string& path) {
+Character load_character(const std::string& path, const LoadLimits& limits) {
   auto doc = std::make_shared<GltfDocument>();
   doc->path = path;
   read_gltf_model(path, doc->model);
-  return load(std::move(doc));
+  return load(std::move(doc), limits);
 }
 
 }  // namespace volskin

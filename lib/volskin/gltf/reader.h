@@ -4,6 +4,8 @@
 
 #include <string>
 
+#include "volskin/gltf.h"
+
 #include "volskin/character.h"
 
 namespace tinygltf {
@@ -23,6 +25,6 @@ void read_gltf_model_from_memory(const std::string& bytes, const std::string& pa
 /// Validates `model` and converts it to a Character (its `document` left
 /// empty). `path` is used in messages. Throws InputError naming the file, the
 /// glTF field and the problem.
-Character character_from_model(const tinygltf::Model& model, const std::string& path);
+Character character_from_model(const tinygltf::Model& model, const std::string& path, const LoadLimits& limits = {});
 
 }  // namespace volskin

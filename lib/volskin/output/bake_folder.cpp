@@ -8,8 +8,12 @@
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
+#include <algorithm>
 #include <filesystem>
 
+#include <nlohmann/json.hpp>
+
+#include "core/file_util.h"
 #include "volskin/errors.h"
 
 namespace fs = std::filesystem;
@@ -57,7 +61,52 @@ std::map<size_t, std::string> list_frame_files(const std::string& dir, std::init
   return frames;
 }
 
-OutputDirLock::OutputDirLock(const std::string& dir) : path_((fs::path(dir) / kLockFileName).string()) {
+namespace {
+
+// The regular files of `dir` (not links), by name, sorted; hidden ones (the
+// lock, the record, temporaries) left out: volskin's outputs are never hidden.
+std::vector<std::string> plain_files(const std::string& dir) {
+  std::vector<std::string> names;
+  std::error_code ec;
+  for (const auto& e : fs::directory_iterator(dir, ec)) {
+    const std::string name = e.path().filename().string();
+    std::error_code st;
+    if (name[0] != '.' && fs::symlink_status(e.path(), st).type() == fs::file_type::regular)
+      names.push_back(name);
+  }
+  std::sort(names.begin(), names.end());
+  return names;
+}
+
+bool plain_name(const std::string& n) {
+  return !n.empty() && n != "." && n != ".." && n.find('/') == std::string::npos && n.find('\0') == std::string::npos;
+}
+
+}  // namespace
+
+std::vector<std::string> recorded_files(const std::string& dir) {
+  std::vector<std::string> names;
+  std::error_code ec;
+  const fs::path record = fs::path(dir) / kBakeRecordFileName;
+  if (fs::symlink_status(record, ec).type() != fs::file_type::regular) return names;
+  nlohmann::json j;
+  try {
+    j = nlohmann::json::parse(read_file(record.string()), nullptr, false);
+  } catch (const InputError&) {
+    return names;
+  }
+  if (!j.is_object() || !j.contains("files") || !j["files"].is_array()) return names;
+  for (const auto& f : j["files"])
+    if (f.is_string() && plain_name(f.get<std::string>())) names.push_back(f.get<std::string>());
+  return names;
+}
+
+void OutputDirLock::track() {
+  before_ = plain_files(dir_);
+  tracking_ = true;
+}
+
+OutputDirLock::OutputDirLock(const std::string& dir) : dir_(dir), path_((fs::path(dir) / kLockFileName).string()) {
   for (;;) {
     fd_ = ::open(path_.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
     if (fd_ < 0) throw OutputError(dir + ": cannot create the lock file " + kLockFileName + ": " + std::strerror(errno));
@@ -86,11 +135,59 @@ OutputDirLock::OutputDirLock(const std::string& dir) : path_((fs::path(dir) / kL
 }
 
 OutputDirLock::~OutputDirLock() {
+  if (tracking_) {
+    try {  // the files there now that were not there before, and those recorded earlier still there
+      const std::vector<std::string> now = plain_files(dir_), earlier = recorded_files(dir_);
+      nlohmann::json files = nlohmann::json::array();
+      for (const std::string& n : now)
+        if (!std::binary_search(before_.begin(), before_.end(), n) ||
+            std::find(earlier.begin(), earlier.end(), n) != earlier.end())
+          files.push_back(n);
+      const fs::path record = fs::path(dir_) / kBakeRecordFileName;
+      std::error_code ec;
+      if (files.empty()) fs::remove(record, ec);  // nothing written: the folder as it was
+      else write_file_atomic(record.string(), nlohmann::json{{"volskin_bake", 1}, {"files", files}}.dump() + "\n");
+    } catch (...) {  // a record not written: a later --force removes less, never more
+    }
+  }
   ::unlink(path_.c_str());  // while still locked: see the class comment
   ::close(fd_);
 }
 
-std::unique_ptr<OutputDirLock> prepare_output_dir(const std::string& dir, bool force) {
+namespace {
+
+bool is_input(const fs::path& file, const std::vector<std::string>& inputs) {
+  for (const std::string& in : inputs)
+    if (std::error_code ec; fs::equivalent(file, in, ec)) return true;
+  return false;
+}
+
+// What --force removes: the files the folder's record lists (not the inputs)
+// and volskin's temporaries (".<name>.tmp<pid>").
+void remove_earlier_bake(const std::string& dir, const std::vector<std::string>& inputs) {
+  std::error_code ec;
+  for (const std::string& name : recorded_files(dir)) {
+    const fs::path file = fs::path(dir) / name;
+    if (fs::symlink_status(file, ec).type() == fs::file_type::regular && !is_input(file, inputs)) fs::remove(file, ec);
+  }
+  remove_temporaries(dir, inputs);
+  fs::remove(fs::path(dir) / kBakeRecordFileName, ec);
+}
+
+}  // namespace
+
+void remove_temporaries(const std::string& dir, const std::vector<std::string>& inputs) {
+  std::error_code ec;
+  for (const auto& e : fs::directory_iterator(dir, ec)) {
+    const std::string name = e.path().filename().string();
+    std::error_code st;
+    if (name.size() > 1 && name[0] == '.' && name.find(".tmp") != std::string::npos &&
+        fs::symlink_status(e.path(), st).type() == fs::file_type::regular && !is_input(e.path(), inputs))
+      fs::remove(e.path(), st);
+  }
+}
+
+std::unique_ptr<OutputDirLock> prepare_output_dir(const std::string& dir, bool force, const std::vector<std::string>& inputs) {
   std::error_code ec;
   if (fs::exists(dir, ec) && !fs::is_directory(dir, ec)) throw OutputError(dir + ": exists and is not a folder");
   if (!fs::exists(dir, ec)) {
@@ -102,18 +199,8 @@ std::unique_ptr<OutputDirLock> prepare_output_dir(const std::string& dir, bool f
   for (const auto& e : fs::directory_iterator(dir, ec)) empty &= e.path().filename() == kLockFileName;
   if (ec) throw OutputError(dir + ": cannot read folder: " + ec.message());
   if (!empty && !force) throw OutputError(dir + ": folder is not empty; use --force to write into it");
-  if (!empty) {
-    for (const auto& e : fs::directory_iterator(dir, ec)) {
-      const std::string name = e.path().filename().string();
-      const bool frame = name.rfind("frame_", 0) == 0;
-      const bool temp = name.size() > 1 && name[0] == '.' && name.find(".tmp") != std::string::npos;
-      bool vat = false;
-      for (const char* f : {kVatPositionsFileName, kVatNormalsFileName, kVatMeshFileName, kVatDescriptionFileName})
-        vat |= name == f;
-      const bool materials = name == "materials.mtl" || name.rfind("texture_", 0) == 0;  // OBJ frames' (obj_materials.h)
-      if ((frame || temp || vat || materials) && e.is_regular_file()) fs::remove(e.path(), ec);
-    }
-  }
+  if (!empty) remove_earlier_bake(dir, inputs);
+  lock->track();
   return lock;
 }
 

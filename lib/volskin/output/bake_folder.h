@@ -7,6 +7,7 @@
 #include <map>
 #include <memory>
 #include <string>
+#include <vector>
 
 namespace volskin {
 
@@ -50,18 +51,41 @@ public:
   OutputDirLock(const OutputDirLock&) = delete;
   OutputDirLock& operator=(const OutputDirLock&) = delete;
 
+  /// From now on, the files that appear in the folder are volskin's: on
+  /// release (after a failure or an interrupt too) the folder's record
+  /// (kBakeRecordFileName) lists them, with those it listed before that are
+  /// still there.
+  void track();
+
 private:
-  std::string path_;
+  std::string dir_, path_;
   int fd_ = -1;
+  bool tracking_ = false;
+  std::vector<std::string> before_;  // the folder's files when track() was called
 };
+
+/// The record of the files volskin wrote into a bake folder: the only files
+/// --force removes.
+constexpr const char* kBakeRecordFileName = ".volskin-bake.json";
+
+/// Removes volskin's temporary files in `dir` (".<name>.tmp<pid>": those of
+/// an atomic write cut short), not any of `inputs`. Call only holding the
+/// folder's lock: no other volskin can be writing them then.
+void remove_temporaries(const std::string& dir, const std::vector<std::string>& inputs = {});
+
+/// The file names a folder's record lists (plain names in the folder; empty
+/// when there is no record or it cannot be read).
+std::vector<std::string> recorded_files(const std::string& dir);
 
 /// Creates `dir` if needed and locks it (OutputDirLock). Then, under the lock:
 /// throws OutputError when `dir` is not empty (the lock file aside) unless
-/// `force`; with `force`, removes earlier frame files, OBJ materials
-/// (materials.mtl, texture_*), vertex animation texture files (so that a
-/// folder never mixes two bakes) and temporaries (no other
-/// volskin can be writing them now). The lock is held until the returned
+/// `force`; with `force`, removes the files an earlier bake wrote (its record
+/// lists them: so that a folder never mixes two bakes), except any that is one
+/// of `inputs` (compared as files, not names), and volskin's temporaries (no
+/// other volskin can be writing them now); nothing else. The lock is held,
+/// and the files written tracked (OutputDirLock::track), until the returned
 /// object is destroyed.
-std::unique_ptr<OutputDirLock> prepare_output_dir(const std::string& dir, bool force);
+std::unique_ptr<OutputDirLock> prepare_output_dir(const std::string& dir, bool force,
+                                                  const std::vector<std::string>& inputs = {});
 
 }  // namespace volskin

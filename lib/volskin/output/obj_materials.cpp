@@ -41,6 +41,11 @@ public:
     if (const auto it = names_.find(i); it != names_.end()) return it->second;
     ImageBytes b;
     if (!reader_.read(size_t(i), b, problem)) return names_[i] = "";
+    b.mime_type = sniff_image_mime_type(b.bytes);  // an image by its signature, whatever it declares
+    if (b.mime_type.empty()) {
+      problem = "images[" + std::to_string(i) + "] is not a PNG, JPEG, WebP or KTX2 image (by its signature), left out";
+      return names_[i] = "";
+    }
     const std::string name = "texture_" + std::to_string(i) + "." + extension_for(b.mime_type);
     files_.push_back({name, std::move(b.bytes)});
     return names_[i] = name;
