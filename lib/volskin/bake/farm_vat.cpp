@@ -5,6 +5,7 @@
 // one-machine bake uses, told those errors: the same bytes.
 #include "bake/farm_vat.h"
 
+#include <cfloat>
 #include <cstring>
 #include <filesystem>
 #include <mutex>
@@ -73,6 +74,8 @@ std::string read_sized(const std::string& path, size_t size, const char* what) {
 VatErrorStats read_errors(const std::string& path) {
   double e[3];
   std::memcpy(e, read_sized(path, sizeof e, "a chunk's VAT errors").data(), sizeof e);
+  for (double v : e)
+    if (!(v >= 0 && v <= FLT_MAX)) throw InputError(path, "", "holds an error that is not a finite number: a damaged chunk");
   return {e[0], e[1], e[2]};
 }
 

@@ -1,5 +1,6 @@
 #include "output/vat_reader.h"
 
+#include <cmath>
 #include <filesystem>
 #include <nlohmann/json.hpp>
 
@@ -69,8 +70,8 @@ VatLayout read_layout(const json& j, const std::string& file) {
                                       " frames");
 }
 
-void check_texture(const VatBake& b, const std::string& path) {
-  const ExrInfo& info = b.positions->info();
+void check_texture(const VatBake& b, const ExrRowReader& texture, const std::string& path) {
+  const ExrInfo& info = texture.info();
   if (info.width != int(b.layout.width) || info.height != int(b.layout.height))
     throw InputError(path, "", "is " + std::to_string(info.width) + " x " + std::to_string(info.height) +
                                    ", vat.json says " + std::to_string(b.layout.width) + " x " +
@@ -102,6 +103,26 @@ void read_mesh(VatBake& b, const std::string& path) {
 
 }  // namespace
 
+// Frame k's normals from normals.exr, at the texels of the positions.
+void read_vat_normals(const VatBake& b, size_t k, ObjMesh& out) {
+  const VatLayout& l = b.layout;
+  std::vector<float> band(l.band_texels() * 4);
+  const uint32_t first_row = uint32_t(k) * l.rows_per_frame;
+  b.normals->read_rows(int(first_row), int(l.rows_per_frame), band.data());
+  const size_t n = b.rest.size() / 3;
+  out.normals.resize(n * 3);
+  for (size_t i = 0; i < n; ++i) {
+    const VatTexel t = l.texel_from_uv(b.lookup_uv[2 * i], b.lookup_uv[2 * i + 1], uint32_t(k));
+    const float* texel = &band[4 * (size_t(t.row - first_row) * l.width + t.column)];
+    for (int a = 0; a < 3; ++a) {
+      if (!std::isfinite(texel[a]))
+        throw InputError(b.normals_path, "", "frame " + std::to_string(k) + ": vertex " + std::to_string(i) +
+                                                 "'s normal is not finite");
+      out.normals[3 * i + a] = double(texel[a]);
+    }
+  }
+}
+
 bool is_vat_folder(const std::string& dir) {
   std::error_code ec;
   return fs::is_directory(dir, ec) && fs::is_regular_file(fs::path(dir) / kVatDescriptionFileName, ec);
@@ -121,7 +142,12 @@ VatBake open_vat_bake(const std::string& dir) {
   b.precision = choice_field(j, "precision", file, "half", "float") == "half" ? ExrPrecision::Half : ExrPrecision::Float;
   b.positions_path = file_in_folder(j, "positions", dir, file);
   b.positions = std::make_shared<ExrRowReader>(b.positions_path);
-  check_texture(b, b.positions_path);
+  check_texture(b, *b.positions, b.positions_path);
+  if (j.contains("files") && j["files"].is_object() && j["files"].contains("normals") && !j["files"]["normals"].is_null()) {
+    b.normals_path = file_in_folder(j, "normals", dir, file);
+    b.normals = std::make_shared<ExrRowReader>(b.normals_path);
+    check_texture(b, *b.normals, b.normals_path);
+  }
   read_mesh(b, file_in_folder(j, "mesh", dir, file));
   return b;
 }
@@ -147,6 +173,7 @@ ObjMesh read_vat_frame(const VatBake& b, size_t k) {
           double(b.encoding == VatEncoding::Offset ? b.rest[3 * i + a] + texel[a] : texel[a]);
   }
   out.triangles = b.triangles;
+  if (b.normals) read_vat_normals(b, k, out);
   return out;
 }
 

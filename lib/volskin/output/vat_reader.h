@@ -27,6 +27,8 @@ struct VatBake {
   std::vector<uint32_t> triangles;  // mesh.glb's, into those vertices
   std::string positions_path;     // positions.exr (as vat.json names it)
   std::shared_ptr<ExrRowReader> positions;  // that file, open
+  std::string normals_path;       // normals.exr when vat.json names one, else empty
+  std::shared_ptr<ExrRowReader> normals;    // that file, open, checked as positions.exr is
 };
 
 /// True when `dir` is a folder holding vat.json.
@@ -44,8 +46,13 @@ VatBake open_vat_bake(const std::string& dir);
 /// of mesh.glb the texel (int(u * W), int(v * H) + k * R) of its TEXCOORD_1
 /// (u, v), then rest + texel.rgb added in float32 (offset encoding) or
 /// texel.rgb (absolute). Positions as doubles of those floats, mesh.glb's
-/// triangles. Reads only frame k's rows. Throws InputError for a damaged
-/// file or a looked-up texel with A = 0 (no vertex stored there).
+/// triangles; with normals.exr, each vertex's normal from the same texel
+/// (ObjMesh::normals, 3 per vertex). Reads only frame k's rows. Throws
+/// InputError for a damaged file, a looked-up texel with A = 0 (no vertex
+/// stored there) or a normal that is not finite.
 ObjMesh read_vat_frame(const VatBake& bake, size_t k);
+
+/// Frame k's normals (bake.normals open) into out.normals, 3 per vertex of mesh.glb.
+void read_vat_normals(const VatBake& bake, size_t k, ObjMesh& out);
 
 }  // namespace volskin
