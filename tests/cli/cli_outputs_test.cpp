@@ -159,3 +159,25 @@ TEST_CASE("instancing: a small mesh skinned 84 times bakes with the defaults; th
                        doctest::Contains("32760 vertices in all"), volskin::LimitError);
   CHECK(volskin::load_character_from_memory(crowd(4095), "crowd.gltf", {32760}).vertex_count() == 32760);
 }
+
+TEST_CASE("diff reads a VAT folder's normals.exr, and refuses a glb frame with bytes past its GLB length") {
+  const std::string a = test::scratch_dir("diff_vat_normals"), b = test::scratch_dir("diff_vat_normals_b");
+  REQUIRE(test::run_cli("bake " + elbow() + " -qq --format vat --oracle off -o " + q(a)) == 0);
+  REQUIRE(test::run_cli("bake " + elbow() + " -qq --format vat --oracle off -o " + q(b) + " --force") == 0);
+  std::string out;
+  REQUIRE(test::run_cli("diff " + q(a) + " " + q(b) + " --tolerance-position 0 --tolerance-volume 0", &out) == 0);
+  const std::string normals = volskin::read_file(b + "/normals.exr");
+  volskin::write_file_atomic(b + "/normals.exr", normals.substr(0, normals.size() / 2));
+  CHECK(test::run_cli("diff " + q(a) + " " + q(b), &out) == 2);
+  CHECK_MESSAGE(out.find("normals.exr") != std::string::npos, out);
+  fs::remove(b + "/normals.exr");
+  CHECK(test::run_cli("diff " + q(a) + " " + q(b), &out) == 2);
+  CHECK_MESSAGE(out.find("normals.exr") != std::string::npos, out);
+
+  const std::string g = test::scratch_dir("diff_glb_trailing"), h = test::scratch_dir("diff_glb_trailing_b");
+  REQUIRE(test::run_cli("bake " + elbow() + " -qq --format glb --frames 0:1 --oracle off -o " + q(g)) == 0);
+  REQUIRE(test::run_cli("bake " + elbow() + " -qq --format glb --frames 0:1 --oracle off -o " + q(h)) == 0);
+  volskin::write_file_atomic(h + "/frame_0001.glb", volskin::read_file(h + "/frame_0001.glb") + std::string(24, '\0'));
+  CHECK(test::run_cli("diff " + q(g) + " " + q(h) + " --tolerance-position 0 --tolerance-volume 0", &out) == 2);
+  CHECK_MESSAGE(out.find("frame_0001.glb") != std::string::npos, out);
+}

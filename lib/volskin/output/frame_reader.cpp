@@ -3,6 +3,7 @@
 #include <tiny_gltf.h>
 
 #include <cmath>
+#include <cstring>
 #include <filesystem>
 
 #include "core/file_util.h"
@@ -56,6 +57,16 @@ ObjMesh frame_from_model(const tinygltf::Model& model, const std::string& path, 
 }
 
 ObjMesh read_gltf_mesh(const std::string& path, std::vector<double>* texcoord1) {
+  // A frame is volskin's own file: its GLB length is the file's, bytes after it are damage.
+  const std::string head = read_file_head(path, 12);
+  uint64_t size = 0;
+  if (head.size() == 12 && std::memcmp(head.data(), "glTF", 4) == 0 && input_file_problem(path, size).empty()) {
+    uint32_t length;
+    std::memcpy(&length, head.data() + 8, 4);
+    if (length != size)
+      throw InputError(path, "", "the GLB header says " + std::to_string(length) + " bytes, the file holds " +
+                                     std::to_string(size));
+  }
   tinygltf::Model model;
   read_gltf_model(path, model);
   return frame_from_model(model, path, texcoord1);
