@@ -245,8 +245,12 @@ int bake_job(const volskin::Character& ch, const BakeArgs& a, volskin::BakeOptio
              const std::string& label) {
   const Verbosity& v = a.verbosity;
   Progress progress(v.progress() && ::isatty(STDERR_FILENO), label);
-  o.on_start = [&v](const volskin::BakeSummary& s) { print_start(s, v); };
+  o.on_start = [&v](const volskin::BakeSummary& s) {
+    g_bake_writing = true;
+    print_start(s, v);
+  };
   const volskin::BakeSummary s = volskin::bake(ch, o, [&](size_t done, size_t total) { progress(done, total); });
+  g_bake_writing = false;
   print_end(o, s, v, label);
   if (golden.empty()) return 0;
   const volskin::DiffResult r = volskin::diff_bakes(golden, o.output_dir.empty() ? o.report_path : o.output_dir, a.check);

@@ -17,6 +17,13 @@ namespace cli {
 using Command = std::function<int()>;
 
 Command add_bake(CLI::App& app, const std::atomic<bool>& cancel);
+
+/// True while a bake writes its output folder (from BakeOptions::on_start to
+/// its return): a signal then stops it between frames (every frame file left
+/// complete). Before that -- loading, the rest-time set-up (CoR centres,
+/// smoothing, factorisation, hole filling) -- nothing is written yet, and a
+/// signal ends the process at once.
+extern std::atomic<bool> g_bake_writing;
 Command add_diff(CLI::App& app);
 Command add_info(CLI::App& app);
 Command add_plan(CLI::App& app);   // plan_command.cpp

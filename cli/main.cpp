@@ -11,12 +11,17 @@
 #include "usage_errors.h"
 #include "volskin/errors.h"
 
+namespace cli {
+std::atomic<bool> g_bake_writing{false};
+}
+
 namespace {
 
 std::atomic<bool> g_cancel{false};
-// Set while `bake` runs: it stops at its next check (between loading steps and
-// frames), so every frame file left is complete. Any other time a signal ends
-// the process at once, with the same exit code.
+// Set while `bake` runs: once it writes (cli::g_bake_writing) it stops at its
+// next check (between frames), so every frame file left is complete. Any other
+// time (loading, the rest-time set-up, other commands) a signal ends the
+// process at once, with the same exit code: nothing is written then.
 std::atomic<bool> g_bake_stops_itself{false};
 // The exit code of a signal that ends the process at once: 75 (worth
 // retrying) for `bake --task`, which a farm runs; 130 otherwise.
@@ -24,9 +29,11 @@ std::atomic<int> g_signal_exit{130};
 
 extern "C" void on_signal(int) {
   g_cancel = true;
-  if (g_bake_stops_itself) return;
+  if (g_bake_stops_itself && cli::g_bake_writing) return;
   static const char message[] = "\nvolskin: interrupted\n";
-  ssize_t ignored = ::write(STDERR_FILENO, message, sizeof message - 1);
+  static const char retry[] = "\nvolskin: interrupted (worth retrying: exit 75)\n";
+  const bool task = g_signal_exit.load() == 75;
+  ssize_t ignored = ::write(STDERR_FILENO, task ? retry : message, task ? sizeof retry - 1 : sizeof message - 1);
   (void)ignored;
   ::_exit(g_signal_exit.load());
 }

@@ -106,7 +106,10 @@ int bake_one_task(const BakeArgs& a, const std::atomic<bool>& cancel) {
   if (cancel) throw volskin::Interrupted("interrupted");
   const Verbosity& v = a.verbosity;
   Progress progress(v.progress() && ::isatty(STDERR_FILENO), label);
-  o.on_start = [&v](const volskin::BakeSummary& s) { print_start(s, v); };
+  o.on_start = [&v](const volskin::BakeSummary& s) {
+    g_bake_writing = true;
+    print_start(s, v);
+  };
   const volskin::BakeSummary s = volskin::bake_task(ch, o, t, [&](size_t done, size_t total) { progress(done, total); });
   print_end(o, s, v, label);
   return 0;

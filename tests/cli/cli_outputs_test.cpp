@@ -181,3 +181,30 @@ TEST_CASE("diff reads a VAT folder's normals.exr, and refuses a glb frame with b
   CHECK(test::run_cli("diff " + q(g) + " " + q(h) + " --tolerance-position 0 --tolerance-volume 0", &out) == 2);
   CHECK_MESSAGE(out.find("frame_0001.glb") != std::string::npos, out);
 }
+
+TEST_CASE("SIGTERM during the rest-time set-up (here CoR's centres, ~17 s) ends the bake at once: 130, nothing written (F23)") {
+  if (!test::shared_assets_available("SIGTERM during set-up")) return;
+  const std::string dir = test::scratch_dir("signal_setup");
+  for (const char* task : {"", "--task"}) {
+    CAPTURE(task);
+    std::string cmd;
+    const std::string input = q(test::asset("CesiumMan/glTF-Binary/CesiumMan.glb"));
+    const std::string slow = " --cor-subdivision 0.008 --frames 0 --oracle off --format none";
+    if (*task) {
+      REQUIRE(test::run_cli("plan " + input + " -o " + q(dir + "/farm") + " --chunk 5 --force" + slow) == 0);
+      cmd = "bake --task 0 " + q(dir + "/farm");
+    } else {
+      cmd = "bake " + input + " -o " + q(dir + "/out") + slow;
+    }
+    std::string out;
+    const int rc = test::run_cli(cmd + " 2>&1 & pid=$!; " + test::kWaitForSignalHandlers +
+                                     "sleep 0.5; kill -TERM $pid; wait $pid", &out);
+    CHECK_MESSAGE(rc == (*task ? 75 : 130), out);
+    // Ended by the handler, not after the set-up by the bake's own check ("no report was written").
+    CHECK_MESSAGE(out.find(*task ? "volskin: interrupted (worth retrying: exit 75)\n" : "volskin: interrupted\n") !=
+                      std::string::npos,
+                  out);
+    CHECK(out.find("no report was written") == std::string::npos);
+    CHECK_FALSE(fs::exists(dir + "/out/volume.csv"));
+  }
+}
