@@ -29,10 +29,13 @@ namespace {
 
 std::string in_quotes(const std::string& s) { return "\"" + s + "\""; }
 
+// Every entry of `dir` but the record of what volskin wrote (.volskin-bake.json,
+// which a partial bake keeps too, so that --force removes its frames).
 std::vector<std::string> frame_files(const std::string& dir) {
   std::vector<std::string> names;
   if (!fs::is_directory(dir)) return names;
-  for (const auto& e : fs::directory_iterator(dir)) names.push_back(e.path().filename().string());
+  for (const auto& e : fs::directory_iterator(dir))
+    if (e.path().filename() != ".volskin-bake.json") names.push_back(e.path().filename().string());
   std::sort(names.begin(), names.end());
   return names;
 }

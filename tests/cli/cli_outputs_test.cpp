@@ -42,7 +42,7 @@ bool has_texture(const std::string& dir) {
 
 }  // namespace
 
-TEST_CASE("OBJ textures: only real images from the input's folder or below; others left out with a warning (F21)") {
+TEST_CASE("OBJ textures: only real images from the input's folder or below, others left out with a warning (F21)") {
   const std::string base = test::scratch_dir("obj_texture_escape");
   const std::string dir = base + "/in";
   fs::create_directories(dir + "/maps");
@@ -143,7 +143,7 @@ std::string crowd(size_t copies) {
 
 }  // namespace
 
-TEST_CASE("instancing: a small mesh skinned 84 times bakes with the defaults; the vertices in all are bounded first (F26)") {
+TEST_CASE("instancing: a small mesh skinned 84 times bakes with the defaults, the vertices in all are bounded first (F26)") {
   const std::string dir = test::scratch_dir("instancing_work");
   volskin::write_file_atomic(dir + "/skeletons.gltf", crowd(84));  // as RecursiveSkeletons: a ratio of 84
   std::string out;

@@ -22,10 +22,13 @@ void CharacterBuilder::check_vertex_budget(const std::vector<char>& in_scene) co
   for (size_t i = 0; i < ch.nodes.size(); ++i) {
     const Node& node = ch.nodes[i];
     if (node.mesh < 0 || node.skin < 0 || !in_scene[i] || size_t(node.mesh) >= model.meshes.size()) continue;
-    for (const tinygltf::Primitive& prim : model.meshes[size_t(node.mesh)].primitives) {
-      const auto it = prim.attributes.find("POSITION");
-      if (it != prim.attributes.end() && it->second >= 0 && size_t(it->second) < model.accessors.size())
-        vertices += model.accessors[size_t(it->second)].count;
+    const auto& prims = model.meshes[size_t(node.mesh)].primitives;
+    for (size_t p = 0; p < prims.size(); ++p) {
+      const auto it = prims[p].attributes.find("POSITION");
+      if (it == prims[p].attributes.end()) continue;  // read_mesh names what is wrong
+      const std::string f = idx("meshes", size_t(node.mesh)) + "." + idx("primitives", p) + ".attributes.POSITION";
+      const AccessorShape pos = accessor_shape(model, it->second, file, f);
+      vertices += std::min(pos.count, pos.held);  // positions it does not hold: read_mesh's message
     }
   }
   if (vertices > max_vertices)
