@@ -111,8 +111,8 @@ static void add_limit_options(CLI::App* bake, volskin::BakeOptions& o) {
                    "Refuse to skin more vertices than this in all, checked from the file's counts before loading them "
                    "(a mesh shared by several skinned nodes counts once per node; default 16777216 = 2^24)");
   bake->add_option("--max-instancing", o.max_instancing,
-                   "Refuse to skin more than this many vertices per vertex the file holds (default: no limit; "
-                   "--max-vertices bounds the work)");
+                   "Refuse to skin more than this many vertices per vertex the file holds, once they are more than "
+                   "65536 in all (a mesh shared by several skinned nodes is skinned once per node; default 16)");
 }
 
 void add_options(CLI::App* bake, BakeArgs& a) {
@@ -264,7 +264,7 @@ int bake_job(const volskin::Character& ch, const BakeArgs& a, volskin::BakeOptio
 // The bakes of one input: its clips, each golden checked before any bakes.
 int bake_input(const BakeArgs& a, size_t i, const std::string& subdir, const std::string& input_label,
                const std::atomic<bool>& cancel) {
-  const volskin::Character ch = volskin::load_character(a.inputs[i], {a.options.max_vertices});
+  const volskin::Character ch = volskin::load_character(a.inputs[i], {a.options.max_vertices, a.options.max_instancing});
   // A signal during loading is seen here at the latest (bake() looks again).
   if (cancel) throw volskin::Interrupted("interrupted");
   const std::vector<Job> jobs = plan_clips(ch, a.options.animation, input_label);

@@ -25,6 +25,9 @@ Command add_info(CLI::App& app) {
   info->add_flag("--no-exact", args->no_exact, "Skip CGAL's exact rest volumes");
   info->add_option("--max-vertices", args->limits.max_vertices,
                    "Refuse a file whose skinned nodes hold more vertices than this in all (default 2^24)");
+  info->add_option("--max-instancing", args->limits.max_instancing,
+                   "Refuse a file whose skinned nodes instance its vertices more times than this, beyond 65536 "
+                   "vertices in all (default 16)");
   info->add_flag("--close-holes", args->close_holes, "Cap nearly-closed parts as bake --close-holes does");
   auto* json = info->add_flag("--json", args->json, "The same content as one JSON object");
   info->add_flag("--summary", args->summary, "A few lines: counts, animations, parts, extent")->excludes(json);

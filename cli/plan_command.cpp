@@ -102,7 +102,7 @@ int bake_one_task(const BakeArgs& a, const std::atomic<bool>& cancel) {
   volskin::BakeOptions o = task_options(plan, t);
   o.cancel = &cancel;
   if (a.options.threads) o.threads = a.options.threads;
-  const volskin::Character ch = volskin::load_character(t.input, {o.max_vertices});
+  const volskin::Character ch = volskin::load_character(t.input, {o.max_vertices, o.max_instancing});
   if (cancel) throw volskin::Interrupted("interrupted");
   const Verbosity& v = a.verbosity;
   Progress progress(v.progress() && ::isatty(STDERR_FILENO), label);

@@ -1110,6 +1110,9 @@ def check_csv(path, rows_expected=None):
 
 
 FRAME_RE = re.compile(r"^frame_(\d+)\.(obj|glb)$")
+# The vat.json keys `diff` reads to rebuild the frames; the others describe the bake for an engine.
+VAT_JSON_READ = ("format", "version", "vertex_count", "frame_count", "width", "height", "rows_per_frame",
+                 "used_height", "encoding", "precision", "files")
 ANY_FRAME_RE = re.compile(r"^frame_(\d+)\.(obj|glb|rigdelta|vatframe)$")  # a farm chunk's too
 
 
@@ -1698,12 +1701,15 @@ class Case:
             j = json.loads(bytes(data))
             key = r.choice(sorted(j.keys()))
             j[key] = r.choice([None, -1, 1e39, "x", [], {}])
+            what = "json %s=%s" % (key, json.dumps(j[key]))
             data = bytearray(json.dumps(j).encode())
         if what == "delete":
             os.remove(path)
         else:
             open(path, "wb").write(bytes(data))
         self.notes.append("vat folder: %s %s" % (what, name))
+        if what.startswith("json ") and what.split()[1].split("=")[0] not in VAT_JSON_READ:
+            what = "json-unread"  # a key diff does not need (a description for engines): exit 0 is right
         rd = self.run([self.opts.volskin, "diff", folder, copy, "--tolerance-position", "0", "--tolerance-volume", "0"],
                       "diff")
         msg = rd.stderr.decode("utf-8", "replace") + rd.stdout.decode("utf-8", "replace")
@@ -1713,7 +1719,7 @@ class Case:
             self.fail("diff-exit-%s" % rd.code, first_line(msg))
         elif rd.code == 2 and not (folder in msg or copy in msg or name in msg):
             self.fail("diff-message-no-file", first_line(msg))
-        elif rd.code == 0 and name not in ("volume.csv",) and what != "flip":
+        elif rd.code == 0 and name not in ("volume.csv",) and what not in ("flip", "json-unread"):
             self.fail("diff-says-0", "%s %s of a VAT folder: diff exit 0" % (what, name))
 
     # -- volskin diff

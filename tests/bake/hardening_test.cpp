@@ -138,20 +138,26 @@ TEST_CASE("work limits refuse the bake before the output folder is touched, nami
 }
 
 TEST_CASE("a mesh instanced by many skinned nodes is refused beyond max_instancing") {
+  // 8,193 nodes sharing an 8-vertex mesh: 65,544 vertices, past the floor
+  // below which any instancing is allowed, 8,193 times what the file holds.
   nlohmann::json doc = nlohmann::json::parse(read_file(test::testdata("features/interp_linear.gltf")));
-  for (int i = 0; i < 20; ++i) {
+  for (int i = 0; i < 8192; ++i) {
     doc["nodes"].push_back(doc["nodes"][0]);
     doc["scenes"][0]["nodes"].push_back(doc["nodes"].size() - 1);
   }
-  const Character ch = load_character_from_memory(doc.dump(), "crowd.gltf");
-  CHECK(ch.vertex_count() == 21 * 8);
+  // Refused by the load, from the counts, before an instance is built.
+  CHECK_THROWS_WITH_AS(load_character_from_memory(doc.dump(), "crowd.gltf"), doctest::Contains("8193 times over"),
+                       LimitError);
+  const Character ch = load_character_from_memory(doc.dump(), "crowd.gltf", {uint64_t(1) << 24, 8193});
+  CHECK(ch.vertex_count() == 8193 * 8);
   CHECK(ch.file_vertex_count == 8);
   BakeOptions opt;
   opt.output_dir = test::scratch_dir("instancing");
   opt.format = OutputFormat::None;
-  opt.max_instancing = 20;  // off by default: max_vertices bounds the work
-  CHECK_THROWS_WITH_AS(bake(ch, opt), doctest::Contains("21 times over"), LimitError);
-  opt.max_instancing = 21;
+  opt.exact_check = ExactCheck::Off;
+  opt.fps = 2;
+  CHECK_THROWS_WITH_AS(bake(ch, opt), doctest::Contains("8193 times over"), LimitError);  // and by the bake
+  opt.max_instancing = 8193;
   CHECK(bake(ch, opt).frames > 1);
 }
 

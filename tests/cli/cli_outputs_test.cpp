@@ -158,6 +158,12 @@ TEST_CASE("instancing: a small mesh skinned 84 times bakes with the defaults, th
   CHECK_THROWS_WITH_AS(volskin::load_character_from_memory(crowd(4095), "crowd.gltf", {30000}),
                        doctest::Contains("32760 vertices in all"), volskin::LimitError);
   CHECK(volskin::load_character_from_memory(crowd(4095), "crowd.gltf", {32760}).vertex_count() == 32760);
+  // Past 65,536 vertices in all the ratio counts again: 8,193 instances of 8 vertices.
+  volskin::write_file_atomic(dir + "/crowd.gltf", crowd(8193));
+  CHECK(test::run_cli("bake " + q(dir + "/crowd.gltf") + " -q --format none -o " + q(dir + "/out3"), &out) == 2);
+  CHECK(out.find("8193 times over") != std::string::npos);
+  CHECK(out.find("--max-instancing raises the limit") != std::string::npos);
+  CHECK(test::run_cli("info " + q(dir + "/crowd.gltf"), &out) == 2);
 }
 
 TEST_CASE("diff reads a VAT folder's normals.exr, and refuses a glb frame with bytes past its GLB length") {
@@ -189,7 +195,7 @@ TEST_CASE("SIGTERM during the rest-time set-up (here CoR's centres, ~17 s) ends 
     CAPTURE(task);
     std::string cmd;
     const std::string input = q(test::asset("CesiumMan/glTF-Binary/CesiumMan.glb"));
-    const std::string slow = " --cor-subdivision 0.008 --frames 0 --oracle off --format none";
+    const std::string slow = " --skinning cor --cor-subdivision 0.008 --frames 0 --oracle off --format none";
     if (*task) {
       REQUIRE(test::run_cli("plan " + input + " -o " + q(dir + "/farm") + " --chunk 5 --force" + slow) == 0);
       cmd = "bake --task 0 " + q(dir + "/farm");

@@ -84,9 +84,10 @@ struct BakeOptions {
   // file's counts when it is loaded, and again here): a mesh shared by several
   // skinned nodes is skinned (and written, and measured) once per node.
   uint64_t max_vertices = uint64_t(1) << 24;
-  // Vertices skinned per vertex the file holds: off unless set (a real
-  // character may instance a small mesh 84 times; max_vertices bounds the work).
-  uint32_t max_instancing = UINT32_MAX;
+  // Vertices skinned per vertex the file holds, once they are more than
+  // kInstancingFloor (gltf.h) in all: a small character may instance a small
+  // mesh 84 times; a 140 KB file instancing one 513 times asks for 551k vertices.
+  uint32_t max_instancing = 16;
 };
 
 /// Checks `options` in library terms. Throws OptionError naming the field

@@ -14,12 +14,20 @@ namespace volskin {
 /// the writers that carry the input over (glb frames, rig). Throws InputError
 /// naming the file, the glTF field and the problem, e.g.
 /// "walk.gltf: skins[0].inverseBindMatrices[3]: is not invertible ...".
-/// The most work a load builds: every skinned node's mesh counted once per
-/// node, from the file's counts, before anything is allocated (LimitError
-/// "max_vertices"). 2^24 is far beyond a real character.
+/// The most work a load builds, from the file's counts, before anything is
+/// allocated: vertices skinned in all (every skinned node's mesh counted once
+/// per node; LimitError "max_vertices"; 2^24 is far beyond a real character),
+/// and, beyond kInstancingFloor of them, vertices skinned per vertex the file
+/// holds (LimitError "max_instancing": a 140 KB file instancing a mesh 513
+/// times asks for half a million vertices).
 struct LoadLimits {
   uint64_t max_vertices = uint64_t(1) << 24;
+  uint32_t max_instancing = 16;
 };
+
+/// Below this many skinned vertices in all, any instancing is cheap and
+/// allowed (Khronos' RecursiveSkeletons: a 40-vertex mesh skinned 84 times).
+constexpr uint64_t kInstancingFloor = 65536;
 
 Character load_character(const std::string& path, const LoadLimits& limits = {});
 

@@ -202,7 +202,7 @@ void finish_folder(const FarmPlan& plan, const FarmTask& t, const std::vector<si
                                             frame_list(frames));
   BakeOptions o = options(plan, t);
   o.animation = t.animation;
-  const Character ch = load_character(t.input, {o.max_vertices});
+  const Character ch = load_character(t.input, {o.max_vertices, o.max_instancing});
   if (plan.format == "rig") assemble_rig(t.folder, ch, o, frames.front(), frames.back());
   else assemble_vat(t.folder, ch, o);
 }

@@ -76,7 +76,7 @@ FarmPlan plan_farm(const std::vector<std::string>& inputs, const BakeOptions& o,
   FarmPlan plan{(out / kManifestFileName).string(), bake_args, format_name(o.format), {}};
   std::set<std::string> used_inputs;
   for (size_t i = 0; i < inputs.size(); ++i) {
-    const Character ch = load_character(inputs[i], {o.max_vertices});
+    const Character ch = load_character(inputs[i], {o.max_vertices, o.max_instancing});
     const std::string input = fs::absolute(inputs[i]).lexically_normal().string();
     const fs::path folder = out / folder_name(fs::path(inputs[i]).stem().string(), "input_" + std::to_string(i), used_inputs);
     if (o.animation != "all" || ch.clips.empty()) {

@@ -7,6 +7,7 @@
 #include <filesystem>
 
 #include "volskin/errors.h"
+#include "volskin/gltf.h"
 
 namespace volskin {
 
@@ -51,7 +52,8 @@ void check_work_limits(const Character& ch, const BakeOptions& opt, size_t frame
     throw LimitError(ch.source, "nodes", "max_vertices",
                      count_text(ch.vertex_count()) + " vertices to skin, more than the limit of " +
                          count_text(double(opt.max_vertices)));
-  if (ch.file_vertex_count && double(ch.vertex_count()) > double(opt.max_instancing) * ch.file_vertex_count)
+  if (ch.file_vertex_count && ch.vertex_count() > kInstancingFloor &&
+      double(ch.vertex_count()) > double(opt.max_instancing) * ch.file_vertex_count)
     throw LimitError(ch.source, "nodes", "max_instancing",
                      "its skinned nodes instance the " + count_text(ch.file_vertex_count) + " vertices the file holds " +
                          count_text(double(ch.vertex_count()) / ch.file_vertex_count) + " times over (" +

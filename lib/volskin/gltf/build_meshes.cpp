@@ -18,7 +18,8 @@ std::string quoted_name(const std::string& name) { return name.empty() ? "" : " 
 // The vertices the skinned nodes would build, from the accessors' counts:
 // refused before any is allocated (a 500 KB file can instance a mesh 4,095 times).
 void CharacterBuilder::check_vertex_budget(const std::vector<char>& in_scene) const {
-  uint64_t vertices = 0;
+  uint64_t vertices = 0, held = 0;
+  std::vector<char> counted(model.accessors.size(), 0);
   for (size_t i = 0; i < ch.nodes.size(); ++i) {
     const Node& node = ch.nodes[i];
     if (node.mesh < 0 || node.skin < 0 || !in_scene[i] || size_t(node.mesh) >= model.meshes.size()) continue;
@@ -29,8 +30,16 @@ void CharacterBuilder::check_vertex_budget(const std::vector<char>& in_scene) co
       const std::string f = idx("meshes", size_t(node.mesh)) + "." + idx("primitives", p) + ".attributes.POSITION";
       const AccessorShape pos = accessor_shape(model, it->second, file, f);
       vertices += std::min(pos.count, pos.held);  // positions it does not hold: read_mesh's message
+      if (!counted[size_t(it->second)]) held += std::min(pos.count, pos.held);
+      counted[size_t(it->second)] = 1;
     }
   }
+  if (vertices > kInstancingFloor && double(vertices) > double(max_instancing) * double(held))
+    throw LimitError(file, "nodes", "max_instancing",
+                     "its skinned nodes instance the " + std::to_string(held) + " vertices the file holds " +
+                         std::to_string(vertices / std::max<uint64_t>(held, 1)) + " times over (" +
+                         std::to_string(vertices) + " vertices), more than the limit of " +
+                         std::to_string(max_instancing) + " beyond " + std::to_string(kInstancingFloor) + " vertices");
   if (vertices > max_vertices)
     throw LimitError(file, "nodes", "max_vertices",
                      "its skinned nodes hold " + std::to_string(vertices) + " vertices in all (a mesh counts once per "

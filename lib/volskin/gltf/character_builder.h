@@ -13,6 +13,7 @@
 #include "gltf/accessor.h"
 #include "volskin/character.h"
 #include "volskin/errors.h"
+#include "volskin/gltf.h"
 
 namespace volskin {
 
@@ -32,6 +33,7 @@ struct CharacterBuilder {
   };
 
   uint64_t max_vertices = UINT64_MAX;  // LoadLimits::max_vertices
+  uint32_t max_instancing = UINT32_MAX;  // LoadLimits::max_instancing
 
   [[noreturn]] void fail(const std::string& field, const std::string& problem) const {
     throw InputError(file, field, problem);

@@ -117,6 +117,7 @@ void read_gltf_model_from_memory(const std::string& bytes, const std::string& pa
 Character character_from_model(const tinygltf::Model& model, const std::string& path, const LoadLimits& limits) {
   CharacterBuilder r{model, path, {}, {}, {}};
   r.max_vertices = limits.max_vertices;
+  r.max_instancing = limits.max_instancing;
   r.ch.source = path;
   for (size_t i = 0; i < model.extensionsRequired.size(); ++i)
     if (!extension_is_harmless(model.extensionsRequired[i]))
