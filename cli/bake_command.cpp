@@ -249,8 +249,9 @@ int bake_job(const volskin::Character& ch, const BakeArgs& a, volskin::BakeOptio
     g_bake_writing = true;
     print_start(s, v);
   };
+  // g_bake_writing stays set: a signal after the report is written must not
+  // turn a finished bake into exit 130 (the next input's load then defers it).
   const volskin::BakeSummary s = volskin::bake(ch, o, [&](size_t done, size_t total) { progress(done, total); });
-  g_bake_writing = false;
   print_end(o, s, v, label);
   if (golden.empty()) return 0;
   const volskin::DiffResult r = volskin::diff_bakes(golden, o.output_dir.empty() ? o.report_path : o.output_dir, a.check);

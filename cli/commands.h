@@ -18,9 +18,9 @@ using Command = std::function<int()>;
 
 Command add_bake(CLI::App& app, const std::atomic<bool>& cancel);
 
-/// True while a bake writes its output folder (from BakeOptions::on_start to
-/// its return): a signal then stops it between frames (every frame file left
-/// complete). Before that -- loading, the rest-time set-up (CoR centres,
+/// True once a bake writes its output folder (from BakeOptions::on_start on):
+/// a signal then stops it between frames (every frame file left complete),
+/// and one after its report is written is left to the bake's next check. Before that -- loading, the rest-time set-up (CoR centres,
 /// smoothing, factorisation, hole filling) -- nothing is written yet, and a
 /// signal ends the process at once.
 extern std::atomic<bool> g_bake_writing;
