@@ -156,9 +156,9 @@ TEST_CASE("exr stream: no file is left behind without finish(), or when finish()
   {
     ExrStreamWriter out(dir + "/c.exr", 8, 1, ExrPrecision::Half);
     out.write_rows(row.data(), 1);
-    CHECK_THROWS_AS(out.write_rows(row.data(), 1), std::logic_error);  // past the height
+    CHECK_THROWS_AS(out.write_rows(row.data(), 1), InternalError);  // past the height
     out.finish();
-    CHECK_THROWS_AS(out.finish(), std::logic_error);
+    CHECK_THROWS_AS(out.finish(), InternalError);
   }
   CHECK(listing(dir) == std::vector<std::string>{"c.exr"});
 }

@@ -155,7 +155,7 @@ TEST_CASE("vat layout: bad sizes are typed errors") {
   CHECK_THROWS_WITH_AS(make_vat_layout(10, 3, VatLayoutOptions{0, false}), doctest::Contains("vat.max_width"),
                        OptionError);
   CHECK_THROWS_AS(make_vat_layout(0, 3), InputError);
-  CHECK_THROWS_AS(make_vat_layout(10, 0), std::invalid_argument);
+  CHECK_THROWS_AS(make_vat_layout(10, 0), InternalError);
   CHECK_THROWS_WITH_AS(make_vat_layout(4096u * 4096u, 300000, VatLayoutOptions{4096, false}),
                        doctest::Contains("rows high"), InputError);
 }

@@ -127,7 +127,7 @@ using ProgressFn = std::function<void(size_t, size_t)>;
 /// need the character's input document (load_character keeps it). Throws
 /// InputError (bad options or input; OptionError for an option, LimitError
 /// beyond a work limit), OutputError (cannot write), Interrupted (cancelled),
-/// std::logic_error (an internal error: CGAL and the fast exact volume disagree
+/// InternalError (ours: CGAL and the fast exact volume disagree
 /// on a checked frame). After a failure the frame files left are a prefix of
 /// complete frames (frames 0..k-1); after bad input found in a frame, none.
 BakeSummary bake(const Character& ch, const BakeOptions& options, const ProgressFn& progress = {});

@@ -1,5 +1,7 @@
-// Typed errors. InputError is the user's fault (bad file, bad option) and maps
-// to exit code 2; everything else is ours and maps to exit code 1.
+// Typed errors, all derived from volskin::Error: catching it catches
+// everything the library throws but std::bad_alloc. InputError is the user's
+// fault (bad file, bad option) and maps to exit code 2; OutputError (cannot
+// write) to 2 too; InternalError (ours) to 1.
 #pragma once
 
 #include <cstddef>
@@ -8,13 +10,28 @@
 
 namespace volskin {
 
+/// The base of every error the library throws (InputError, OptionError,
+/// LimitError, OutputError, Interrupted, InternalError).
+class Error : public std::runtime_error {
+public:
+  using std::runtime_error::runtime_error;
+};
+
+/// A bug in volskin or in a library it uses, not the caller's input: a broken
+/// internal invariant (CGAL and the fast exact volume disagree), a writer used
+/// out of order, a dependency's own exception (its message kept as is).
+class InternalError : public Error {
+public:
+  using Error::Error;
+};
+
 /// A problem with the input: names the file, the glTF field path and the problem,
 /// e.g. "walk.gltf: skins[0].joints[3]: node 42 does not exist (17 nodes)".
 /// The field and the problem are kept to one line of at most kMaxFieldText /
 /// kMaxProblemText characters (control characters become spaces, the rest is cut
 /// with "..."), so that echoing a name, a uri or a parser's text from a
 /// malformed file never makes a message of kilobytes.
-class InputError : public std::runtime_error {
+class InputError : public Error {
 public:
   static constexpr size_t kMaxFieldText = 160, kMaxProblemText = 320;
 
@@ -44,7 +61,7 @@ private:
     std::string file, field, problem;
   };
   explicit InputError(Parts p)
-      : std::runtime_error(compose(p.file, p.field, p.problem)), file_(std::move(p.file)),
+      : Error(compose(p.file, p.field, p.problem)), file_(std::move(p.file)),
         field_(std::move(p.field)), problem_(std::move(p.problem)) {}
 
   static std::string compose(const std::string& file, const std::string& field,
@@ -81,16 +98,16 @@ private:
 
 /// Writing output failed (unwritable folder, full disk). Also exit code 2: the
 /// user can fix it.
-class OutputError : public std::runtime_error {
+class OutputError : public Error {
 public:
-  using std::runtime_error::runtime_error;
+  using Error::Error;
 };
 
 /// The caller asked the bake to stop (BakeOptions::cancel). Frames already
 /// written are complete; nothing partial is left.
-class Interrupted : public std::runtime_error {
+class Interrupted : public Error {
 public:
-  using std::runtime_error::runtime_error;
+  using Error::Error;
 };
 
 }  // namespace volskin

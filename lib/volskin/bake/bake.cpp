@@ -176,10 +176,10 @@ double cgal_check(const FrameSetup& s, FrameResults& out, std::vector<size_t>& c
       FrameRow row;
       eval->evaluate(s.clip, s.times[k], row);
       if (row.exact_volume != out.rows[k].exact_volume)
-        throw std::logic_error(mismatch(s.first_frame + k, "", out.rows[k].exact_volume, row.exact_volume));
+        throw InternalError(mismatch(s.first_frame + k, "", out.rows[k].exact_volume, row.exact_volume));
       for (size_t c = 0; c < nc && !out.components.empty(); ++c)
         if (const double fast = out.components[k * nc + c].exact, cgal = eval->components()[c].exact; fast != cgal)
-          throw std::logic_error(
+          throw InternalError(
               mismatch(s.first_frame + k, (" of " + s.topo.components[s.topo.closed_components[c]].label).c_str(), fast, cgal));
       out.rows[k].exact_method = ExactMethod::FastCgal;
     };
@@ -298,7 +298,7 @@ BakeSummary bake(const Character& ch, const BakeOptions& opt, const ProgressFn& 
   if (!opt.frames.empty()) return bake_frame_list(ch, opt, progress);
   if ((opt.format == OutputFormat::Glb || opt.format == OutputFormat::Rig || opt.format == OutputFormat::Vat) &&
       !ch.document)
-    throw std::invalid_argument("bake: glb, rig and vat output need the character's input document (load_character)");
+    throw InternalError("bake: glb, rig and vat output need the character's input document (load_character)");
   check_cancel(opt);
 
   BakeSummary summary;

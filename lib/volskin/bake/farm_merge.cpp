@@ -153,7 +153,7 @@ namespace {
 // textures, from their frames (the frames one range).
 void finish_folder(const FarmPlan& plan, const FarmTask& t, const std::vector<size_t>& frames,
                    const TaskOptionsFn& options) {
-  if (!options) throw std::invalid_argument("merge_farm: a " + plan.format + " plan needs the tasks' options");
+  if (!options) throw InternalError("merge_farm: a " + plan.format + " plan needs the tasks' options");
   if (frame_runs(frames).size() != 1)
     throw InputError(plan.manifest, "", t.folder + ": a " + plan.format + "'s frames must be one range, the plan lists " +
                                             frame_list(frames));

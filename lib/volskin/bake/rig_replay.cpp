@@ -39,7 +39,7 @@ RigReplay::RigReplay(const tinygltf::Model& model, const std::string& path,
 
 ObjMesh RigReplay::frame(size_t k) const {
   const auto it = times_.find(k);
-  if (it == times_.end()) throw std::out_of_range("RigReplay::frame: no frame " + std::to_string(k));
+  if (it == times_.end()) throw InternalError("RigReplay::frame: no frame " + std::to_string(k));
   Pose pose = make_pose(ch_);
   sample_clip(ch_, clip_ >= 0 ? &ch_.clips[size_t(clip_)] : nullptr, it->second, pose);
   evaluate_skeleton(ch_, pose);

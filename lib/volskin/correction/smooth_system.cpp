@@ -6,6 +6,8 @@
 #include <algorithm>
 #include <stdexcept>
 
+#include "volskin/errors.h"
+
 namespace volskin {
 
 // K = P^T L L^T P, the Cholesky factor L kept as plain compressed columns
@@ -81,7 +83,7 @@ SmoothSystem::SmoothSystem(const Topology& topo, const Component& c, const std::
   for (int i = 0; i < n; ++i) k.coeffRef(i, i) += 1.0 / gamma[free_[size_t(i)]];
   Eigen::SimplicialLLT<Eigen::SparseMatrix<double>> llt(k);
   if (llt.info() != Eigen::Success)
-    throw std::runtime_error("SmoothSystem: the smooth correction's system is not positive definite");
+    throw InternalError("SmoothSystem: the smooth correction's system is not positive definite");
   Eigen::SparseMatrix<double> lower = llt.matrixL();
   lower.makeCompressed();
   Factor& f = *factor_;

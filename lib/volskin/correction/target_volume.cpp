@@ -3,6 +3,7 @@
 #include <stdexcept>
 
 #include "rig/skinning.h"
+#include "volskin/errors.h"
 
 namespace volskin {
 
@@ -33,7 +34,7 @@ TargetVolumes::TargetVolumes(const Character& ch, const Topology& topo, Referenc
                              std::vector<double> first_frame_volumes)
     : ch_(ch), topo_(topo), reference_(reference), first_frame_(std::move(first_frame_volumes)) {
   if (reference == ReferenceVolume::FirstFrame && first_frame_.size() != topo.closed_components.size())
-    throw std::logic_error("TargetVolumes: the first-frame reference needs one volume per closed component");
+    throw InternalError("TargetVolumes: the first-frame reference needs one volume per closed component");
   for (uint32_t ci : topo.closed_components) shares_.push_back(joint_area_shares(ch, topo, ci));
 }
 

@@ -89,7 +89,7 @@ const ExrInfo& ExrRowReader::info() const { return impl_->info; }
 void ExrRowReader::read_rows(int first, int count, float* rgba) {
   const ExrInfo& info = impl_->info;
   if (first < 0 || count < 1 || first > info.height - count)
-    throw std::out_of_range("ExrRowReader::read_rows: rows " + std::to_string(first) + " + " + std::to_string(count) +
+    throw InternalError("ExrRowReader::read_rows: rows " + std::to_string(first) + " + " + std::to_string(count) +
                             " of " + std::to_string(info.height));
   const Imath::Box2i& dw = impl_->window;
   const size_t w = size_t(info.width);

@@ -142,10 +142,10 @@ ExrStreamWriter::~ExrStreamWriter() {
 
 void ExrStreamWriter::write_rows(const float* rgba, int rows) {
   Impl& m = *impl_;
-  if (m.finished) throw std::logic_error("ExrStreamWriter::write_rows after finish()");
+  if (m.finished) throw InternalError("ExrStreamWriter::write_rows after finish()");
   if (m.broken) throw OutputError(m.path + ": cannot write: an earlier write failed");
   if (rows < 0 || rows > m.height - m.rows)
-    throw std::logic_error("ExrStreamWriter::write_rows: " + std::to_string(rows) + " rows after " +
+    throw InternalError("ExrStreamWriter::write_rows: " + std::to_string(rows) + " rows after " +
                            std::to_string(m.rows) + " of " + std::to_string(m.height));
   if (rows == 0) return;
   const size_t count = size_t(rows) * size_t(m.width) * 4;
@@ -185,7 +185,7 @@ void ExrStreamWriter::write_rows(const float* rgba, int rows) {
 
 void ExrStreamWriter::finish() {
   Impl& m = *impl_;
-  if (m.finished) throw std::logic_error("ExrStreamWriter::finish called twice");
+  if (m.finished) throw InternalError("ExrStreamWriter::finish called twice");
   if (m.broken) {
     m.abandon();
     throw OutputError(m.path + ": cannot write: an earlier write failed");

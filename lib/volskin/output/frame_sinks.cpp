@@ -147,7 +147,7 @@ void check_rig_deltas(const std::string& source, size_t frame, const double* del
 
 std::unique_ptr<FrameSink> make_frame_sink(const SinkSpec& spec) {
   if (spec.format != OutputFormat::None && !spec.character)
-    throw std::invalid_argument("make_frame_sink: the sink needs the character");
+    throw InternalError("make_frame_sink: the sink needs the character");
   switch (spec.format) {
     case OutputFormat::Obj: return std::make_unique<ObjSequenceSink>(spec);
     case OutputFormat::Glb: return std::make_unique<GlbSequenceSink>(spec);

@@ -12,6 +12,7 @@
 #include "gltf/document.h"
 #include "output/glb_builder.h"
 #include "output/gltf_appearance.h"
+#include "volskin/errors.h"
 
 namespace volskin {
 namespace {
@@ -217,9 +218,9 @@ std::string GlbSequenceWriter::place_slots(const std::string& dumped) {
 
 GlbSequenceWriter::GlbSequenceWriter(const Character& ch, const std::vector<float>* texcoord1)
     : vertex_count_(ch.vertex_count()) {
-  if (!ch.document) throw std::invalid_argument("GlbSequenceWriter: the character has no input document");
+  if (!ch.document) throw InternalError("GlbSequenceWriter: the character has no input document");
   if (texcoord1 && texcoord1->size() != size_t(vertex_count_) * 2)
-    throw std::invalid_argument("GlbSequenceWriter: texcoord1 needs 2 floats per vertex");
+    throw InternalError("GlbSequenceWriter: texcoord1 needs 2 floats per vertex");
   const tinygltf::Model& input = ch.document->model;
   choose_primitives(input, ch);
   GlbBuilder b;

@@ -16,7 +16,7 @@ namespace volskin {
 namespace {
 
 const GltfDocument& document_of(const Character& ch) {
-  if (!ch.document) throw std::invalid_argument("RigWriter: the character has no input document");
+  if (!ch.document) throw InternalError("RigWriter: the character has no input document");
   return *ch.document;
 }
 
@@ -51,13 +51,13 @@ bool keep_uri(const std::string*, const std::string*, const tinygltf::Image*, bo
 RigWriter::RigWriter(const Character& ch, int clip, std::vector<double> times, RigFrameSpan span)
     : input_(document_of(ch).model), ch_(ch), input_path_(document_of(ch).path), clip_(clip), times_(std::move(times)),
       span_(span) {
-  if (times_.empty()) throw std::invalid_argument("RigWriter: no frame times");
+  if (times_.empty()) throw InternalError("RigWriter: no frame times");
   if (clip_ < -1 || clip_ >= int(input_.animations.size()))
-    throw std::invalid_argument("RigWriter: animation " + std::to_string(clip_) + " does not exist");
+    throw InternalError("RigWriter: animation " + std::to_string(clip_) + " does not exist");
   for (const Instance& inst : ch_.instances)
     if (inst.node < 0 || size_t(inst.node) >= input_.nodes.size() || input_.nodes[size_t(inst.node)].mesh != inst.mesh ||
         inst.mesh < 0 || size_t(inst.mesh) >= input_.meshes.size())
-      throw std::invalid_argument("RigWriter: the Character was not built from this model");
+      throw InternalError("RigWriter: the Character was not built from this model");
   for (size_t k = 0; k < times_.size(); ++k) {
     key_times_.push_back(float(times_[k]));
     if (k && !(key_times_[k] > key_times_[k - 1]))
@@ -95,7 +95,7 @@ RigWriter::RigWriter(const Character& ch, int clip, std::vector<double> times, R
 
 void RigWriter::set_frame(size_t k, const double* deltas) {
   if (k >= frames_.size())
-    throw std::out_of_range("RigWriter::set_frame: frame " + std::to_string(k) + " of " +
+    throw InternalError("RigWriter::set_frame: frame " + std::to_string(k) + " of " +
                             std::to_string(frames_.size()));
   Frame f;
   const uint32_t n = ch_.vertex_count();

@@ -63,7 +63,7 @@ void VatLayout::uv(uint32_t vertex, float& u, float& v) const {
 VatLayout make_vat_layout(uint32_t vertices, uint32_t frames, const VatLayoutOptions& options) {
   if (options.max_width == 0) throw OptionError("vat.max_width", "must be at least 1");
   if (vertices == 0) throw InputError("", "", "no vertices to bake into a vertex animation texture");
-  if (frames == 0) throw std::invalid_argument("make_vat_layout: no frames");
+  if (frames == 0) throw InternalError("make_vat_layout: no frames");
   VatLayout l;
   l.vertices = vertices;
   l.frames = frames;

@@ -128,7 +128,7 @@ VatBake open_vat_bake(const std::string& dir) {
 
 ObjMesh read_vat_frame(const VatBake& b, size_t k) {
   const VatLayout& l = b.layout;
-  if (k >= l.frames) throw std::out_of_range("read_vat_frame: frame " + std::to_string(k));
+  if (k >= l.frames) throw InternalError("read_vat_frame: frame " + std::to_string(k));
   std::vector<float> band(l.band_texels() * 4);
   const uint32_t first_row = uint32_t(k) * l.rows_per_frame;
   b.positions->read_rows(int(first_row), int(l.rows_per_frame), band.data());

@@ -89,7 +89,7 @@ private:
 };
 
 const Topology& topology_of(const SinkSpec& spec) {
-  if (!spec.topology) throw std::invalid_argument("make_vat_sink: the sink needs the character's topology");
+  if (!spec.topology) throw InternalError("make_vat_sink: the sink needs the character's topology");
   return *spec.topology;
 }
 
@@ -128,7 +128,7 @@ void VatSink::write(const FrameView& f, std::string&) {
   // The texture's frame: frames are named by grid index, a selection starts at first_.
   const size_t index = f.index - first_;
   if (f.index < first_ || index < next_ || index >= layout_.frames || early_.count(index))
-    throw std::logic_error("VatSink::write: frame " + std::to_string(f.index) + " again or out of range");
+    throw InternalError("VatSink::write: frame " + std::to_string(f.index) + " again or out of range");
   try {
     if (index == next_) {
       textures_->write_frame(f.positions, f.normals);

@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "output/bake_folder.h"
+#include "volskin/errors.h"
 
 namespace volskin {
 
@@ -31,14 +32,14 @@ void VatTextureWriter::open() {
 
 void VatTextureWriter::write_frame(const double* positions, const double* normals) {
   if (frames_ >= layout_.frames)
-    throw std::logic_error("VatTextureWriter::write_frame: all " + std::to_string(layout_.frames) +
+    throw InternalError("VatTextureWriter::write_frame: all " + std::to_string(layout_.frames) +
                            " frames are written");
   if (!positions_) open();
   const int rows = int(layout_.rows_per_frame);
   encoder_.encode_positions(frames_, positions, band_.data());
   positions_->write_rows(band_.data(), rows);
   if (normals_) {
-    if (!normals) throw std::logic_error("VatTextureWriter::write_frame: normals.exr needs normals");
+    if (!normals) throw InternalError("VatTextureWriter::write_frame: normals.exr needs normals");
     encoder_.encode_normals(frames_, normals, band_.data());
     normals_->write_rows(band_.data(), rows);
   }
@@ -47,7 +48,7 @@ void VatTextureWriter::write_frame(const double* positions, const double* normal
 
 void VatTextureWriter::finish() {
   if (frames_ != layout_.frames)
-    throw std::logic_error("VatTextureWriter::finish: " + std::to_string(frames_) + " of " +
+    throw InternalError("VatTextureWriter::finish: " + std::to_string(frames_) + " of " +
                            std::to_string(layout_.frames) + " frames written");
   std::fill(band_.begin(), band_.end(), 0.0f);
   for (ExrStreamWriter* w : {positions_.get(), normals_.get()}) {

@@ -101,7 +101,7 @@ const Clip* find_clip(const Character& ch, const std::string& spec) {
 
 std::vector<double> frame_times(double start, double end, double fps) {
   const double span = std::max(0.0, end - start);
-  if (!(span * fps < 1e9)) throw std::length_error("frame_times: too many frames");  // callers check first
+  if (!(span * fps < 1e9)) throw InternalError("frame_times: too many frames");  // callers check first
   const long frames = std::lround(span * fps);
   std::vector<double> t(size_t(frames) + 1);
   for (long k = 0; k <= frames; ++k) t[size_t(k)] = std::min(start + double(k) / fps, end);
