@@ -72,6 +72,7 @@ add_library(volskin STATIC
   volskin/output/vat_writer.cpp
 
   volskin/bake/bake.cpp
+  volskin/bake/memory_bake.cpp
   volskin/bake/work_limits.cpp
   volskin/bake/bake_warnings.cpp
   volskin/bake/diff.cpp

@@ -23,6 +23,7 @@ add_executable(volskin_tests
   output/obj_writer_test.cpp
   output/vat_sink_test.cpp
   bake/bake_test.cpp
+  bake/memory_bake_test.cpp
   bake/error_base_test.cpp
   bake/exact_check_test.cpp
   bake/diff_test.cpp

@@ -39,6 +39,10 @@ struct BakeOptions {
   VatOptions vat;                  // format Vat: encoding, precision, normals, layout
   std::string report_path;         // empty: output_dir/volume.csv
   std::string component_report_path;  // empty: none; else one row per frame and closed component
+  // Write no file: no output_dir, no report_path (the report is
+  // BakeSummary::rows, format_report() gives volume.csv's text); the frames go
+  // to make_sink's sink, or nowhere with format None (bake_to_memory).
+  bool in_memory = false;
   bool force = false;              // write into a non-empty output_dir
   ExactCheck exact_check = ExactCheck::Fast;  // exact volume of every written frame
   unsigned threads = 0;            // 0: one per hardware thread
@@ -131,5 +135,22 @@ using ProgressFn = std::function<void(size_t, size_t)>;
 /// on a checked frame). After a failure the frame files left are a prefix of
 /// complete frames (frames 0..k-1); after bad input found in a frame, none.
 BakeSummary bake(const Character& ch, const BakeOptions& options, const ProgressFn& progress = {});
+
+/// One finished frame of bake_to_memory: frame.positions (3 per vertex, glTF
+/// order) are valid for the duration of the call; frame.normals and
+/// frame.bind_deltas are null (a FrameSink of one's own, BakeOptions::make_sink,
+/// can ask for them).
+using FrameCallback = std::function<void(const FrameView& frame)>;
+
+/// An in-memory bake: bake() with options.in_memory, frames to `on_frame`,
+/// the report as the returned summary's rows; no file is read or written but
+/// the character's. `on_frame` is called in frame order, one call at a time
+/// (from worker threads; frames that finish early wait in a small buffer).
+/// options.format and options.make_sink are not used (the sink is
+/// `on_frame`'s); output_dir, report_path, component_report_path and frames
+/// must be empty (OptionError). Throws as bake(); what `on_frame` throws stops
+/// the bake and reaches the caller as it was thrown.
+BakeSummary bake_to_memory(const Character& ch, BakeOptions options, const FrameCallback& on_frame,
+                           const ProgressFn& progress = {});
 
 }  // namespace volskin

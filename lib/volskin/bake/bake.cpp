@@ -12,6 +12,7 @@
 #include "bake/bake_warnings.h"
 #include "bake/frame_pool.h"
 #include "bake/frame_selection.h"
+#include "bake/memory_bake.h"
 #include "bake/quality.h"
 #include "bake/work_limits.h"
 #include "core/file_util.h"
@@ -259,7 +260,7 @@ void exact_check(const FrameSetup& s, FrameResults& out, BakeSummary& summary) {
 void write_reports(const FrameSetup& s, FrameResults& out, BakeSummary& summary) {
   add_skip_warnings(s.topo, out.skips, s.times.size(), s.first_frame, summary.warnings);
   summarise(out.rows, summary);
-  write_file_atomic(summary.report_path, format_report(out.rows));
+  if (!s.opt.in_memory) write_file_atomic(summary.report_path, format_report(out.rows));
   if (!s.opt.component_report_path.empty())
     write_file_atomic(s.opt.component_report_path,
                       format_component_report(s.times, s.topo, out.components, s.first_frame));
@@ -272,7 +273,9 @@ void validate(const BakeOptions& opt) {
   if (!(opt.fps > 0) || !std::isfinite(opt.fps) || opt.fps > 10000)
     throw OptionError("fps", "must be a positive number of frames per second (at most 10000)");
   validate(opt.correction);
-  if (opt.output_dir.empty() && (opt.format != OutputFormat::None || opt.report_path.empty()))
+  if (opt.in_memory)
+    check_in_memory(opt);
+  else if (opt.output_dir.empty() && (opt.format != OutputFormat::None || opt.report_path.empty()))
     throw OptionError("output_dir", "an output folder is required");
   if (opt.format == OutputFormat::Vat && opt.vat.max_width == 0)
     throw OptionError("vat.max_width", "must be at least 1");
@@ -346,7 +349,8 @@ BakeSummary bake(const Character& ch, const BakeOptions& opt, const ProgressFn& 
   check_cancel(opt);
   // Held until the report is written: a second bake into the folder is refused.
   const std::unique_ptr<OutputDirLock> lock = opt.output_dir.empty() ? nullptr : prepare_output_dir(opt.output_dir, opt.force);
-  summary.report_path = opt.report_path.empty()
+  summary.report_path = opt.in_memory ? ""
+                        : opt.report_path.empty()
                             ? (std::filesystem::path(opt.output_dir) / kReportFileName).string()
                             : opt.report_path;
   if (opt.on_start) opt.on_start(summary);
