@@ -91,9 +91,20 @@ add_library(volskin STATIC
   volskin/bake/quality.cpp
   $<TARGET_OBJECTS:volskin_cgal>
 )
-target_include_directories(volskin PUBLIC include PRIVATE volskin)
-# Static library: its private dependencies still reach the final link.
-target_link_libraries(volskin PRIVATE TinyGLTF::TinyGLTF CGAL::CGAL Eigen3::Eigen Threads::Threads)
+add_library(volskin::volskin ALIAS volskin)
+# volskin/version.h is generated from project(VERSION) (cmake/version.h.in).
+set(VOLSKIN_GENERATED_INCLUDE ${PROJECT_BINARY_DIR}/include CACHE INTERNAL "")
+configure_file(${PROJECT_SOURCE_DIR}/cmake/version.h.in ${VOLSKIN_GENERATED_INCLUDE}/volskin/version.h @ONLY)
+target_include_directories(volskin
+  PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<BUILD_INTERFACE:${VOLSKIN_GENERATED_INCLUDE}>
+         $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
+  PRIVATE volskin)
+# The public headers use designated initialisers.
+target_compile_features(volskin PUBLIC cxx_std_20)
+# Static library: its private dependencies still reach the final link (the
+# installed package finds them again: cmake/volskinConfig.cmake.in). Eigen is
+# header-only and private: hidden from the package.
+target_link_libraries(volskin PRIVATE TinyGLTF::TinyGLTF CGAL::CGAL $<BUILD_INTERFACE:Eigen3::Eigen> Threads::Threads)
 # OpenEXR 3.1 (Debian 12 libopenexr-dev) ships a CMake package config;
 # OpenEXR::OpenEXR brings Imath, Iex, IlmThread and zlib. Its headers stay
 # inside lib/volskin/output/*.cpp.

@@ -79,3 +79,15 @@ add_test(NAME test_names_are_ctest_safe
 # reason printed) where slurm-wlm and munge cannot be installed or started.
 add_test(NAME slurm_farm_bake COMMAND bash "${PROJECT_SOURCE_DIR}/scripts/test_slurm.sh" "$<TARGET_FILE:volskin_cli>")
 set_tests_properties(slurm_farm_bake PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600)
+
+# The installed package: cmake --install into a fresh prefix, then examples/
+# configured on its own with find_package(volskin), built and run.
+set(volskin_package_sanitize "")
+if(VOLSKIN_SANITIZE)
+  set(volskin_package_sanitize "-fsanitize=address,undefined")
+endif()
+add_test(NAME package_examples_build_against_the_installed_package
+         COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/package_test.sh" "${PROJECT_BINARY_DIR}" "${PROJECT_SOURCE_DIR}"
+                 "${CMAKE_CURRENT_BINARY_DIR}/package_test" "${CMAKE_CXX_COMPILER}" "${CMAKE_CXX_COMPILER_LAUNCHER}"
+                 "${volskin_package_sanitize}")
+set_tests_properties(package_examples_build_against_the_installed_package PROPERTIES TIMEOUT 900)

@@ -1,0 +1,23 @@
+// Every public header of volskin (docs/LIBRARY.md): load a character
+// (gltf.h), bake it (bake.h: frames to a FrameSink or to a callback, the report
+// as a value), diff bakes, plan and merge farm bakes. Errors are all
+// volskin::Error (errors.h).
+#pragma once
+
+#include "volskin/version.h"
+
+#include "volskin/bake.h"
+#include "volskin/character.h"
+#include "volskin/correction.h"
+#include "volskin/diff.h"
+#include "volskin/errors.h"
+#include "volskin/farm.h"
+#include "volskin/frame_evaluator.h"
+#include "volskin/frame_sink.h"
+#include "volskin/gltf.h"
+#include "volskin/info.h"
+#include "volskin/math.h"
+#include "volskin/pose.h"
+#include "volskin/report.h"
+#include "volskin/skinning.h"
+#include "volskin/topology.h"
