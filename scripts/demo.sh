@@ -6,7 +6,9 @@
 # matplotlib is installed.
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
-"$root/scripts/setup.sh" "$root/build" -DVOLSKIN_BUILD_TESTS=OFF
+# Only the CLI and the library it links: no tests, no benchmarks.
+VOLSKIN_BUILD_TARGET=volskin_cli \
+  "$root/scripts/setup.sh" "$root/build" -DVOLSKIN_BUILD_TESTS=OFF -DVOLSKIN_BUILD_BENCH=OFF
 
 volskin="$root/build/bin/volskin"
 plain="$root/out/elbow_lbs"

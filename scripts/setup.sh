@@ -2,6 +2,7 @@
 # Installs what volskin needs from Debian 12 packages (only what is missing) and
 # builds it. Used by demo.sh and test.sh; safe to run again.
 #   scripts/setup.sh [BUILD_DIR] [extra cmake args...]
+# VOLSKIN_BUILD_TARGET=name builds that target only (and what it links), not all.
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 build="${1:-$root/build}"
@@ -22,4 +23,4 @@ if ((${#missing[@]})); then
 fi
 
 cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=Release "$@" >/dev/null
-cmake --build "$build" -j"$(nproc)"
+cmake --build "$build" -j"$(nproc)" ${VOLSKIN_BUILD_TARGET:+--target "$VOLSKIN_BUILD_TARGET"}
