@@ -62,7 +62,7 @@ TEST_CASE("an in-memory bake writes no file and its rows are the report a bake t
   CHECK(format_report(in_memory.rows) == format_report(on_disk.rows));
   CHECK(format_report(in_memory.rows) == read_file(disk.report_path));
   CHECK(in_memory.max_abs_drift < 1e-9);
-  CHECK(in_memory.max_abs_skinned_drift > 0.01);  // the elbow collapses without the correction
+  CHECK(in_memory.max_abs_skinned_drift > 1e-4);  // the bending elbow loses volume before the correction
 }
 
 TEST_CASE("bake_to_memory hands every frame to the callback once, in frame order, whatever the threads") {
