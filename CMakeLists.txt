@@ -23,6 +23,13 @@ option(VOLSKIN_BUILD_CLI "Build the volskin command-line program (needs CLI11)" 
 option(VOLSKIN_BUILD_TESTS "Build the doctest suite (needs the CLI)" ${volskin_top_level})
 option(VOLSKIN_BUILD_BENCH "Build the benchmarks (scripts/bench.sh)" ${volskin_top_level})
 option(VOLSKIN_INSTALL "Generate install rules for the library, its headers and its CMake package" ON)
+# scripts/demo.sh's quick first build: the library and the CLI compiled as a
+# few large translation units (CMake unity builds: tinygltf, nlohmann::json,
+# CLI11 and the standard headers are parsed, and their inline code compiled, a
+# few times instead of once per file) and at -O2 instead of Release's -O3 (the
+# same numbers: neither allows fast-math or contracted FMAs). Off by default:
+# an edit then recompiles its whole batch, and benchmarks want -O3.
+option(VOLSKIN_QUICK_BUILD "Compile the library and the CLI as a few unity translation units, at -O2" OFF)
 option(VOLSKIN_SANITIZE "Build with AddressSanitizer and UBSan" OFF)
 option(VOLSKIN_FUZZ "Build the libFuzzer target (needs clang)" OFF)
 
@@ -38,7 +45,7 @@ endif()
 find_package(Threads REQUIRED)
 find_package(TinyGLTF REQUIRED)
 if(VOLSKIN_BUILD_TESTS AND NOT VOLSKIN_BUILD_CLI)
-  message(FATAL_ERROR "VOLSKIN_BUILD_TESTS needs VOLSKIN_BUILD_CLI (the tests run the CLI)")
+  message(FATAL_ERROR "VOLSKIN_BUILD_TESTS needs VOLSKIN_BUILD_CLI (the tests run the CLI): add -DVOLSKIN_BUILD_TESTS=OFF")
 endif()
 if(VOLSKIN_BUILD_CLI)
   find_package(CLI11 REQUIRED)

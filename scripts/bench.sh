@@ -12,7 +12,7 @@
 # outputs to build/bench_out (removed after each bake). Takes 30 to 60 minutes.
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
-"$root/scripts/setup.sh" "$root/build" -DVOLSKIN_BUILD_BENCH=ON
+"$root/scripts/setup.sh" "$root/build" -DVOLSKIN_BUILD_BENCH=ON -DVOLSKIN_QUICK_BUILD=OFF
 command -v blender >/dev/null || echo "bench.sh: blender is not installed (apt-get install blender): no Blender rows"
 /usr/bin/python3 "$root/scripts/bench_table.py" "$root/build" --json "$root/build/bench_results.json" "$@"
 echo

@@ -6,9 +6,10 @@
 # matplotlib is installed.
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
-# Only the CLI and the library it links: no tests, no benchmarks.
+# Only the CLI and the library it links (no tests, no benchmarks), compiled as
+# a few unity translation units at -O2: a quick first build.
 VOLSKIN_BUILD_TARGET=volskin_cli \
-  "$root/scripts/setup.sh" "$root/build" -DVOLSKIN_BUILD_TESTS=OFF -DVOLSKIN_BUILD_BENCH=OFF
+  "$root/scripts/setup.sh" "$root/build" -DVOLSKIN_BUILD_TESTS=OFF -DVOLSKIN_BUILD_BENCH=OFF -DVOLSKIN_QUICK_BUILD=ON
 
 volskin="$root/build/bin/volskin"
 plain="$root/out/elbow_lbs"

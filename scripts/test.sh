@@ -4,6 +4,6 @@ set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 # The picture and quality scripts' tests need numpy and matplotlib (Debian packages).
 VOLSKIN_EXTRA_PACKAGES="python3-numpy python3-matplotlib" \
-  "$root/scripts/setup.sh" "$root/build" -DVOLSKIN_BUILD_TESTS=ON -DVOLSKIN_BUILD_BENCH=ON
+  "$root/scripts/setup.sh" "$root/build" -DVOLSKIN_BUILD_TESTS=ON -DVOLSKIN_BUILD_BENCH=ON -DVOLSKIN_QUICK_BUILD=OFF
 cd "$root/build"
 ctest --output-on-failure -j"$(nproc)"
