@@ -119,5 +119,5 @@ if(VOLSKIN_QUICK_BUILD)
   # Helpers of the same name as another file's in an anonymous namespace: on their own.
   set_source_files_properties(volskin/output/rig_writer.cpp volskin/gltf/build_meshes.cpp
                               volskin/gltf/build_skeleton.cpp volskin/bake/frame_checks.cpp volskin/bake/info.cpp
-                              PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
+                              volskin/mesh/self_intersections.cpp PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
 endif()
