@@ -74,6 +74,7 @@ add_library(volskin STATIC
   volskin/output/vat_writer.cpp
 
   volskin/bake/bake.cpp
+  volskin/bake/memory_bake.cpp
   volskin/bake/work_limits.cpp
   volskin/bake/bake_warnings.cpp
   volskin/bake/diff.cpp
@@ -96,12 +97,33 @@ add_library(volskin STATIC
   volskin/bake/quality.cpp
   $<TARGET_OBJECTS:volskin_cgal>
 )
-target_include_directories(volskin PUBLIC include PRIVATE volskin)
-# Static library: its private dependencies still reach the final link.
-target_link_libraries(volskin PRIVATE TinyGLTF::TinyGLTF CGAL::CGAL Eigen3::Eigen Threads::Threads)
+add_library(volskin::volskin ALIAS volskin)
+# volskin/version.h is generated from project(VERSION) (cmake/version.h.in).
+set(VOLSKIN_GENERATED_INCLUDE ${PROJECT_BINARY_DIR}/include CACHE INTERNAL "")
+configure_file(${PROJECT_SOURCE_DIR}/cmake/version.h.in ${VOLSKIN_GENERATED_INCLUDE}/volskin/version.h @ONLY)
+target_include_directories(volskin
+  PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<BUILD_INTERFACE:${VOLSKIN_GENERATED_INCLUDE}>
+         $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
+  PRIVATE volskin)
+# The public headers use designated initialisers.
+target_compile_features(volskin PUBLIC cxx_std_20)
+# Static library: its private dependencies still reach the final link (the
+# installed package finds them again: cmake/volskinConfig.cmake.in). Eigen is
+# header-only and private: hidden from the package.
+target_link_libraries(volskin PRIVATE TinyGLTF::TinyGLTF CGAL::CGAL $<BUILD_INTERFACE:Eigen3::Eigen> Threads::Threads)
 # OpenEXR 3.1 (Debian 12 libopenexr-dev) ships a CMake package config;
 # OpenEXR::OpenEXR brings Imath, Iex, IlmThread and zlib. Its headers stay
 # inside lib/volskin/output/*.cpp.
 find_package(OpenEXR 3 CONFIG REQUIRED)
 target_link_libraries(volskin PRIVATE OpenEXR::OpenEXR)
 target_compile_options(volskin PRIVATE -Wall -Wextra)
+
+if(VOLSKIN_QUICK_BUILD)
+  set_target_properties(volskin volskin_cgal PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 24)
+  target_compile_options(volskin PRIVATE -O2)
+  target_compile_options(volskin_cgal PRIVATE -O2)
+  # Helpers of the same name as another file's in an anonymous namespace: on their own.
+  set_source_files_properties(volskin/output/rig_writer.cpp volskin/gltf/build_meshes.cpp
+                              volskin/gltf/build_skeleton.cpp volskin/bake/frame_checks.cpp volskin/bake/info.cpp
+                              volskin/mesh/self_intersections.cpp PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
+endif()

@@ -12,6 +12,7 @@
 #include "bake/bake_warnings.h"
 #include "bake/frame_pool.h"
 #include "bake/frame_selection.h"
+#include "bake/memory_bake.h"
 #include "bake/quality.h"
 #include "bake/work_limits.h"
 #include "core/file_util.h"
@@ -175,10 +176,10 @@ double cgal_check(const FrameSetup& s, FrameResults& out, std::vector<size_t>& c
       FrameRow row;
       eval->evaluate(s.clip, s.times[k], row);
       if (row.exact_volume != out.rows[k].exact_volume)
-        throw std::logic_error(mismatch(s.first_frame + k, "", out.rows[k].exact_volume, row.exact_volume));
+        throw InternalError(mismatch(s.first_frame + k, "", out.rows[k].exact_volume, row.exact_volume));
       for (size_t c = 0; c < nc && !out.components.empty(); ++c)
         if (const double fast = out.components[k * nc + c].exact, cgal = eval->components()[c].exact; fast != cgal)
-          throw std::logic_error(
+          throw InternalError(
               mismatch(s.first_frame + k, (" of " + s.topo.components[s.topo.closed_components[c]].label).c_str(), fast, cgal));
       out.rows[k].exact_method = ExactMethod::FastCgal;
     };
@@ -270,7 +271,7 @@ void exact_check(const FrameSetup& s, FrameResults& out, BakeSummary& summary) {
 void write_reports(const FrameSetup& s, FrameResults& out, BakeSummary& summary) {
   add_skip_warnings(s.topo, out.skips, s.times.size(), s.first_frame, summary.warnings);
   summarise(out.rows, summary);
-  write_file_atomic(summary.report_path, format_report(out.rows));
+  if (!s.opt.in_memory) write_file_atomic(summary.report_path, format_report(out.rows));
   if (!s.opt.component_report_path.empty())
     write_file_atomic(s.opt.component_report_path,
                       format_component_report(s.times, s.topo, out.components, s.first_frame));
@@ -285,7 +286,9 @@ void validate(const BakeOptions& opt) {
   validate(opt.correction);
   if (opt.correction.normal_smoothing < 0 || opt.correction.normal_smoothing > 1000)
     throw OptionError("correction.normal_smoothing", "must be between 0 and 1000 iterations");
-  if (opt.output_dir.empty() && (opt.format != OutputFormat::None || opt.report_path.empty()))
+  if (opt.in_memory)
+    check_in_memory(opt);
+  else if (opt.output_dir.empty() && (opt.format != OutputFormat::None || opt.report_path.empty()))
     throw OptionError("output_dir", "an output folder is required");
   if (opt.format == OutputFormat::Vat && opt.vat.max_width == 0)
     throw OptionError("vat.max_width", "must be at least 1");
@@ -312,7 +315,7 @@ BakeSummary bake(const Character& ch, const BakeOptions& opt, const ProgressFn& 
   if (!opt.frames.empty()) return bake_frame_list(ch, opt, progress);
   if ((opt.format == OutputFormat::Glb || opt.format == OutputFormat::Rig || opt.format == OutputFormat::Vat) &&
       !ch.document)
-    throw std::invalid_argument("bake: glb, rig and vat output need the character's input document (load_character)");
+    throw InternalError("bake: glb, rig and vat output need the character's input document (load_character)");
   check_cancel(opt);
 
   BakeSummary summary;
@@ -364,7 +367,8 @@ BakeSummary bake(const Character& ch, const BakeOptions& opt, const ProgressFn& 
   check_outputs_not_inputs(ch, opt, inputs);
   const std::unique_ptr<OutputDirLock> lock =
       opt.output_dir.empty() ? nullptr : prepare_output_dir(opt.output_dir, opt.force, inputs);
-  summary.report_path = opt.report_path.empty()
+  summary.report_path = opt.in_memory ? ""
+                        : opt.report_path.empty()
                             ? (std::filesystem::path(opt.output_dir) / kReportFileName).string()
                             : opt.report_path;
   if (opt.on_start) opt.on_start(summary);
