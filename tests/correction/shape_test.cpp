@@ -124,22 +124,27 @@ TEST_CASE("misplaced volume: the region constraint puts the volume back where it
     for (const FrameRow& r : s->rows) CHECK(std::abs(r.exact_drift) < 1e-12);  // CGAL-checked frames included
 }
 
+// New inversions against plain LBS summed over the clip (frames before the
+// last, as the table sums them), of a report-only bake with `opt` and quality on.
+double clip_new_inversions(const Character& ch, const std::string& dir, BakeOptions opt) {
+  opt.output_dir = test::scratch_dir(dir);
+  opt.format = OutputFormat::None;
+  opt.quality = true;
+  const BakeSummary s = bake(ch, opt);
+  double sum = 0;
+  for (size_t k = 0; k + 1 < s.rows.size(); ++k) sum += s.rows[k].quality.new_inversions;
+  if (opt.correction.method != CorrectionMethod::None)
+    for (const FrameRow& r : s.rows) CHECK(std::abs(r.exact_drift) < 1e-12);
+  return sum;
+}
+
 TEST_CASE("spared creases: the squeezed inside of CesiumMan's knees folds less than without") {
   if (!test::shared_assets_available("spared creases on CesiumMan")) return;
   const Character man = load_character(test::asset("CesiumMan/glTF-Binary/CesiumMan.glb"));
-  auto folds = [&](bool spare) {
-    BakeOptions opt;
-    opt.output_dir = test::scratch_dir(spare ? "shape_creases_spared" : "shape_creases_kept");
-    opt.format = OutputFormat::None;
-    opt.quality = true;
-    opt.correction.spare_creases = spare;
-    const BakeSummary s = bake(man, opt);
-    double sum = 0;
-    for (size_t k = 0; k + 1 < s.rows.size(); ++k) sum += s.rows[k].quality.new_inversions;
-    for (const FrameRow& r : s.rows) CHECK(std::abs(r.exact_drift) < 1e-12);
-    return sum;
-  };
-  const double spared = folds(true), kept = folds(false);
+  BakeOptions opt;
+  const double spared = clip_new_inversions(man, "shape_creases_spared", opt);
+  opt.correction.spare_creases = false;
+  const double kept = clip_new_inversions(man, "shape_creases_kept", opt);
   MESSAGE("CesiumMan new inversions over the clip: creases spared " << spared << ", not " << kept);
   CHECK(spared < kept);
 }
@@ -147,20 +152,12 @@ TEST_CASE("spared creases: the squeezed inside of CesiumMan's knees folds less t
 TEST_CASE("CoR centres slid to their vertex's level along the bone fold CesiumMan's knees less") {
   if (!test::shared_assets_available("CoR centre sliding on CesiumMan")) return;
   const Character man = load_character(test::asset("CesiumMan/glTF-Binary/CesiumMan.glb"));
-  auto folds = [&](bool slide) {
-    BakeOptions opt;
-    opt.output_dir = test::scratch_dir(slide ? "shape_cor_slid" : "shape_cor_le_hodgins");
-    opt.format = OutputFormat::None;
-    opt.quality = true;
-    opt.skinning.method = SkinningMethod::Cor;
-    opt.skinning.cor_slide = slide;
-    opt.correction.method = CorrectionMethod::None;
-    const BakeSummary s = bake(man, opt);
-    double sum = 0;
-    for (size_t k = 0; k + 1 < s.rows.size(); ++k) sum += s.rows[k].quality.new_inversions;
-    return sum;
-  };
-  const double slid = folds(true), le_hodgins = folds(false);
+  BakeOptions opt;
+  opt.skinning.method = SkinningMethod::Cor;
+  opt.correction.method = CorrectionMethod::None;
+  const double slid = clip_new_inversions(man, "shape_cor_slid", opt);
+  opt.skinning.cor_slide = false;
+  const double le_hodgins = clip_new_inversions(man, "shape_cor_le_hodgins", opt);
   MESSAGE("CesiumMan CoR new inversions over the clip: slid " << slid << ", Le & Hodgins' centres " << le_hodgins);
   CHECK(slid < 0.5 * le_hodgins);
 }
