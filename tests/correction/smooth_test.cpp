@@ -4,9 +4,14 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
+#include <fstream>
 #include <string>
 
+#include <nlohmann/json.hpp>
+
 #include "test_support.h"
+#include "core/file_util.h"
 #include "volskin/bake.h"
 #include "volskin/errors.h"
 #include "volskin/frame_evaluator.h"
@@ -14,6 +19,7 @@
 #include "rig/skinner.h"
 
 using namespace volskin;
+using json = nlohmann::json;
 
 namespace {
 
@@ -225,4 +231,63 @@ TEST_CASE("base skinnings under the correction: DQS and CoR keep the twisted wai
     CHECK(radius >= 0.22);
     CHECK(std::abs(row.corrected_drift) < 1e-13);
   }
+}
+
+namespace {
+
+const char kBase64[] = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+
+std::string base64_decode(const std::string& in) {
+  std::string out;
+  uint32_t acc = 0;
+  int bits = 0;
+  for (char c : in) {
+    const char* p = std::strchr(kBase64, c);
+    if (c == '=' || !p || !c) break;
+    acc = (acc << 6) | uint32_t(p - kBase64), bits += 6;
+    if (bits >= 8) out.push_back(char((acc >> (bits -= 8)) & 0xff));
+  }
+  return out;
+}
+
+std::string base64_encode(const std::string& in) {
+  std::string out;
+  uint32_t acc = 0;
+  int bits = 0;
+  for (unsigned char c : in) {
+    acc = (acc << 8) | c, bits += 8;
+    while (bits >= 6) out.push_back(kBase64[(acc >> (bits -= 6)) & 63]);
+  }
+  if (bits) out.push_back(kBase64[(acc << (6 - bits)) & 63]);
+  while (out.size() % 4) out.push_back('=');
+  return out;
+}
+
+}  // namespace
+
+TEST_CASE("painted weights outside [0, 1] are clamped with a warning naming the attribute, not silently") {
+  json doc = json::parse(read_file(test::testdata("features/painted.gltf")));
+  // The painted floats: make the first one -0.5 and the second 3.
+  std::string& uri = doc["buffers"][0]["uri"].get_ref<std::string&>();
+  const std::string prefix = "data:application/octet-stream;base64,";
+  std::string bytes = base64_decode(uri.substr(prefix.size()));
+  const json& acc = doc["accessors"][doc["meshes"][0]["primitives"][0]["attributes"]["_VOLSKIN_GAMMA"].get<int>()];
+  const json& view = doc["bufferViews"][acc["bufferView"].get<int>()];
+  const size_t at = view.value("byteOffset", size_t(0)) + acc.value("byteOffset", size_t(0));
+  const float values[2] = {-0.5f, 3.0f};
+  std::memcpy(&bytes[at], values, sizeof values);
+  uri = prefix + base64_encode(bytes);
+  const std::string dir = test::scratch_dir("painted_outside");
+  std::ofstream(dir + "/painted.gltf") << doc.dump();
+  const Character ch = load_character(dir + "/painted.gltf");
+  const Topology topo = build_topology(ch);
+  CorrectionOptions co;
+  co.method = CorrectionMethod::Normal;
+  co.weighting = Weighting::Attribute;
+  const VolumeCorrector painted(ch, topo, co);
+  bool said = false;
+  for (const std::string& w : painted.warnings())
+    said |= w.find("2 vertices have _VOLSKIN_GAMMA outside [0, 1]") != std::string::npos && w.find("clamped") != std::string::npos;
+  CHECK(said);
+  for (double g : painted.gamma()) CHECK((g >= 0 && g <= 1));
 }

@@ -100,8 +100,12 @@ VolumeCorrector::VolumeCorrector(const Character& ch, const Topology& topo, cons
     for (uint32_t k = 0; k < c.vertex_count; ++k) total += impl->gamma[topo.component_vertices[c.first_vertex + k]];
     if (!(total > 0)) {
       for (uint32_t k = 0; k < c.vertex_count; ++k) impl->gamma[topo.component_vertices[c.first_vertex + k]] = 1.0;
+      const bool painted = options.weighting == Weighting::Attribute || options.weighting == Weighting::JointTimesAttribute;
       impl->warnings.push_back("component " + c.label +
-                               ": joint weighting gives gamma = 0 on every vertex (all rigidly bound); using uniform weighting");
+                               (painted ? ": the painted weighting (" + options.gamma_attribute +
+                                              ") gives gamma = 0 on every vertex; using uniform weighting"
+                                        : std::string(": joint weighting gives gamma = 0 on every vertex (all rigidly "
+                                                      "bound); using uniform weighting")));
     }
     impl->parts[ci] = make_part(c, topo, impl->gamma, sole_joint);
     if (options.method == CorrectionMethod::Smooth) {

@@ -29,6 +29,15 @@ std::vector<double> vertex_gamma(const Character& ch, const Topology& topo, cons
   if (painted) {
     // Seam copies share a welded vertex: it takes its representative's paint.
     const std::vector<double> paint = read_vertex_scalar(ch, options.gamma_attribute, 1.0, warnings);
+    size_t outside = 0;
+    double lo = 0, hi = 1;
+    for (double x : paint) {
+      outside += x < 0 || x > 1;
+      lo = std::min(lo, x), hi = std::max(hi, x);
+    }
+    if (outside)  // said, not clamped silently: a painted map in another range is a mistake worth seeing
+      warnings.push_back(std::to_string(outside) + " vertices have " + options.gamma_attribute + " outside [0, 1] (from " +
+                         std::to_string(lo) + " to " + std::to_string(hi) + "): clamped to [0, 1]");
     for (uint32_t w = 0; w < nw; ++w) gamma[w] *= std::min(1.0, std::max(0.0, paint[topo.representative[w]]));
   }
   if (options.smooth_iterations <= 0) return gamma;
