@@ -13,6 +13,7 @@
 #include <map>
 
 #include "core/file_util.h"
+#include "farm_cli_support.h"
 #include "test_support.h"
 
 namespace fs = std::filesystem;
@@ -24,17 +25,10 @@ std::string q(const std::string& s) { return "\"" + s + "\""; }
 std::string elbow() { return q(test::testdata("elbow.gltf")); }
 
 size_t plan(const std::string& inputs, const std::string& farm, size_t chunk, const std::string& extra = "") {
-  std::string out;
-  REQUIRE(test::run_cli("plan " + inputs + " -o " + q(farm) + " --chunk " + std::to_string(chunk) + " " + extra, &out) == 0);
-  return std::stoul(out);
+  return test::plan_farm(inputs, farm, chunk, extra);
 }
 
-void run_tasks(const std::string& farm, size_t tasks) {
-  for (size_t i = 0; i < tasks; ++i) {
-    std::string out;
-    CHECK_MESSAGE(test::run_cli("bake -q --task " + std::to_string(i) + " " + q(farm + "/plan.jsonl"), &out) == 0, out);
-  }
-}
+void run_tasks(const std::string& farm, size_t tasks) { test::run_farm_tasks(farm, tasks); }
 
 std::vector<json> manifest_lines(const std::string& farm) {
   const std::string text = volskin::read_file(farm + "/plan.jsonl");

@@ -9,6 +9,7 @@
 #include <map>
 
 #include "core/file_util.h"
+#include "farm_cli_support.h"
 #include "test_support.h"
 
 namespace fs = std::filesystem;
@@ -29,19 +30,11 @@ std::map<std::string, std::string> tree(const std::string& dir) {
   return files;
 }
 
-// Plans `inputs` into `farm` in chunks of `chunk`, returns the task count.
 size_t plan(const std::string& inputs, const std::string& farm, size_t chunk, const std::string& extra = "") {
-  std::string out;
-  REQUIRE(test::run_cli("plan " + inputs + " -o " + q(farm) + " --chunk " + std::to_string(chunk) + " " + extra, &out) == 0);
-  return std::stoul(out);
+  return test::plan_farm(inputs, farm, chunk, extra);
 }
 
-void run_tasks(const std::string& farm, size_t tasks) {
-  for (size_t i = 0; i < tasks; ++i) {
-    std::string out;
-    CHECK_MESSAGE(test::run_cli("bake -q --task " + std::to_string(i) + " " + q(farm + "/plan.jsonl"), &out) == 0, out);
-  }
-}
+void run_tasks(const std::string& farm, size_t tasks) { test::run_farm_tasks(farm, tasks); }
 
 }  // namespace
 
