@@ -7,6 +7,7 @@
 #include <fstream>
 #include <vector>
 
+#include "core/file_util.h"
 #include "volskin/errors.h"
 #include "volskin/farm.h"
 
@@ -16,17 +17,6 @@ namespace volskin {
 namespace {
 
 std::string line_of(const FarmTask& t) { return "line " + std::to_string(t.index + 2); }
-
-// Is `p` (resolved through existing links) strictly under `root` (resolved)?
-bool strictly_under(const fs::path& root, const fs::path& p) {
-  std::error_code ec;
-  const fs::path r = fs::weakly_canonical(root, ec);
-  if (ec) return false;
-  const fs::path q = fs::weakly_canonical(p, ec);
-  if (ec) return false;
-  const fs::path rel = q.lexically_relative(r);
-  return !rel.empty() && *rel.begin() != ".." && rel != ".";
-}
 
 }  // namespace
 

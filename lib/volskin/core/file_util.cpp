@@ -99,4 +99,14 @@ std::string read_file_head(const std::string& path, size_t max_bytes) {
   return s;
 }
 
+bool strictly_under(const std::filesystem::path& root, const std::filesystem::path& p) {
+  std::error_code ec;
+  const std::filesystem::path r = std::filesystem::weakly_canonical(root, ec);
+  if (ec) return false;
+  const std::filesystem::path q = std::filesystem::weakly_canonical(p, ec);
+  if (ec) return false;
+  const std::filesystem::path rel = q.lexically_relative(r);
+  return !rel.empty() && *rel.begin() != ".." && rel != ".";
+}
+
 }  // namespace volskin

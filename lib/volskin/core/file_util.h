@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cstdint>
+#include <filesystem>
 #include <string>
 
 namespace volskin {
@@ -29,5 +30,9 @@ std::string read_file_head(const std::string& path, size_t max_bytes);
 /// most kMaxInputFileBytes (its size in `size`), else the problem ("does not
 /// exist", "is a directory, not a file", ...).
 std::string input_file_problem(const std::string& path, uint64_t& size);
+
+/// Is `p` strictly below `root`, both resolved through the links that exist
+/// (weakly_canonical)? False when either cannot be resolved.
+bool strictly_under(const std::filesystem::path& root, const std::filesystem::path& p);
 
 }  // namespace volskin

@@ -111,14 +111,8 @@ bool decode_data_uri(const std::string& uri, ImageBytes& out, std::string& probl
 bool inside_input_folder(const std::string& input, const std::filesystem::path& file) {
   namespace fs = std::filesystem;
   if (file.string().find('\0') != std::string::npos) return false;
-  std::error_code ec;
   const fs::path parent = fs::path(input).parent_path();
-  const fs::path root = fs::weakly_canonical(parent.empty() ? fs::path(".") : parent, ec);
-  if (ec) return false;
-  const fs::path target = fs::weakly_canonical(file, ec);
-  if (ec) return false;
-  const fs::path rel = target.lexically_relative(root);
-  return !rel.empty() && *rel.begin() != ".." && rel != ".";
+  return strictly_under(parent.empty() ? fs::path(".") : parent, file);
 }
 
 }  // namespace
