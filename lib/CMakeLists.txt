@@ -42,6 +42,7 @@ add_library(volskin STATIC
   volskin/gltf/vertex_scalar.cpp
 
   volskin/correction/bend.cpp
+  volskin/correction/contact.cpp
   volskin/correction/corrector.cpp
   volskin/correction/gamma.cpp
   volskin/correction/joint_regions.cpp

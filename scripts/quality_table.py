@@ -52,6 +52,10 @@ CORRECTIONS = [
                                                           "--constraint", "region"]),
     ("smooth mu=10, region, bend, creases spared", LBS + ON + ["--creases", "spare", "--correction", "smooth", "--mu",
                                                                "10", "--constraint", "region"]),
+    ("smooth mu=10, part, creases spared, contact", LBS + OFF + ["--creases", "spare", "--correction", "smooth", "--mu",
+                                                                 "10", "--contact", "plane"]),
+    ("smooth mu=10, region, creases spared, contact", LBS + OFF + ["--creases", "spare", "--correction", "smooth",
+                                                                   "--mu", "10", "--constraint", "region", "--contact", "plane"]),
 ]
 BASES = [
     ("DQS (no correction)", ["--skinning", "dqs", "--correction", "none"]),

@@ -7,10 +7,13 @@
 #include <string>
 
 #include "correction/bend.h"
+#include "correction/contact.h"
+#include "correction/corrector_impl.h"
 #include "correction/joint_regions.h"
 #include "mesh/self_intersections.h"
 #include "test_support.h"
 #include "volskin/bake.h"
+#include "volskin/frame_evaluator.h"
 #include "volskin/gltf.h"
 
 using namespace volskin;
@@ -160,4 +163,58 @@ TEST_CASE("CoR centres slid to their vertex's level along the bone fold CesiumMa
   const double le_hodgins = clip_new_inversions(man, "shape_cor_le_hodgins", opt);
   MESSAGE("CesiumMan CoR new inversions over the clip: slid " << slid << ", Le & Hodgins' centres " << le_hodgins);
   CHECK(slid < 0.5 * le_hodgins);
+}
+
+TEST_CASE("contact: a vertex that crossed its joint's bisecting plane goes back on it and takes no share") {
+  const Character ch = load_character(test::testdata("arm.glb"));
+  const Topology topo = build_topology(ch);
+  CorrectionOptions copt;
+  std::vector<std::string> notes;
+  const std::vector<double> gamma = vertex_gamma(ch, topo, copt, notes);
+  const SmoothSystem sys(topo, topo.components[topo.closed_components.at(0)], gamma, 10);
+  const ContactPlanes planes = make_contact_planes(ch, topo, sys);
+  REQUIRE(planes.joints.size() >= 1);  // the elbow (the wrist too)
+  FrameEvaluator plain(ch, topo, nullptr);
+  const Clip& clip = ch.clips.at(0);
+  FrameRow row;
+  plain.evaluate(&clip, clip.end, row);  // the elbow at 80 degrees: LBS's inside pushes through
+  std::vector<double> welded(size_t(topo.welded_count()) * 3);
+  for (uint32_t w = 0; w < topo.welded_count(); ++w)
+    for (int a = 0; a < 3; ++a) welded[w * 3 + uint32_t(a)] = plain.positions()[size_t(topo.representative[w]) * 3 + size_t(a)];
+  const std::vector<double> before = welded;
+  std::vector<double> scale(sys.free().size()), scratch(planes.joints.size() * 6);
+  const size_t moved = project_contacts(planes, sys, plain.pose(), welded.data(), scale.data(), scratch.data());
+  MESSAGE("arm at 80 deg: " << moved << " of " << sys.free().size() << " free vertices crossed their joint's plane");
+  CHECK(moved > 0);
+  // Projected again, nothing is across any more and nothing moves further.
+  std::vector<double> again = welded, scale_again(scale.size());
+  CHECK(project_contacts(planes, sys, plain.pose(), again.data(), scale_again.data(), scratch.data()) == 0);
+  CHECK(again == welded);
+  size_t zero = 0, changed = 0;
+  for (size_t i = 0; i < sys.free().size(); ++i) {
+    CHECK(scale[i] >= 0);
+    CHECK(scale[i] <= 1);
+    zero += scale[i] == 0;
+    const uint32_t w = sys.free()[i];
+    changed += welded[w * 3] != before[w * 3] || welded[w * 3 + 1] != before[w * 3 + 1] || welded[w * 3 + 2] != before[w * 3 + 2];
+  }
+  CHECK(changed == moved);  // only the crossed ones move
+  CHECK(zero >= moved);     // and each of those (on the plane now) takes no share
+  // The whole bake with contact keeps every frame's volume exact (CGAL-checked frames included).
+  BakeOptions opt;
+  opt.output_dir = test::scratch_dir("contact_arm");
+  opt.format = OutputFormat::None;
+  opt.correction.contact = true;
+  for (const FrameRow& r : bake(ch, opt).rows) CHECK(std::abs(r.exact_drift) < 1e-12);
+}
+
+TEST_CASE("contact at CesiumMan's knees: fewer folds than the default, volume exact") {
+  if (!test::shared_assets_available("contact on CesiumMan")) return;
+  const Character man = load_character(test::asset("CesiumMan/glTF-Binary/CesiumMan.glb"));
+  BakeOptions opt;
+  const double without = clip_new_inversions(man, "shape_contact_off", opt);
+  opt.correction.contact = true;
+  const double with = clip_new_inversions(man, "shape_contact_on", opt);
+  MESSAGE("CesiumMan new inversions over the clip: contact " << with << ", default " << without);
+  CHECK(with < without);
 }

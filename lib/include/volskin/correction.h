@@ -61,7 +61,11 @@ struct CorrectionOptions {
   // Smooth: a free vertex's share scaled by (its 1-ring area now / at rest)^2,
   // at most 1: the squeezed inside of a bend (the back of a knee) takes less,
   // so the restored volume bulges out of the sides rather than into the crease.
-  bool spare_creases = true;  // the default: fewer folds behind bent knees (README, Shape)  // off by default: README, "Choosing the default" (it folds more in part mode)
+  bool spare_creases = true;  // the default: fewer folds behind bent knees (README, Shape)
+  // Smooth: contact at bent joints (correction/contact.h): a free vertex that
+  // crossed the bisecting plane of its two main joints (parent and child) is
+  // put back on it and takes no share, so the squeezed volume bulges elsewhere.
+  bool contact = false;
 };
 
 /// Checks `options` in library terms. Throws OptionError naming the field

@@ -113,6 +113,7 @@ VolumeCorrector::VolumeCorrector(const Character& ch, const Topology& topo, cons
       part.smooth = std::make_unique<SmoothSystem>(topo, c, impl->gamma, options.mu);
       part.regions = make_joint_regions(ch, topo, c, part.smooth->free(), options.constraint == VolumeConstraint::Region);
       part.bend = make_bend_pairs(ch, topo, *part.smooth);
+      if (options.contact) part.contact = make_contact_planes(ch, topo, *part.smooth);
       std::vector<uint32_t> free_index(topo.welded_count(), UINT32_MAX);
       for (size_t i = 0; i < part.smooth->free().size(); ++i) free_index[part.smooth->free()[i]] = uint32_t(i);
       for (uint32_t w : part.regions.triangles) part.region_corner_free.push_back(free_index[w]);
@@ -139,9 +140,9 @@ VolumeCorrector::Workspace VolumeCorrector::make_workspace() const {
   for (const CorrectorPart& p : impl_->parts)
     if (p.smooth) {  // the layout of solve_smooth.cpp's SmoothFrame
       const size_t r = p.regions.regions.size();
-      directions = std::max(directions, p.smooth->free().size() * (2 * r + 6));
+      directions = std::max(directions, p.smooth->free().size() * (2 * r + 7));
       saved = std::max(saved, p.smooth->free().size() * 3 + p.active_tris.size());
-      dense = std::max(dense, r * (r + 6) + p.bend.pairs.size());
+      dense = std::max(dense, r * (r + 6) + p.bend.pairs.size() + 6 * p.contact.joints.size());
       order = std::max(order, 2 * r);
     }
   ws.directions.assign(directions, 0.0);

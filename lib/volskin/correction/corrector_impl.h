@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "correction/bend.h"
+#include "correction/contact.h"
 #include "correction/joint_regions.h"
 #include "correction/smooth_system.h"
 #include "volskin/correction.h"
@@ -34,9 +35,10 @@ struct CorrectorPart {
   std::unique_ptr<SmoothSystem> smooth;  // Smooth only
   JointRegions regions;                  // Smooth only (one region unless VolumeConstraint::Region)
   BendPairs bend;                        // Smooth only: the free vertices' main-joint pairs
-  std::vector<uint32_t> region_corner_free;
+  std::vector<uint32_t> region_corner_free;  // Smooth: per corner of regions.triangles, its free index or UINT32_MAX
   std::vector<uint32_t> active_corner_free;  // Smooth: per corner of active_tris, its free index or UINT32_MAX
-  std::vector<double> free_rest_area;        // Smooth: per free vertex, a third of its active triangles' rest area  // Smooth: per corner of regions.triangles, its free index or UINT32_MAX
+  std::vector<double> free_rest_area;        // Smooth: per free vertex, a third of its active triangles' rest area
+  ContactPlanes contact;                     // Smooth with CorrectionOptions::contact
   std::unique_ptr<CorrectorPart> wide;   // Smooth only: the whole part free, for the uniform fallback
 };
 

@@ -9,6 +9,7 @@
 #include <cmath>
 
 #include "correction/bend.h"
+#include "correction/contact.h"
 #include "correction/corrector_impl.h"
 #include "correction/surface_terms.h"
 
@@ -138,16 +139,17 @@ void restore_base(const CorrectorPart& part, double* welded, const double* saved
 
 // The frame's views into the workspace (sizes: VolumeCorrector::make_workspace).
 struct SmoothFrame {
-  double *gn, *d, *rho, *scratch, *beta, *beta_tmp, *area, *rows;  // per free vertex (d, rows: per region too)
-  double *gram, *share, *lambda, *deficit, *centres, *pair_beta;  // the regions' small system
+  double *gn, *d, *rho, *scratch, *beta, *beta_tmp, *area, *contact, *rows;  // per free vertex (d, rows: per region too)
+  double *gram, *share, *lambda, *deficit, *centres, *pair_beta, *planes;  // the regions' small system, bend, contact
 };
 
-SmoothFrame frame_views(VolumeCorrector::Workspace& ws, size_t nf, size_t nr) {
+SmoothFrame frame_views(VolumeCorrector::Workspace& ws, size_t nf, size_t nr, size_t pairs) {
   SmoothFrame f;
   f.gn = ws.directions.data(), f.d = f.gn + nf, f.rho = f.d + nf * nr, f.scratch = f.rho + nf;
-  f.beta = f.scratch + nf, f.beta_tmp = f.beta + nf, f.area = f.beta_tmp + nf, f.rows = nr > 1 ? f.area + nf : f.gn;
+  f.beta = f.scratch + nf, f.beta_tmp = f.beta + nf, f.area = f.beta_tmp + nf, f.contact = f.area + nf;
+  f.rows = nr > 1 ? f.contact + nf : f.gn;
   f.gram = ws.dense.data(), f.share = f.gram + nr * nr, f.lambda = f.share + nr, f.deficit = f.lambda + nr;
-  f.centres = f.deficit + nr, f.pair_beta = f.centres + 3 * nr;
+  f.centres = f.deficit + nr, f.pair_beta = f.centres + 3 * nr, f.planes = f.pair_beta + pairs;
   return f;
 }
 
@@ -265,6 +267,12 @@ bool step_along(const CorrectorPart& part, const SmoothFrame& f, const double* n
 
 CorrectionSkip VolumeCorrector::Impl::solve_smooth(const CorrectorPart& part, double target, const Pose& pose,
                                                    double* welded, Workspace& ws) const {
+  const std::vector<uint32_t>& free = part.smooth->free();
+  const size_t nf = free.size(), nr = part.regions.regions.size();
+  SmoothFrame f = frame_views(ws, nf, nr, part.bend.pairs.size());
+  // Contact first: the crossed vertices go back to their side, and the volume
+  // they squeeze out counts in the deficit the step restores.
+  if (options.contact) project_contacts(part.contact, *part.smooth, pose, welded, f.contact, f.planes);
   const double* o0 = welded + size_t(part.origin_vertex) * 3;
   const double origin[3] = {o0[0], o0[1], o0[2]};
   const double fixed6 = fixed_volume6(part, pose, welded, origin);
@@ -276,9 +284,6 @@ CorrectionSkip VolumeCorrector::Impl::solve_smooth(const CorrectorPart& part, do
   const CorrectionSkip skip = admissible(volume6 / 6, target);
   if (skip != CorrectionSkip::None) return skip;
 
-  const std::vector<uint32_t>& free = part.smooth->free();
-  const size_t nf = free.size(), nr = part.regions.regions.size();
-  SmoothFrame f = frame_views(ws, nf, nr);
   for (size_t i = 0; i < nf; ++i) {
     const double* gv = g + size_t(free[i]) * 3;
     const double* nv = n + size_t(free[i]) * 3;
@@ -293,6 +298,8 @@ CorrectionSkip VolumeCorrector::Impl::solve_smooth(const CorrectorPart& part, do
       f.beta[i] *= std::pow(squeeze, kCreaseExponent);
     }
   }
+  if (options.contact)
+    for (size_t i = 0; i < nf; ++i) f.beta[i] *= f.contact[i];
   const double total6 = 6 * target - volume6;
   save_base(part, welded, ws.saved.data());
   double* dir = g;  // the gradient is no longer needed: the step's direction goes there
