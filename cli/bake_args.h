@@ -22,7 +22,7 @@ struct BakeArgs {
   std::vector<std::string> inputs;
   std::string format = "obj", rig_storage = "sparse", oracle = "fast", rig_clips = "all";
   std::string vat_encoding = "offset", vat_precision = "half", vat_normals = "on";
-  std::string correction = "smooth", weighting = "joint", reference = "scaled", skinning = "lbs", constraint = "part", bend = "off", creases = "spare", cor_slide = "on", contact = "off";
+  std::string correction = "smooth", weighting = "joint", reference = "scaled", skinning = "lbs", constraint = "part", bend = "off", creases = "spare", cor_slide = "on", contact = "spare";
   std::string frames;  // "A:B", "A:", ":B" or "A", or a farm's "1-3,5,7-20:2"
   std::string check_golden;
   volskin::DiffOptions check;

@@ -97,7 +97,8 @@ void to_options(BakeArgs& a) {
   o.correction.follow_bend = a.bend == "on";
   o.skinning.cor_slide = a.cor_slide == "on";
   o.correction.spare_creases = a.creases == "spare";
-  o.correction.contact = a.contact == "plane";
+  o.correction.contact = a.contact == "plane" ? volskin::ContactMode::Plane
+                         : a.contact == "spare" ? volskin::ContactMode::Spare : volskin::ContactMode::Off;
   o.rig_baked_clip_only = a.rig_clips == "baked";
   parse_frames(a.frames, o);
 }
@@ -194,10 +195,11 @@ void add_options(CLI::App* bake, BakeArgs& a) {
                    "rest)^2 (at most 1), so the squeezed inside of a bend takes less and folds less; off: not")
       ->check(CLI::IsMember({"off", "spare"}));
   bake->add_option("--contact", a.contact,
-                   "Smooth correction: plane puts a vertex that crossed the bisecting plane of its two main joints "
-                   "(a bent elbow's or knee's two sides) back on it before the volume is restored, so the squeezed "
-                   "volume bulges out instead of through; off (default): no contact")
-      ->check(CLI::IsMember({"off", "plane"}));
+                   "Smooth correction, where a bent elbow's or knee's two sides meet: spare (default) gives a vertex "
+                   "nearing the plane bisecting its two main joints less of the correction (none a twentieth of a bone "
+                   "closer than at rest), so the bulge does not go through the other side; plane also puts one that "
+                   "crossed back on the plane before the volume is restored; off: neither")
+      ->check(CLI::IsMember({"off", "spare", "plane"}));
   bake->add_option("--weighting", a.weighting,
                    "Who moves: joint (gamma = (1 - w_max^q)^p; default), uniform, attribute (painted per vertex, "
                    "--gamma-attribute) or joint*attribute (both)")

@@ -34,41 +34,46 @@ ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 LBS = ["--skinning", "lbs"]  # the corrections over glTF's own skinning
 OFF, ON = ["--bend", "off"], ["--bend", "on"]
 KEEP = ["--creases", "off"]  # the rows before --creases existed
+NOC = ["--contact", "off"]  # the rows before --contact existed
 CORRECTIONS = [
     ("LBS (no correction)", LBS + ["--correction", "none"]),
     ("axis, joint", LBS + ["--correction", "axis"]),
     ("axis, uniform", LBS + ["--correction", "axis", "--weighting", "uniform"]),
     ("normal, joint", LBS + ["--correction", "normal"]),
     ("normal, uniform", LBS + ["--correction", "normal", "--weighting", "uniform"]),
-    ("smooth mu=1, part, no bend", LBS + OFF + KEEP + ["--correction", "smooth", "--mu", "1"]),
-    ("smooth mu=10, part, no bend", LBS + OFF + KEEP + ["--correction", "smooth", "--mu", "10"]),
-    ("smooth mu=10, part, bend", LBS + ON + KEEP + ["--correction", "smooth", "--mu", "10"]),
-    ("smooth mu=100, part, bend", LBS + ON + KEEP + ["--correction", "smooth", "--mu", "100"]),
-    ("smooth mu=10, region, no bend", LBS + OFF + KEEP + ["--correction", "smooth", "--mu", "10", "--constraint", "region"]),
-    ("smooth mu=10, region, bend", LBS + ON + KEEP + ["--correction", "smooth", "--mu", "10", "--constraint", "region"]),
-    ("smooth mu=100, region, bend", LBS + ON + KEEP + ["--correction", "smooth", "--mu", "100", "--constraint", "region"]),
-    ("smooth mu=10, part, creases spared (default)", LBS + OFF + ["--creases", "spare", "--correction", "smooth", "--mu", "10"]),
-    ("smooth mu=10, region, creases spared", LBS + OFF + ["--creases", "spare", "--correction", "smooth", "--mu", "10",
+    ("smooth mu=1, part, no bend", LBS + OFF + KEEP + NOC + ["--correction", "smooth", "--mu", "1"]),
+    ("smooth mu=10, part, no bend", LBS + OFF + KEEP + NOC + ["--correction", "smooth", "--mu", "10"]),
+    ("smooth mu=10, part, bend", LBS + ON + KEEP + NOC + ["--correction", "smooth", "--mu", "10"]),
+    ("smooth mu=100, part, bend", LBS + ON + KEEP + NOC + ["--correction", "smooth", "--mu", "100"]),
+    ("smooth mu=10, region, no bend", LBS + OFF + KEEP + NOC + ["--correction", "smooth", "--mu", "10", "--constraint", "region"]),
+    ("smooth mu=10, region, bend", LBS + ON + KEEP + NOC + ["--correction", "smooth", "--mu", "10", "--constraint", "region"]),
+    ("smooth mu=100, region, bend", LBS + ON + KEEP + NOC + ["--correction", "smooth", "--mu", "100", "--constraint", "region"]),
+    ("smooth mu=10, part, creases spared", LBS + OFF + NOC + ["--creases", "spare", "--correction", "smooth", "--mu", "10"]),
+    ("smooth mu=10, region, creases spared", LBS + OFF + NOC + ["--creases", "spare", "--correction", "smooth", "--mu", "10",
                                                           "--constraint", "region"]),
-    ("smooth mu=10, region, bend, creases spared", LBS + ON + ["--creases", "spare", "--correction", "smooth", "--mu",
+    ("smooth mu=10, region, bend, creases spared", LBS + ON + NOC + ["--creases", "spare", "--correction", "smooth", "--mu",
                                                                "10", "--constraint", "region"]),
-    ("smooth mu=10, part, creases spared, contact", LBS + OFF + ["--creases", "spare", "--correction", "smooth", "--mu",
-                                                                 "10", "--contact", "plane"]),
-    ("smooth mu=10, region, creases spared, contact", LBS + OFF + ["--creases", "spare", "--correction", "smooth",
-                                                                   "--mu", "10", "--constraint", "region", "--contact", "plane"]),
+    ("smooth mu=10, part, creases spared, contact spared (default)", LBS + OFF + ["--creases", "spare", "--correction",
+                                                                                 "smooth", "--mu", "10", "--contact", "spare"]),
+    ("smooth mu=10, part, creases spared, contact plane", LBS + OFF + ["--creases", "spare", "--correction", "smooth",
+                                                                       "--mu", "10", "--contact", "plane"]),
+    ("smooth mu=10, region, creases spared, contact spared", LBS + OFF + ["--creases", "spare", "--correction", "smooth",
+                                                                          "--mu", "10", "--constraint", "region", "--contact", "spare"]),
+    ("smooth mu=10, region, creases spared, contact plane", LBS + OFF + ["--creases", "spare", "--correction", "smooth",
+                                                                         "--mu", "10", "--constraint", "region", "--contact", "plane"]),
 ]
 BASES = [
     ("DQS (no correction)", ["--skinning", "dqs", "--correction", "none"]),
-    ("DQS + smooth mu=10, part, bend", ["--skinning", "dqs"] + ON + KEEP + ["--correction", "smooth", "--mu", "10"]),
-    ("DQS + smooth mu=10, region, bend", ["--skinning", "dqs"] + ON + KEEP + ["--correction", "smooth", "--mu", "10", "--constraint", "region"]),
+    ("DQS + smooth mu=10, part, bend", ["--skinning", "dqs"] + ON + KEEP + NOC + ["--correction", "smooth", "--mu", "10"]),
+    ("DQS + smooth mu=10, region, bend", ["--skinning", "dqs"] + ON + KEEP + NOC + ["--correction", "smooth", "--mu", "10", "--constraint", "region"]),
     ("CoR (no correction)", ["--skinning", "cor", "--correction", "none"]),
     ("CoR, Le & Hodgins' centres (no correction)", ["--skinning", "cor", "--cor-slide", "off", "--correction", "none"]),
-    ("CoR + smooth mu=10, part, creases spared", ["--skinning", "cor", "--correction", "smooth", "--mu", "10"]),
+    ("CoR + smooth mu=10, part, creases spared", ["--skinning", "cor", "--correction", "smooth", "--mu", "10"] + NOC),
     ("CoR + smooth mu=10, part, no bend (the old default)", ["--skinning", "cor", "--cor-slide", "off", "--correction",
-                                                             "smooth", "--mu", "10"] + OFF + KEEP),
-    ("CoR + smooth mu=10, region, bend", ["--skinning", "cor"] + ON + KEEP + ["--correction", "smooth", "--mu", "10", "--constraint", "region"]),
+                                                             "smooth", "--mu", "10"] + OFF + KEEP + NOC),
+    ("CoR + smooth mu=10, region, bend", ["--skinning", "cor"] + ON + KEEP + NOC + ["--correction", "smooth", "--mu", "10", "--constraint", "region"]),
 ]
-QUICK = [0, 1, 3, 6, 9, 12, 13]  # indices into CORRECTIONS for --quick
+QUICK = [0, 1, 3, 6, 9, 12, 13, 15]  # indices into CORRECTIONS for --quick
 
 
 def characters(quick):

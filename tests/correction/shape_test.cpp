@@ -108,6 +108,7 @@ TEST_CASE("the default bake is LBS + smooth, one constraint per part, rest-time 
   CHECK(o.correction.method == CorrectionMethod::Smooth);
   CHECK(o.correction.constraint == VolumeConstraint::Part);
   CHECK_FALSE(o.correction.follow_bend);
+  CHECK(o.correction.contact == ContactMode::Spare);
   CHECK(o.close_holes);
 }
 
@@ -183,12 +184,12 @@ TEST_CASE("contact: a vertex that crossed its joint's bisecting plane goes back 
     for (int a = 0; a < 3; ++a) welded[w * 3 + uint32_t(a)] = plain.positions()[size_t(topo.representative[w]) * 3 + size_t(a)];
   const std::vector<double> before = welded;
   std::vector<double> scale(sys.free().size()), scratch(planes.joints.size() * 6);
-  const size_t moved = project_contacts(planes, sys, plain.pose(), welded.data(), scale.data(), scratch.data());
+  const size_t moved = contact_shares(planes, sys, plain.pose(), true, welded.data(), scale.data(), scratch.data());
   MESSAGE("arm at 80 deg: " << moved << " of " << sys.free().size() << " free vertices crossed their joint's plane");
   CHECK(moved > 0);
   // Projected again, nothing is across any more and nothing moves further.
   std::vector<double> again = welded, scale_again(scale.size());
-  CHECK(project_contacts(planes, sys, plain.pose(), again.data(), scale_again.data(), scratch.data()) == 0);
+  CHECK(contact_shares(planes, sys, plain.pose(), true, again.data(), scale_again.data(), scratch.data()) == 0);
   CHECK(again == welded);
   size_t zero = 0, changed = 0;
   for (size_t i = 0; i < sys.free().size(); ++i) {
@@ -202,19 +203,56 @@ TEST_CASE("contact: a vertex that crossed its joint's bisecting plane goes back 
   CHECK(zero >= moved);     // and each of those (on the plane now) takes no share
   // The whole bake with contact keeps every frame's volume exact (CGAL-checked frames included).
   BakeOptions opt;
-  opt.output_dir = test::scratch_dir("contact_arm");
   opt.format = OutputFormat::None;
-  opt.correction.contact = true;
-  for (const FrameRow& r : bake(ch, opt).rows) CHECK(std::abs(r.exact_drift) < 1e-12);
+  for (ContactMode mode : {ContactMode::Spare, ContactMode::Plane}) {
+    opt.output_dir = test::scratch_dir(mode == ContactMode::Spare ? "contact_arm_spare" : "contact_arm_plane");
+    opt.correction.contact = mode;
+    for (const FrameRow& r : bake(ch, opt).rows) CHECK(std::abs(r.exact_drift) < 1e-12);
+  }
 }
 
-TEST_CASE("contact at CesiumMan's knees: fewer folds than the default, volume exact") {
+TEST_CASE("contact shares: a limb that does not bend keeps every share, one nearing the plane gives them up") {
+  const Character ch = load_character(test::testdata("arm.glb"));
+  const Topology topo = build_topology(ch);
+  CorrectionOptions copt;
+  std::vector<std::string> notes;
+  const std::vector<double> gamma = vertex_gamma(ch, topo, copt, notes);
+  const SmoothSystem sys(topo, topo.components[topo.closed_components.at(0)], gamma, 10);
+  const ContactPlanes planes = make_contact_planes(ch, topo, sys);
+  FrameEvaluator plain(ch, topo, nullptr);
+  const Clip& clip = ch.clips.at(0);
+  std::vector<double> scale(sys.free().size()), scratch(planes.joints.size() * 6);
+  std::vector<double> welded(size_t(topo.welded_count()) * 3);
+  auto shares_at = [&](double t) {
+    FrameRow row;
+    plain.evaluate(&clip, t, row);
+    for (uint32_t w = 0; w < topo.welded_count(); ++w)
+      for (int a = 0; a < 3; ++a) welded[w * 3 + uint32_t(a)] = plain.positions()[size_t(topo.representative[w]) * 3 + size_t(a)];
+    const std::vector<double> before = welded;
+    CHECK(contact_shares(planes, sys, plain.pose(), false, welded.data(), scale.data(), scratch.data()) == 0);
+    CHECK(welded == before);  // Spare moves nothing
+    return scale;
+  };
+  const std::vector<double> straight = shares_at(clip.start);  // the clip starts straight
+  for (double s : straight) CHECK(s == doctest::Approx(1).epsilon(1e-9));
+  const std::vector<double> bent = shares_at(clip.end);
+  size_t given_up = 0;
+  for (double s : bent) given_up += s == 0;
+  MESSAGE("arm at 80 deg: " << given_up << " of " << bent.size() << " free vertices give up their share");
+  CHECK(given_up > 0);
+  CHECK(given_up < bent.size() / 2);
+}
+
+TEST_CASE("contact at CesiumMan's knees: fewer folds than without, volume exact") {
   if (!test::shared_assets_available("contact on CesiumMan")) return;
   const Character man = load_character(test::asset("CesiumMan/glTF-Binary/CesiumMan.glb"));
   BakeOptions opt;
+  const double spare = clip_new_inversions(man, "shape_contact_spare", opt);  // the default
+  opt.correction.contact = ContactMode::Off;
   const double without = clip_new_inversions(man, "shape_contact_off", opt);
-  opt.correction.contact = true;
-  const double with = clip_new_inversions(man, "shape_contact_on", opt);
-  MESSAGE("CesiumMan new inversions over the clip: contact " << with << ", default " << without);
-  CHECK(with < without);
+  opt.correction.contact = ContactMode::Plane;
+  const double plane = clip_new_inversions(man, "shape_contact_plane", opt);
+  MESSAGE("CesiumMan new inversions over the clip: contact spare " << spare << ", plane " << plane << ", off " << without);
+  CHECK(spare < without);
+  CHECK(plane < without);
 }

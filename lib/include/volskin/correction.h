@@ -42,6 +42,13 @@ enum class ReferenceVolume {
   FirstFrame,  // the skinned volume of frame 0
 };
 
+/// Where the two sides of a bent joint meet (CorrectionMethod::Smooth).
+enum class ContactMode {
+  Off,    // no contact
+  Spare,  // a vertex nearing its joint's bisecting plane takes less of the correction, none a twentieth of a bone closer
+  Plane,  // also: one that crossed the plane is put back on it before the solve
+};
+
 struct CorrectionOptions {
   CorrectionMethod method = CorrectionMethod::Smooth;  // the default: README, "Choosing the default"
   Weighting weighting = Weighting::Joint;
@@ -62,10 +69,9 @@ struct CorrectionOptions {
   // at most 1: the squeezed inside of a bend (the back of a knee) takes less,
   // so the restored volume bulges out of the sides rather than into the crease.
   bool spare_creases = true;  // the default: fewer folds behind bent knees (README, Shape)
-  // Smooth: contact at bent joints (correction/contact.h): a free vertex that
-  // crossed the bisecting plane of its two main joints (parent and child) is
-  // put back on it and takes no share, so the squeezed volume bulges elsewhere.
-  bool contact = false;
+  // Smooth: contact at bent joints (correction/contact.h), the bisecting plane
+  // of a free vertex's two main joints (parent and child on a chain).
+  ContactMode contact = ContactMode::Spare;  // the default: fewer folds and crossings (README, Shape)
 };
 
 /// Checks `options` in library terms. Throws OptionError naming the field

@@ -10,7 +10,9 @@
 namespace volskin {
 namespace {
 
-constexpr double kBand = 0.1;  // the share's ramp before the plane, in child bone lengths
+// The share's ramp, in parent bone lengths: 0.05 was chosen on the real characters and the tubes
+// (README, Shape): 0.1 adds 2 crossing pairs on Fox Run, 0.2 and 0.35 fold the elbow 10 times, not 4.
+constexpr double kBand = 0.05;
 
 // Flattened joint -> its node, and node -> flattened joint of the same skin.
 struct JointNodes {
@@ -103,20 +105,26 @@ ContactPlanes make_contact_planes(const Character& ch, const Topology& topo, con
     }
     c.joint_of.push_back(it->second);
     int8_t side = 0;
+    double rest_ahead = 0;
     if (it->second != UINT32_MAX) {
       const ContactJoint& j = c.joints[it->second];
       const double* p = ch.rest_positions.data() + size_t(v) * 3;
-      double d = 0;
-      for (int k = 0; k < 3; ++k) d += (p[k] - j.origin_rest[k]) * (j.parent_axis[k] + j.child_axis[k]);
+      double d = 0, len = 0;
+      for (int k = 0; k < 3; ++k) {
+        d += (p[k] - j.origin_rest[k]) * (j.parent_axis[k] + j.child_axis[k]);
+        len += (j.parent_axis[k] + j.child_axis[k]) * (j.parent_axis[k] + j.child_axis[k]);
+      }
       side = d >= 0 ? 1 : -1;
+      rest_ahead = len > 0 ? std::min(std::abs(d) / std::sqrt(len), j.band) : j.band;
     }
     c.side.push_back(side);
+    c.rest_ahead.push_back(rest_ahead);
   }
   return c;
 }
 
-size_t project_contacts(const ContactPlanes& c, const SmoothSystem& sys, const Pose& pose, double* welded,
-                        double* scale, double* planes) {
+size_t contact_shares(const ContactPlanes& c, const SmoothSystem& sys, const Pose& pose, bool project,
+                      double* welded, double* scale, double* planes) {
   for (size_t j = 0; j < c.joints.size(); ++j) {
     const ContactJoint& cj = c.joints[j];
     const double* mc = pose.joint_matrices.data() + size_t(cj.child) * 12;
@@ -145,10 +153,10 @@ size_t project_contacts(const ContactPlanes& c, const SmoothSystem& sys, const P
     double d = 0;
     for (int k = 0; k < 3; ++k) d += (x[k] - plane[k]) * plane[3 + k];
     const double ahead = c.side[i] * d, band = c.joints[c.joint_of[i]].band;
-    if (ahead >= band) continue;
-    scale[i] = std::max(0.0, ahead / band);
-    if (ahead >= -1e-12 * band) continue;  // on the plane within rounding (a vertex put there before)
+    scale[i] = std::clamp(1 - (c.rest_ahead[i] - ahead) / band, 0.0, 1.0);
+    if (!project || ahead >= -1e-12 * band) continue;  // on the plane within rounding (a vertex put there before)
     for (int k = 0; k < 3; ++k) x[k] -= d * plane[3 + k];
+    scale[i] = 0;
     ++moved;
   }
   return moved;

@@ -4,9 +4,12 @@
 // surface is the bisecting plane through the child joint: normal
 // normalise(R_parent a + R_child b), a and b the two bones' rest directions,
 // so it turns by half the bend. A free vertex keeps the side of that plane it has at
-// rest: one that crossed is put back on the plane before the volume solve, and
-// takes no share of the correction, so the exact volume step returns the
-// squeezed volume as a bulge elsewhere instead of pushing it back through.
+// rest. Its share of the correction falls as it nears the plane (from its rest
+// distance, so a straight or twisted limb keeps every share), to nothing a
+// twentieth of a bone closer: the bulge does not push a meeting side through the
+// other (ContactMode::Spare). With ContactMode::Plane one that crossed is also
+// put back on the plane before the volume solve, so the squeezed volume counts
+// in the deficit and the exact step returns it as a bulge elsewhere.
 #pragma once
 
 #include <cstdint>
@@ -24,22 +27,25 @@ struct ContactJoint {
   double origin_rest[3] = {0, 0, 0};  // the child joint's bind position
   double parent_axis[3] = {0, 0, 0};  // the parent bone's bind direction (unit), to the child joint
   double child_axis[3] = {0, 0, 0};   // the child bone's (unit)
-  double band = 0;                    // the width of the share's ramp before the plane: a tenth of the parent bone
+  double band = 0;                    // the width of the share's ramp before the plane: a twentieth of the parent bone
 };
 
 struct ContactPlanes {
   std::vector<ContactJoint> joints;  // distinct parent-child pairs among the free vertices' main joints
   std::vector<uint32_t> joint_of;    // per free vertex: index into joints, or UINT32_MAX (no such pair)
   std::vector<int8_t> side;          // per free vertex: +1 child side of the rest plane, -1 parent side
+  std::vector<double> rest_ahead;    // per free vertex: its rest distance to the plane, at most the band
 };
 
 ContactPlanes make_contact_planes(const Character& ch, const Topology& topo, const SmoothSystem& sys);
 
-/// Puts the free vertices that crossed their joint's plane back on it
-/// (`welded`, in place) and writes per free vertex its share's factor into
-/// `scale`: 0 on the plane, rising linearly to 1 at ContactJoint::band before
-/// it (a vertex nearing contact takes less, so nothing jumps when it arrives). `planes`: 6 per contact joint, scratch. Returns how many moved.
-size_t project_contacts(const ContactPlanes& c, const SmoothSystem& sys, const Pose& pose, double* welded,
-                        double* scale, double* planes);
+/// Writes per free vertex its share's factor into `scale`: 1 at its rest
+/// distance to its joint's plane (or farther), falling linearly to 0 one
+/// ContactJoint::band closer (continuous in time: nothing jumps when a vertex
+/// arrives). With `project`, the free vertices that crossed their plane are
+/// put back on it (`welded`, in place) and take 0. `planes`: 6 per contact
+/// joint, scratch. Returns how many were put back.
+size_t contact_shares(const ContactPlanes& c, const SmoothSystem& sys, const Pose& pose, bool project,
+                      double* welded, double* scale, double* planes);
 
 }  // namespace volskin

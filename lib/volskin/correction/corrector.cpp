@@ -113,7 +113,7 @@ VolumeCorrector::VolumeCorrector(const Character& ch, const Topology& topo, cons
       part.smooth = std::make_unique<SmoothSystem>(topo, c, impl->gamma, options.mu);
       part.regions = make_joint_regions(ch, topo, c, part.smooth->free(), options.constraint == VolumeConstraint::Region);
       part.bend = make_bend_pairs(ch, topo, *part.smooth);
-      if (options.contact) part.contact = make_contact_planes(ch, topo, *part.smooth);
+      if (options.contact != ContactMode::Off) part.contact = make_contact_planes(ch, topo, *part.smooth);
       std::vector<uint32_t> free_index(topo.welded_count(), UINT32_MAX);
       for (size_t i = 0; i < part.smooth->free().size(); ++i) free_index[part.smooth->free()[i]] = uint32_t(i);
       for (uint32_t w : part.regions.triangles) part.region_corner_free.push_back(free_index[w]);

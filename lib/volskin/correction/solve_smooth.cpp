@@ -270,9 +270,10 @@ CorrectionSkip VolumeCorrector::Impl::solve_smooth(const CorrectorPart& part, do
   const std::vector<uint32_t>& free = part.smooth->free();
   const size_t nf = free.size(), nr = part.regions.regions.size();
   SmoothFrame f = frame_views(ws, nf, nr, part.bend.pairs.size());
-  // Contact first: the crossed vertices go back to their side, and the volume
-  // they squeeze out counts in the deficit the step restores.
-  if (options.contact) project_contacts(part.contact, *part.smooth, pose, welded, f.contact, f.planes);
+  // Contact first: the shares near each joint's plane (with Plane, the crossed
+  // vertices back on it, and the volume they squeezed out in the deficit).
+  if (options.contact != ContactMode::Off)
+    contact_shares(part.contact, *part.smooth, pose, options.contact == ContactMode::Plane, welded, f.contact, f.planes);
   const double* o0 = welded + size_t(part.origin_vertex) * 3;
   const double origin[3] = {o0[0], o0[1], o0[2]};
   const double fixed6 = fixed_volume6(part, pose, welded, origin);
@@ -298,7 +299,7 @@ CorrectionSkip VolumeCorrector::Impl::solve_smooth(const CorrectorPart& part, do
       f.beta[i] *= std::pow(squeeze, kCreaseExponent);
     }
   }
-  if (options.contact)
+  if (options.contact != ContactMode::Off)
     for (size_t i = 0; i < nf; ++i) f.beta[i] *= f.contact[i];
   const double total6 = 6 * target - volume6;
   save_base(part, welded, ws.saved.data());
