@@ -32,6 +32,8 @@ option(VOLSKIN_INSTALL "Generate install rules for the library, its headers and 
 option(VOLSKIN_QUICK_BUILD "Compile the library and the CLI as a few unity translation units, at -O2" OFF)
 option(VOLSKIN_SANITIZE "Build with AddressSanitizer and UBSan" OFF)
 option(VOLSKIN_FUZZ "Build the libFuzzer target (needs clang)" OFF)
+# The Python module (python/): ON, OFF, or AUTO (ON where pybind11 is found: scripts/test.sh).
+set(VOLSKIN_PYTHON OFF CACHE STRING "Build the Python module (needs pybind11-dev, python3-dev): ON, OFF or AUTO")
 
 if(VOLSKIN_FUZZ)
   # Instrument everything for coverage; the fuzz target links libFuzzer's main.
@@ -54,6 +56,9 @@ find_package(CGAL REQUIRED)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 
 add_subdirectory(lib)
+if(VOLSKIN_PYTHON STREQUAL "AUTO" OR VOLSKIN_PYTHON)
+  add_subdirectory(python)
+endif()
 if(VOLSKIN_BUILD_CLI)
   add_subdirectory(cli)
 endif()

@@ -94,3 +94,15 @@ add_test(NAME package_examples_build_against_the_installed_package
                  "${CMAKE_CURRENT_BINARY_DIR}/package_test" "${CMAKE_CXX_COMPILER}" "${CMAKE_CXX_COMPILER_LAUNCHER}"
                  "${volskin_package_sanitize}")
 set_tests_properties(package_examples_build_against_the_installed_package PROPERTIES TIMEOUT 900)
+
+# The Python module (python/, VOLSKIN_PYTHON): its pytest suite against the CLI.
+# Skipped (exit 77, reason printed) where the module was not built or pytest is missing.
+if(TARGET volskin_python)
+  set(volskin_python_args "${VOLSKIN_PYTHON_EXE}" "${PROJECT_BINARY_DIR}/python")
+else()
+  set(volskin_python_args "${Python3_EXECUTABLE}" NONE)
+endif()
+add_test(NAME python_module
+         COMMAND bash "${PROJECT_SOURCE_DIR}/python/tests/run_pytest.sh" ${volskin_python_args}
+                 "$<TARGET_FILE:volskin_cli>" "${PROJECT_SOURCE_DIR}/testdata")
+set_tests_properties(python_module PROPERTIES SKIP_RETURN_CODE 77 LABELS external TIMEOUT 600)

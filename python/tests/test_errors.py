@@ -1,0 +1,59 @@
+# Errors are Python exceptions with the library's one-line messages.
+import pytest
+
+import volskin
+from conftest import TESTDATA
+
+
+@pytest.mark.parametrize("name, field", [
+    ("nan_position.gltf", "accessors"), ("joint_range.gltf", "skins"), ("truncated.glb", ""),
+    ("singular_ibm.gltf", "inverseBindMatrices"),
+])
+def test_bad_file_raises_input_error_with_file_and_field(cli, name, field):
+    path = str(TESTDATA / "bad" / name)
+    with pytest.raises(volskin.InputError) as e:
+        volskin.load(path)
+    assert isinstance(e.value, volskin.Error)
+    assert e.value.file == path and field in e.value.field
+    assert str(e.value).startswith(path + ": ")
+    r = cli("info", path, check=False)
+    assert r.returncode == 2
+    assert r.stderr.strip() == "volskin: error: " + str(e.value)  # the CLI's message
+
+
+def test_missing_file():
+    with pytest.raises(volskin.InputError, match="nothing_here.glb"):
+        volskin.load("nothing_here.glb")
+
+
+@pytest.mark.parametrize("kw, flag", [
+    ({"mu": -1}, "--mu"), ({"fps": 0}, "--fps"), ({"max_change": 7}, "--max-change"),
+    ({"normal_smoothing": 5000}, "--normal-smoothing"), ({"p": -1}, "--p/--q"),
+])
+def test_bad_option_raises_option_error_with_the_library_message(cli, kw, flag):
+    ch = volskin.load(str(TESTDATA / "arm.glb"))
+    with pytest.raises(volskin.OptionError) as e:
+        volskin.Baker(ch, **kw)
+    name = next(iter(kw))
+    assert e.value.option in (name, "p/q")
+    r = cli("bake", TESTDATA / "arm.glb", "-o", "unused", flag.split("/")[0], str(kw[name]), check=False)
+    assert r.returncode == 2
+    assert r.stderr.strip() == f"volskin: error: {flag}: {e.value.problem}"
+
+
+def test_bad_choice_and_unknown_keyword():
+    ch = volskin.load(str(TESTDATA / "arm.glb"))
+    with pytest.raises(volskin.OptionError, match="correction: 'fancy' is not one of smooth, axis, normal, none"):
+        volskin.Baker(ch, correction="fancy")
+    with pytest.raises(TypeError, match="unexpected keyword argument 'correctoin'"):
+        volskin.Baker(ch, correctoin="axis")
+    with pytest.raises(volskin.InputError, match="no_such_clip"):
+        volskin.Baker(ch, animation="no_such_clip")
+    with pytest.raises(volskin.OptionError, match="format: 'fbx' is not one of"):
+        volskin.Baker(ch).bake("unused", format="fbx")
+
+
+def test_output_error(tmp_path):
+    (tmp_path / "file").write_text("x")
+    with pytest.raises(volskin.OutputError):
+        volskin.Baker(volskin.load(str(TESTDATA / "arm.glb"))).bake(str(tmp_path / "file" / "out"))
