@@ -6,8 +6,8 @@ from conftest import TESTDATA
 
 
 @pytest.mark.parametrize("name, field", [
-    ("nan_position.gltf", "accessors"), ("joint_range.gltf", "skins"), ("truncated.glb", ""),
-    ("singular_ibm.gltf", "inverseBindMatrices"),
+    ("nan_position.gltf", "attributes.POSITION"), ("joint_range.gltf", "attributes.JOINTS_0"), ("truncated.glb", "GLB header"),
+    ("singular_ibm.gltf", "skins[0].inverseBindMatrices[0]"),
 ])
 def test_bad_file_raises_input_error_with_file_and_field(cli, name, field):
     path = str(TESTDATA / "bad" / name)
@@ -27,7 +27,7 @@ def test_missing_file():
 
 
 @pytest.mark.parametrize("kw, flag", [
-    ({"mu": -1}, "--mu"), ({"fps": 0}, "--fps"), ({"max_change": 7}, "--max-change"),
+    ({"mu": -1}, "--mu"), ({"fps": 0}, "--fps"), ({"max_change": 0}, "--max-change"),
     ({"normal_smoothing": 5000}, "--normal-smoothing"), ({"p": -1}, "--p/--q"),
 ])
 def test_bad_option_raises_option_error_with_the_library_message(cli, kw, flag):

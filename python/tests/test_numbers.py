@@ -63,7 +63,7 @@ def test_bake_writes_what_the_cli_writes(cli, tmp_path, fmt):
     assert "volume.csv" in [str(n) for n in names]
     assert summary["frames"] == 31 and len(summary["rows"]) == 31
     assert seen and seen[-1] == (31, 31)
-    assert summary["max_abs_drift"] < 1e-9
+    assert summary["max_abs_drift"] < (1e-7 if fmt == "glb" else 1e-9)  # glb: float32
     d = volskin.diff(str(tmp_path / "cli"), str(tmp_path / "py"))
     assert d["within_tolerance"] and d["positions_compared"] and not d["differences"]
 
