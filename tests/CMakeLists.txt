@@ -106,3 +106,15 @@ add_test(NAME python_module
          COMMAND bash "${PROJECT_SOURCE_DIR}/python/tests/run_pytest.sh" ${volskin_python_args}
                  "$<TARGET_FILE:volskin_cli>" "${PROJECT_SOURCE_DIR}/testdata")
 set_tests_properties(python_module PROPERTIES SKIP_RETURN_CODE 77 LABELS external TIMEOUT 600)
+
+# The Blender add-on (blender/volskin_addon) baked headless in Debian's Blender 3.4, with the
+# module where it was built, then with the CLI. Skipped (exit 77, reason printed) without Blender.
+if(TARGET volskin_python)
+  set(volskin_blender_module "${PROJECT_BINARY_DIR}/python")
+else()
+  set(volskin_blender_module NONE)
+endif()
+add_test(NAME blender_addon
+         COMMAND bash "${PROJECT_SOURCE_DIR}/blender/tests/run_blender_test.sh" "$<TARGET_FILE:volskin_cli>"
+                 "${volskin_blender_module}")
+set_tests_properties(blender_addon PROPERTIES SKIP_RETURN_CODE 77 LABELS external TIMEOUT 600)
