@@ -35,8 +35,8 @@ target_link_libraries(volskin_python PRIVATE volskin)
 target_compile_options(volskin_python PRIVATE -Wall -Wextra)
 
 set(VOLSKIN_PYTHON_INSTALL_DIR
-    "${CMAKE_INSTALL_LIBDIR}/python${Python_VERSION_MAJOR}.${Python_VERSION_MINOR}/dist-packages"
-    CACHE STRING "Where cmake --install puts the volskin module (relative: under the prefix)")
+    "lib/python${Python_VERSION_MAJOR}.${Python_VERSION_MINOR}/dist-packages"
+    CACHE STRING "Where cmake --install puts the volskin module (relative: under the prefix; Debian's python3 looks in /usr/local/lib/python3.X/dist-packages)")
 install(TARGETS volskin_python LIBRARY DESTINATION ${VOLSKIN_PYTHON_INSTALL_DIR} COMPONENT python)
 
 set(VOLSKIN_PYTHON_EXE ${Python_EXECUTABLE} CACHE INTERNAL "The Python the module is built for")

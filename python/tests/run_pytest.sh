@@ -15,4 +15,5 @@ fi
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
 cd "$here"
 PYTHONPATH="$module_dir${PYTHONPATH:+:$PYTHONPATH}" VOLSKIN_CLI="$cli" VOLSKIN_TESTDATA="$testdata" \
+  VOLSKIN_BUILD_DIR="$(dirname "$module_dir")" \
   exec "$python" -m pytest -rs -q -p no:cacheprovider "$@" .
