@@ -7,6 +7,7 @@
 
 #include <atomic>
 #include <memory>
+#include <mutex>
 #include <string>
 
 #include "arrays.h"
@@ -39,6 +40,7 @@ struct FrameStream {
   std::unique_ptr<volskin::FrameEvaluator> eval;
   bool normals = true;
   size_t next = 0;
+  std::mutex mutex;  // next() from two threads at once, with the GIL released
 };
 
 py::object frame_object(FrameResult&& r) {
@@ -141,14 +143,19 @@ void bind_frame(py::module_& m) {
       .def("__iter__", [](py::object self) { return self; })
       .def("__len__", [](const FrameStream& s) { return s.times.size(); })
       .def("__next__", [](FrameStream& s) {
-        if (s.next >= s.times.size()) throw py::stop_iteration();
         FrameResult r;
         {
           py::gil_scoped_release release;
-          if (!s.eval) s.eval = s.baker->make_evaluator(s.clip);
-          Baker::evaluate(*s.eval, s.clip, s.next, s.times[s.next], s.normals, r);
+          std::lock_guard<std::mutex> lock(s.mutex);
+          if (s.next < s.times.size()) {
+            if (!s.eval) s.eval = s.baker->make_evaluator(s.clip);
+            Baker::evaluate(*s.eval, s.clip, s.next, s.times[s.next], s.normals, r);
+            ++s.next;
+          } else {
+            r.index = SIZE_MAX;
+          }
         }
-        ++s.next;
+        if (r.index == SIZE_MAX) throw py::stop_iteration();
         return frame_object(std::move(r));
       });
 }
@@ -166,7 +173,13 @@ py::dict run_bake(const Baker& b, const std::string& out, py::kwargs kw) {
     progress(shown, total.load());
   };
   const volskin::BakeSummary s = run_cancellable(
-      [&]() { return b.bake(o, cancel, [&](size_t d, size_t t) { total = t, done = d; }); }, cancel, poll);
+      [&]() {
+        return b.bake(o, cancel, [&](size_t d, size_t t) {
+          total = t;
+          done = d;
+        });
+      },
+      cancel, poll);
   return summary_dict(s);
 }
 

@@ -34,15 +34,18 @@ bool on_off(const char* key, py::handle value, const char* on, const char* off) 
 
 template <class T>
 T number(const char* key, py::handle value) {
-  if (py::isinstance<py::bool_>(value) || !(py::isinstance<py::int_>(value) || py::isinstance<py::float_>(value)))
+  const bool index = PyIndex_Check(value.ptr());  // int, numpy integers
+  if (py::isinstance<py::bool_>(value) || !(index || PyFloat_Check(value.ptr())))
     throw volskin::OptionError(key, "must be a number, not " + std::string(py::str(py::type::of(value).attr("__name__"))));
   if constexpr (std::is_integral_v<T>) {
-    if (!py::isinstance<py::int_>(value)) throw volskin::OptionError(key, "must be a whole number");
-    const long long v = value.cast<long long>();
-    if (v < 0) throw volskin::OptionError(key, "must not be negative");
-    return T(v);
+    if (!index) throw volskin::OptionError(key, "must be a whole number");
+    const auto v = py::reinterpret_steal<py::int_>(PyNumber_Index(value.ptr()));
+    if (py::int_(0).attr("__gt__")(v).cast<bool>()) throw volskin::OptionError(key, "must not be negative");
+    if (v.attr("bit_length")().cast<int>() > 8 * int(sizeof(T)))
+      throw volskin::OptionError(key, "is too large");
+    return v.cast<T>();
   } else {
-    return value.cast<T>();
+    return py::reinterpret_borrow<py::object>(value).cast<T>();
   }
 }
 

@@ -57,3 +57,15 @@ def test_output_error(tmp_path):
     (tmp_path / "file").write_text("x")
     with pytest.raises(volskin.OutputError):
         volskin.Baker(volskin.load(str(TESTDATA / "arm.glb"))).bake(str(tmp_path / "file" / "out"))
+
+
+def test_numbers_from_numpy_and_wrong_types():
+    import numpy as np
+    ch = volskin.load(str(TESTDATA / "arm.glb"))
+    a = volskin.Baker(ch, threads=np.int64(2), mu=np.float64(3)).frame(1.0)
+    b = volskin.Baker(ch, threads=2, mu=3.0).frame(1.0)
+    assert (a.positions == b.positions).all()
+    with pytest.raises(volskin.OptionError, match="threads: must be a whole number"):
+        volskin.Baker(ch, threads=1.5)
+    with pytest.raises(volskin.OptionError, match="fps: must be a number, not str"):
+        volskin.Baker(ch, fps="30")
