@@ -5,7 +5,7 @@ import numpy as np
 import pytest
 
 import volskin
-from conftest import TESTDATA, read_obj_positions, read_report, same_files
+from conftest import ROOT, TESTDATA, read_obj_positions, read_report, same_files
 
 ARM = TESTDATA / "arm.glb"
 
@@ -75,3 +75,16 @@ def test_diff_finds_a_difference(tmp_path):
     d = volskin.diff(str(tmp_path / "a"), str(tmp_path / "b"))
     assert not d["within_tolerance"] and d["differences"]
     assert max(f["max_distance"] for f in d["frames"]) > 1e-6
+
+
+SHARED = ROOT.parent / "shared" / "assets"  # the shared Khronos characters (../shared/assets/README.md)
+
+
+@pytest.mark.parametrize("name, fmt", [("CesiumMan", "rig"), ("Fox", "glb")])
+def test_real_characters_bake_as_the_cli(cli, tmp_path, name, fmt):
+    path = SHARED / name / "glTF-Binary" / f"{name}.glb"
+    if not path.exists():
+        pytest.skip(f"{path} is absent (the shared Khronos characters, ../shared/assets)")
+    cli("bake", path, "-o", tmp_path / "cli", "--format", fmt, "--fps", "10", "-q")
+    volskin.Baker(volskin.load(str(path)), fps=10).bake(str(tmp_path / "py"), format=fmt)
+    same_files(tmp_path / "cli", tmp_path / "py")
