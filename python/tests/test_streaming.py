@@ -73,3 +73,27 @@ def test_keyboard_interrupt_stops_a_bake(tmp_path):
     assert elapsed < 20, elapsed
     written = sorted(p.name for p in (tmp_path / "out").glob("frame_*.obj"))
     assert written == [f"frame_{k:04d}.obj" for k in range(len(written))]  # a prefix of whole frames
+
+
+def test_the_gil_is_released_while_a_bake_runs(tmp_path):
+    """Python code keeps running beside a bake: the longest pause of a loop on
+    this thread while another thread bakes is a small part of the bake's time
+    (holding the GIL, the loop would stop for the whole bake)."""
+    baker = volskin.Baker(volskin.load(str(TESTDATA / "arm.glb")), fps=2000, oracle="off", threads=1)
+    span = {}
+
+    def bake():
+        start = time.monotonic()
+        baker.bake(str(tmp_path / "out"), format="none", report=str(tmp_path / "volume.csv"))
+        span["bake"] = (start, time.monotonic())
+    t = threading.Thread(target=bake)
+    stamps = []
+    t.start()
+    while t.is_alive():
+        stamps.append(time.monotonic())
+    t.join()
+    start, end = span["bake"]
+    inside = [s for s in stamps if start <= s <= end]
+    gaps = [b - a for a, b in zip(inside, inside[1:])]
+    print(f"bake {end - start:.2f} s; this thread's longest pause meanwhile {max(gaps):.3f} s")
+    assert end - start > 0.2 and max(gaps) < 0.5 * (end - start)
