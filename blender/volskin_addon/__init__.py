@@ -137,6 +137,13 @@ class VOLSKIN_OT_bake(bpy.types.Operator):
         obj = context.active_object
         return obj is not None and obj.type == "MESH" and _action_of(_armature_of(obj)) is not None
 
+    def invoke(self, context, event):  # from the menu or the sidebar: the options first
+        return context.window_manager.invoke_props_dialog(self)
+
+    def draw(self, context):
+        for name in ("skinning", "correction", "mu"):
+            self.layout.prop(self, name)
+
     def execute(self, context):
         obj = context.active_object
         arm = _armature_of(obj)
