@@ -40,7 +40,7 @@ auto run_cancellable(F fn, std::atomic<bool>& cancel, const std::function<void()
     worker.join();
   }
   if (python_error) std::rethrow_exception(python_error);  // before the bake's own Interrupted
-  if (on_poll) on_poll();  // the last progress
+  if (on_poll) on_poll();                                  // the last progress
   return result.get();
 }
 

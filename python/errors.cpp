@@ -71,8 +71,9 @@ void translate(std::exception_ptr p) {
 
 void register_errors(py::module_& m) {
   g_types.error = make_type(m, "Error", PyExc_RuntimeError, "The base of every error volskin raises.");
-  g_types.input = make_type(m, "InputError", g_types.error,
-                            "Bad input: .file, .field (the glTF field path) and .problem; str() is the one-line message.");
+  g_types.input =
+      make_type(m, "InputError", g_types.error,
+                "Bad input: .file, .field (the glTF field path) and .problem; str() is the one-line message.");
   g_types.option = make_type(m, "OptionError", g_types.input,
                              "An option out of range or not one of its choices: .option names the keyword.");
   g_types.limit = make_type(m, "LimitError", g_types.input,

@@ -36,13 +36,13 @@ template <class T>
 T number(const char* key, py::handle value) {
   const bool index = PyIndex_Check(value.ptr());  // int, numpy integers
   if (py::isinstance<py::bool_>(value) || !(index || PyFloat_Check(value.ptr())))
-    throw volskin::OptionError(key, "must be a number, not " + std::string(py::str(py::type::of(value).attr("__name__"))));
+    throw volskin::OptionError(key,
+                               "must be a number, not " + std::string(py::str(py::type::of(value).attr("__name__"))));
   if constexpr (std::is_integral_v<T>) {
     if (!index) throw volskin::OptionError(key, "must be a whole number");
     const auto v = py::reinterpret_steal<py::int_>(PyNumber_Index(value.ptr()));
     if (py::int_(0).attr("__gt__")(v).cast<bool>()) throw volskin::OptionError(key, "must not be negative");
-    if (v.attr("bit_length")().cast<int>() > 8 * int(sizeof(T)))
-      throw volskin::OptionError(key, "is too large");
+    if (v.attr("bit_length")().cast<int>() > 8 * int(sizeof(T))) throw volskin::OptionError(key, "is too large");
     return v.cast<T>();
   } else {
     return py::reinterpret_borrow<py::object>(value).cast<T>();
@@ -71,7 +71,8 @@ void set_frames(BakeOptions& o, py::handle v) {
       used = 0;
     }
     if (s.empty() || used != s.size() || s[0] == '-')
-      throw volskin::OptionError("frames", "'" + spec + "' is not FIRST:LAST (frame indices, inclusive), FIRST:, :LAST or K");
+      throw volskin::OptionError("frames",
+                                 "'" + spec + "' is not FIRST:LAST (frame indices, inclusive), FIRST:, :LAST or K");
     return size_t(k);
   };
   const size_t colon = spec.find(':');
@@ -88,48 +89,77 @@ const Table& baker_table() {
   static const Table t = {
       {"animation", [](BakeOptions& o, py::handle v) { o.animation = text(v); }},
       {"fps", [](BakeOptions& o, py::handle v) { o.fps = number<double>("fps", v); }},
-      {"skinning", [](BakeOptions& o, py::handle v) {
-         o.skinning.method = choice<SkinningMethod>("skinning", v, {{"lbs", SkinningMethod::Lbs}, {"dqs", SkinningMethod::Dqs}, {"cor", SkinningMethod::Cor}});
+      {"skinning",
+       [](BakeOptions& o, py::handle v) {
+         o.skinning.method = choice<SkinningMethod>(
+             "skinning", v, {{"lbs", SkinningMethod::Lbs}, {"dqs", SkinningMethod::Dqs}, {"cor", SkinningMethod::Cor}});
        }},
       {"cor_sigma", [](BakeOptions& o, py::handle v) { o.skinning.cor_sigma = number<double>("cor_sigma", v); }},
-      {"cor_subdivision", [](BakeOptions& o, py::handle v) { o.skinning.cor_subdivision = number<double>("cor_subdivision", v); }},
+      {"cor_subdivision",
+       [](BakeOptions& o, py::handle v) { o.skinning.cor_subdivision = number<double>("cor_subdivision", v); }},
       {"cor_slide", [](BakeOptions& o, py::handle v) { o.skinning.cor_slide = on_off("cor_slide", v, "on", "off"); }},
-      {"correction", [](BakeOptions& o, py::handle v) {
-         o.correction.method = choice<CorrectionMethod>("correction", v, {{"smooth", CorrectionMethod::Smooth}, {"axis", CorrectionMethod::Axis},
-                                                                          {"normal", CorrectionMethod::Normal}, {"none", CorrectionMethod::None}});
+      {"correction",
+       [](BakeOptions& o, py::handle v) {
+         o.correction.method = choice<CorrectionMethod>("correction", v,
+                                                        {{"smooth", CorrectionMethod::Smooth},
+                                                         {"axis", CorrectionMethod::Axis},
+                                                         {"normal", CorrectionMethod::Normal},
+                                                         {"none", CorrectionMethod::None}});
        }},
       {"mu", [](BakeOptions& o, py::handle v) { o.correction.mu = number<double>("mu", v); }},
-      {"normal_smoothing", [](BakeOptions& o, py::handle v) { o.correction.normal_smoothing = number<int>("normal_smoothing", v); }},
-      {"constraint", [](BakeOptions& o, py::handle v) {
-         o.correction.constraint = choice<VolumeConstraint>("constraint", v, {{"part", VolumeConstraint::Part}, {"region", VolumeConstraint::Region}});
+      {"normal_smoothing",
+       [](BakeOptions& o, py::handle v) { o.correction.normal_smoothing = number<int>("normal_smoothing", v); }},
+      {"constraint",
+       [](BakeOptions& o, py::handle v) {
+         o.correction.constraint = choice<VolumeConstraint>(
+             "constraint", v, {{"part", VolumeConstraint::Part}, {"region", VolumeConstraint::Region}});
        }},
       {"bend", [](BakeOptions& o, py::handle v) { o.correction.follow_bend = on_off("bend", v, "on", "off"); }},
-      {"creases", [](BakeOptions& o, py::handle v) { o.correction.spare_creases = choice<bool>("creases", v, {{"spare", true}, {"off", false}}); }},
-      {"weighting", [](BakeOptions& o, py::handle v) {
-         o.correction.weighting = choice<Weighting>("weighting", v, {{"joint", Weighting::Joint}, {"uniform", Weighting::Uniform},
-                                                                     {"attribute", Weighting::Attribute}, {"joint*attribute", Weighting::JointTimesAttribute}});
+      {"creases",
+       [](BakeOptions& o, py::handle v) {
+         o.correction.spare_creases = choice<bool>("creases", v, {{"spare", true}, {"off", false}});
+       }},
+      {"weighting",
+       [](BakeOptions& o, py::handle v) {
+         o.correction.weighting = choice<Weighting>("weighting", v,
+                                                    {{"joint", Weighting::Joint},
+                                                     {"uniform", Weighting::Uniform},
+                                                     {"attribute", Weighting::Attribute},
+                                                     {"joint*attribute", Weighting::JointTimesAttribute}});
        }},
       {"gamma_attribute", [](BakeOptions& o, py::handle v) { o.correction.gamma_attribute = text(v); }},
       {"p", [](BakeOptions& o, py::handle v) { o.correction.p = number<double>("p", v); }},
       {"q", [](BakeOptions& o, py::handle v) { o.correction.q = number<double>("q", v); }},
       {"smooth", [](BakeOptions& o, py::handle v) { o.correction.smooth_iterations = number<int>("smooth", v); }},
       {"max_change", [](BakeOptions& o, py::handle v) { o.correction.max_change = number<double>("max_change", v); }},
-      {"reference", [](BakeOptions& o, py::handle v) {
-         o.reference = choice<ReferenceVolume>("reference", v, {{"scaled", ReferenceVolume::Scaled}, {"morphed", ReferenceVolume::Morphed},
-                                                                {"bind", ReferenceVolume::Bind}, {"first-frame", ReferenceVolume::FirstFrame}});
+      {"reference",
+       [](BakeOptions& o, py::handle v) {
+         o.reference = choice<ReferenceVolume>("reference", v,
+                                               {{"scaled", ReferenceVolume::Scaled},
+                                                {"morphed", ReferenceVolume::Morphed},
+                                                {"bind", ReferenceVolume::Bind},
+                                                {"first-frame", ReferenceVolume::FirstFrame}});
        }},
-      {"oracle", [](BakeOptions& o, py::handle v) {
-         o.exact_check = choice<ExactCheck>("oracle", v, {{"fast", ExactCheck::Fast}, {"on", ExactCheck::Fast}, {"cgal", ExactCheck::Cgal}, {"off", ExactCheck::Off}});
+      {"oracle",
+       [](BakeOptions& o, py::handle v) {
+         o.exact_check = choice<ExactCheck>("oracle", v,
+                                            {{"fast", ExactCheck::Fast},
+                                             {"on", ExactCheck::Fast},
+                                             {"cgal", ExactCheck::Cgal},
+                                             {"off", ExactCheck::Off}});
        }},
       {"close_holes", [](BakeOptions& o, py::handle v) { o.close_holes = v.cast<bool>(); }},
       {"strict", [](BakeOptions& o, py::handle v) { o.strict = v.cast<bool>(); }},
       {"quality", [](BakeOptions& o, py::handle v) { o.quality = v.cast<bool>(); }},
       {"threads", [](BakeOptions& o, py::handle v) { o.threads = number<unsigned>("threads", v); }},
       {"max_frames", [](BakeOptions& o, py::handle v) { o.max_frames = number<size_t>("max_frames", v); }},
-      {"max_vertex_frames", [](BakeOptions& o, py::handle v) { o.max_vertex_frames = number<uint64_t>("max_vertex_frames", v); }},
-      {"max_output_bytes", [](BakeOptions& o, py::handle v) { o.max_output_bytes = number<uint64_t>("max_output_bytes", v); }},
+      {"max_vertex_frames",
+       [](BakeOptions& o, py::handle v) { o.max_vertex_frames = number<uint64_t>("max_vertex_frames", v); }},
+      {"max_output_bytes",
+       [](BakeOptions& o, py::handle v) { o.max_output_bytes = number<uint64_t>("max_output_bytes", v); }},
       {"max_vertices", [](BakeOptions& o, py::handle v) { o.max_vertices = number<uint64_t>("max_vertices", v); }},
-      {"max_instancing", [](BakeOptions& o, py::handle v) { o.max_instancing = number<uint32_t>("max_instancing", v); }},
+      {"max_instancing",
+       [](BakeOptions& o, py::handle v) { o.max_instancing = number<uint32_t>("max_instancing", v); }},
   };
   return t;
 }
@@ -137,22 +167,37 @@ const Table& baker_table() {
 const Table& bake_table() {
   using namespace volskin;
   static const Table t = {
-      {"format", [](BakeOptions& o, py::handle v) {
-         o.format = choice<OutputFormat>("format", v, {{"obj", OutputFormat::Obj}, {"glb", OutputFormat::Glb}, {"rig", OutputFormat::Rig},
-                                                       {"vat", OutputFormat::Vat}, {"none", OutputFormat::None}});
+      {"format",
+       [](BakeOptions& o, py::handle v) {
+         o.format = choice<OutputFormat>("format", v,
+                                         {{"obj", OutputFormat::Obj},
+                                          {"glb", OutputFormat::Glb},
+                                          {"rig", OutputFormat::Rig},
+                                          {"vat", OutputFormat::Vat},
+                                          {"none", OutputFormat::None}});
        }},
       {"force", [](BakeOptions& o, py::handle v) { o.force = v.cast<bool>(); }},
       {"report", [](BakeOptions& o, py::handle v) { o.report_path = text(v); }},
       {"report_components", [](BakeOptions& o, py::handle v) { o.component_report_path = text(v); }},
-      {"rig_targets", [](BakeOptions& o, py::handle v) {
-         o.rig_storage = choice<MorphStorage>("rig_targets", v, {{"sparse", MorphStorage::Sparse}, {"dense", MorphStorage::Dense}, {"smallest", MorphStorage::Smallest}});
+      {"rig_targets",
+       [](BakeOptions& o, py::handle v) {
+         o.rig_storage = choice<MorphStorage>(
+             "rig_targets", v,
+             {{"sparse", MorphStorage::Sparse}, {"dense", MorphStorage::Dense}, {"smallest", MorphStorage::Smallest}});
        }},
-      {"rig_clips", [](BakeOptions& o, py::handle v) { o.rig_baked_clip_only = choice<bool>("rig_clips", v, {{"all", false}, {"baked", true}}); }},
-      {"vat_encoding", [](BakeOptions& o, py::handle v) {
-         o.vat.encoding = choice<VatEncoding>("vat_encoding", v, {{"offset", VatEncoding::Offset}, {"absolute", VatEncoding::Absolute}});
+      {"rig_clips",
+       [](BakeOptions& o, py::handle v) {
+         o.rig_baked_clip_only = choice<bool>("rig_clips", v, {{"all", false}, {"baked", true}});
        }},
-      {"vat_precision", [](BakeOptions& o, py::handle v) {
-         o.vat.precision = choice<ExrPrecision>("vat_precision", v, {{"half", ExrPrecision::Half}, {"float", ExrPrecision::Float}});
+      {"vat_encoding",
+       [](BakeOptions& o, py::handle v) {
+         o.vat.encoding = choice<VatEncoding>("vat_encoding", v,
+                                              {{"offset", VatEncoding::Offset}, {"absolute", VatEncoding::Absolute}});
+       }},
+      {"vat_precision",
+       [](BakeOptions& o, py::handle v) {
+         o.vat.precision =
+             choice<ExrPrecision>("vat_precision", v, {{"half", ExrPrecision::Half}, {"float", ExrPrecision::Float}});
        }},
       {"vat_normals", [](BakeOptions& o, py::handle v) { o.vat.normals = on_off("vat_normals", v, "on", "none"); }},
       {"vat_max_width", [](BakeOptions& o, py::handle v) { o.vat.max_width = number<uint32_t>("vat_max_width", v); }},
@@ -168,7 +213,8 @@ void apply(BakeOptions& o, const py::kwargs& kw, const Table& table, const char*
   for (const auto& [key, value] : kw) {
     const std::string name = py::str(key);
     const auto it = table.find(name);
-    if (it == table.end()) throw py::type_error(std::string(function) + "() got an unexpected keyword argument '" + name + "'");
+    if (it == table.end())
+      throw py::type_error(std::string(function) + "() got an unexpected keyword argument '" + name + "'");
     it->second(o, value);
   }
 }
@@ -185,9 +231,11 @@ void validate_named(const BakeOptions& o) {
 }  // namespace
 
 std::string keyword_for_option(const std::string& option) {
-  static const std::map<std::string, std::string> special = {
-      {"correction.p/q", "p/q"}, {"correction.smooth_iterations", "smooth"}, {"frames", "frames/start/end"},
-      {"report_path", "report"}, {"component_report_path", "report_components"}};
+  static const std::map<std::string, std::string> special = {{"correction.p/q", "p/q"},
+                                                             {"correction.smooth_iterations", "smooth"},
+                                                             {"frames", "frames/start/end"},
+                                                             {"report_path", "report"},
+                                                             {"component_report_path", "report_components"}};
   if (const auto it = special.find(option); it != special.end()) return it->second;
   for (const char* prefix : {"correction.", "skinning."})
     if (option.rfind(prefix, 0) == 0) return option.substr(std::string(prefix).size());

@@ -88,3 +88,8 @@ def test_real_characters_bake_as_the_cli(cli, tmp_path, name, fmt):
     cli("bake", path, "-o", tmp_path / "cli", "--format", fmt, "--fps", "10", "-q")
     volskin.Baker(volskin.load(str(path)), fps=10).bake(str(tmp_path / "py"), format=fmt)
     same_files(tmp_path / "cli", tmp_path / "py")
+
+
+@pytest.mark.parametrize("fmt, flags", [("text", []), ("summary", ["--summary"]), ("json", ["--json"])])
+def test_info_is_the_cli_info(cli, fmt, flags):
+    assert volskin.load(str(ARM)).info(format=fmt).strip() == cli("info", str(ARM), *flags).stdout.strip()
