@@ -1,4 +1,4 @@
-add_executable(volskin_cli main.cpp bake_command.cpp bake_output.cpp diff_command.cpp info_command.cpp merge_command.cpp plan_command.cpp usage_errors.cpp)
+add_executable(volskin_cli main.cpp bake_command.cpp bake_output.cpp diff_command.cpp info_command.cpp merge_command.cpp plan_command.cpp report_command.cpp usage_errors.cpp)
 set_target_properties(volskin_cli PROPERTIES OUTPUT_NAME volskin)
 target_link_libraries(volskin_cli PRIVATE volskin CLI11::CLI11)
 target_compile_options(volskin_cli PRIVATE -Wall -Wextra)

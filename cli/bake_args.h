@@ -29,6 +29,9 @@ struct BakeArgs {
   Verbosity verbosity;
   size_t task = SIZE_MAX;  // bake --task I MANIFEST: SIZE_MAX for none
   bool skip_existing = false;
+  std::string html;          // bake --html FILE (empty with html_given: OUTPUT/report.html)
+  bool html_given = false;
+  std::vector<std::pair<std::string, std::string>> given;  // the options given (--name, value), for the page
 };
 
 /// The bake options (INPUT and -o among them) on `app`, stored in `a`.

@@ -20,6 +20,7 @@
 #include "volskin/errors.h"
 #include "volskin/farm.h"
 #include "volskin/gltf.h"
+#include "volskin/html_report.h"
 #include "volskin/pose.h"
 
 namespace fs = std::filesystem;
@@ -257,6 +258,23 @@ std::string under(const std::string& root, const std::string& a, const std::stri
   return p.string();
 }
 
+// bake --html: the page of the bake just done, with its options, warnings and timings.
+void write_html(const volskin::Character& ch, const BakeArgs& a, const volskin::BakeOptions& o,
+                const volskin::BakeSummary& s, const std::string& label) {
+  volskin::BakeReportInput in;
+  in.bake_dir = o.output_dir;
+  in.report_path = s.report_path;
+  in.character = &ch;
+  in.animation = o.animation;
+  in.reference = o.reference;
+  in.close_holes = o.close_holes;
+  in.summary = &s;
+  in.options = a.given;
+  const std::string path = a.html.empty() ? (fs::path(o.output_dir) / "report.html").string() : a.html;
+  volskin::write_bake_report(path, in);
+  if (a.verbosity.summary()) std::printf("%sreport: %s\n", label.c_str(), path.c_str());
+}
+
 int bake_job(const volskin::Character& ch, const BakeArgs& a, volskin::BakeOptions o, const std::string& golden,
              const std::string& label) {
   const Verbosity& v = a.verbosity;
@@ -269,6 +287,7 @@ int bake_job(const volskin::Character& ch, const BakeArgs& a, volskin::BakeOptio
   // turn a finished bake into exit 130 (the next input's load then defers it).
   const volskin::BakeSummary s = volskin::bake(ch, o, [&](size_t done, size_t total) { progress(done, total); });
   print_end(o, s, v, label);
+  if (a.html_given) write_html(ch, a, o, s, label);
   if (golden.empty()) return 0;
   const volskin::DiffResult r = volskin::diff_bakes(golden, o.output_dir.empty() ? o.report_path : o.output_dir, a.check);
   if (v.summary()) {
@@ -307,6 +326,10 @@ void check_plan(const BakeArgs& a) {
   if (several && (!a.options.report_path.empty() || !a.options.component_report_path.empty()))
     throw volskin::OptionError("report", "names one file, and several bakes each write their own: leave it out");
   if (several && a.options.output_dir.empty()) throw volskin::OptionError("output_dir", "an output folder is required");
+  if (a.html_given && several && !a.html.empty())
+    throw volskin::OptionError("html", "names one file, and several bakes each write their own: give --html alone");
+  if (a.html_given && a.html.empty() && a.options.output_dir.empty())
+    throw volskin::OptionError("html", "without an output folder needs a FILE");
   volskin::validate(a.check);
   if (a.check_golden.empty()) return;
   std::error_code ec;
@@ -365,6 +388,7 @@ std::string flag_for_option(const std::string& option) {
       {"format", "--format"},
       {"report", "--report"},
       {"check", "--check"},
+      {"html", "--html"},
       {"correction.mu", "--mu"},
       {"correction.normal_smoothing", "--normal-smoothing"},
       {"skinning.cor_sigma", "--cor-sigma"},
@@ -388,7 +412,17 @@ Command add_bake(CLI::App& app, const std::atomic<bool>& cancel) {
                    "Bake task I of the plan INPUT (a plan.jsonl from volskin plan, or its folder) into its chunk folder, "
                    "with the plan's options (here only -q and --threads apply); exit 75 when worth retrying");
   bake->add_flag("--skip-existing", args->skip_existing, "With --task: do nothing when the task's chunk is done");
-  return [args, &cancel] { return run_bake(*args, cancel); };
+  CLI::Option* html = bake->add_option("--html", args->html,
+                                       "Also write the bake's HTML page (drift plot, shape measures, 3D viewer of plain "
+                                       "LBS and corrected; self-contained) to FILE (default OUTPUT/report.html)")
+                          ->expected(0, 1);
+  return [args, &cancel, bake, html] {
+    args->html_given = html->count() > 0;
+    for (const CLI::Option* opt : bake->get_options())  // the options as given, for the page
+      if (opt->count() > 0 && !opt->get_lnames().empty() && opt->get_lnames()[0] != "help")
+        args->given.emplace_back("--" + opt->get_lnames()[0], opt->as<std::string>());
+    return run_bake(*args, cancel);
+  };
 }
 
 }  // namespace cli

@@ -28,6 +28,7 @@ Command add_diff(CLI::App& app);
 Command add_info(CLI::App& app);
 Command add_plan(CLI::App& app);   // plan_command.cpp
 Command add_merge(CLI::App& app);  // merge_command.cpp
+Command add_report(CLI::App& app);  // report_command.cpp: the HTML page of a bake
 
 /// The diff summary lines (shared by `diff` and `bake --check`).
 void print_diff(const volskin::DiffResult& r, const volskin::DiffOptions& opt);

@@ -5,12 +5,13 @@
 
 #include "commands.h"
 #include "volskin/diff.h"
+#include "volskin/html_report.h"
 
 namespace cli {
 namespace {
 
 struct DiffArgs {
-  std::string a, b, csv;
+  std::string a, b, csv, html;
   volskin::DiffOptions options;
   bool quiet = false;
 };
@@ -57,10 +58,14 @@ Command add_diff(CLI::App& app) {
   diff->add_option("B", args->b, "Second bake folder, report (.csv) or frame file")->required();
   add_tolerance_options(diff, args->options);
   diff->add_option("--csv", args->csv, "Write the per-frame table to this CSV file");
+  diff->add_option("--html", args->html,
+                   "Write the HTML page of the diff (verdict, per-frame distance against the tolerance, the worst "
+                   "frame in 3D) to this file; self-contained, for a CI job to keep as an artefact");
   diff->add_flag("-q,--quiet", args->quiet, "Print nothing; the exit code tells");
   return [args] {
     const volskin::DiffResult r = volskin::diff_bakes(args->a, args->b, args->options);
     if (!args->csv.empty()) volskin::write_diff_csv(args->csv, r);
+    if (!args->html.empty()) volskin::write_diff_report(args->html, r, args->options, args->a, args->b);
     if (!args->quiet) print_diff(r, args->options);
     return r.within_tolerance ? 0 : 1;
   };

@@ -59,6 +59,7 @@ int run(int argc, char** argv) {
   const cli::Command info = cli::add_info(app);
   const cli::Command plan = cli::add_plan(app);
   const cli::Command merge = cli::add_merge(app);
+  const cli::Command report = cli::add_report(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -76,6 +77,7 @@ int run(int argc, char** argv) {
   if (app.got_subcommand("info")) return info();
   if (app.got_subcommand("plan")) return plan();
   if (app.got_subcommand("merge")) return merge();
+  if (app.got_subcommand("report")) return report();
   // Ctrl-C stops between frames: every frame file is complete or absent.
   g_bake_stops_itself = true;
   if (g_cancel) throw volskin::Interrupted("interrupted");

@@ -1,0 +1,173 @@
+// volskin report viewer: two shapes per frame over the same triangles, side by
+// side (one camera: synchronised) or overlaid, coloured by the per-vertex
+// distance between them. three.js is inlined in #vsk-three and imported from
+// a blob: URL, so the page works from file:// with no server.
+const THREE = await import(URL.createObjectURL(
+    new Blob([document.getElementById('vsk-three').textContent], {type: 'text/javascript'})));
+const D = JSON.parse(document.getElementById('vsk-data').textContent);
+
+function bytes(b64) {
+  const s = atob(b64), u = new Uint8Array(s.length);
+  for (let i = 0; i < s.length; ++i) u[i] = s.charCodeAt(i);
+  return u.buffer;
+}
+const tris = new Uint32Array(bytes(D.triangles));
+const left = D.left.map((b) => new Float32Array(bytes(b)));
+const right = D.right.map((b) => new Float32Array(bytes(b)));
+const n = D.vertices;
+
+// |right - left| per vertex and frame; the colour scale is the largest over the frames.
+const dist = right.map((r, f) => {
+  const l = left[f], d = new Float32Array(n);
+  for (let i = 0; i < n; ++i) d[i] = Math.hypot(r[3 * i] - l[3 * i], r[3 * i + 1] - l[3 * i + 1], r[3 * i + 2] - l[3 * i + 2]);
+  return d;
+});
+let dmax = 0;
+for (const d of dist) for (const x of d) dmax = Math.max(dmax, x);
+// A perceptual ramp (viridis, 5 stops).
+const ramp = [[0.267, 0.005, 0.329], [0.231, 0.322, 0.545], [0.129, 0.569, 0.549], [0.369, 0.788, 0.384], [0.993, 0.906, 0.144]];
+function colour(t, out, o) {
+  t = Math.min(1, Math.max(0, t)) * (ramp.length - 1);
+  const i = Math.min(ramp.length - 2, Math.floor(t)), f = t - i;
+  for (let c = 0; c < 3; ++c) out[o + c] = ramp[i][c] * (1 - f) + ramp[i + 1][c] * f;
+}
+
+function makeMesh(wire) {
+  const g = new THREE.BufferGeometry();
+  g.setIndex(new THREE.BufferAttribute(tris, 1));
+  g.setAttribute('position', new THREE.BufferAttribute(new Float32Array(3 * n), 3));
+  g.setAttribute('color', new THREE.BufferAttribute(new Float32Array(3 * n), 3));
+  const m = wire ? new THREE.MeshBasicMaterial({color: 0x888888, wireframe: true, transparent: true, opacity: 0.35})
+                 : new THREE.MeshLambertMaterial({vertexColors: true, side: THREE.DoubleSide});
+  return new THREE.Mesh(g, m);
+}
+function sceneWith(...meshes) {
+  const s = new THREE.Scene();
+  s.background = new THREE.Color(0xf4f4f4);
+  s.add(new THREE.HemisphereLight(0xffffff, 0x666666, 2.2));
+  const sun = new THREE.DirectionalLight(0xffffff, 1.2);
+  sun.position.set(1, 2, 3);
+  s.add(sun);
+  for (const m of meshes) s.add(m);
+  return s;
+}
+const meshL = makeMesh(D.overlay), meshR = makeMesh(false);
+const scenes = D.overlay ? [sceneWith(meshL, meshR)] : [sceneWith(meshL), sceneWith(meshR)];
+
+// The camera frames every embedded frame's bounding box.
+const box = new THREE.Box3();
+for (const p of left.concat(right)) {
+  const b = new THREE.Box3();
+  b.setFromArray(p);
+  box.union(b);
+}
+const centre = box.getCenter(new THREE.Vector3()), radius = Math.max(1e-9, box.getSize(new THREE.Vector3()).length() / 2);
+const up = new THREE.Vector3(0, 1, 0);
+const canvas = document.getElementById('vsk-canvas');
+const renderer = new THREE.WebGLRenderer({canvas, antialias: true, preserveDrawingBuffer: true});
+renderer.setPixelRatio(1);
+const camera = new THREE.PerspectiveCamera(35, 1, radius / 100, radius * 100);
+let azimuth = 0.6, elevation = 0.25, distance = radius * 3.2;
+function placeCamera() {
+  const c = Math.cos(elevation);
+  camera.position.set(centre.x + distance * c * Math.sin(azimuth), centre.y + distance * Math.sin(elevation),
+                      centre.z + distance * c * Math.cos(azimuth));
+  camera.up.copy(up);
+  camera.lookAt(centre);
+}
+
+let frame = 0;
+function setFrame(f) {
+  frame = Math.max(0, Math.min(left.length - 1, f | 0));
+  for (const [mesh, pos] of [[meshL, left[frame]], [meshR, right[frame]]]) {
+    const g = mesh.geometry, col = g.attributes.color.array, d = dist[frame];
+    g.attributes.position.array.set(pos);
+    for (let i = 0; i < n; ++i) colour(dmax > 0 ? d[i] / dmax : 0, col, 3 * i);
+    g.attributes.position.needsUpdate = g.attributes.color.needsUpdate = true;
+    g.computeVertexNormals();
+    g.computeBoundingSphere();
+  }
+  document.getElementById('vsk-frame').value = frame;
+  document.getElementById('vsk-frame-label').textContent = 'frame ' + D.frames[frame] + ' (t = ' + D.times[frame].toFixed(4) + ' s)';
+  render();
+}
+function render() {
+  const w = canvas.clientWidth, h = canvas.clientHeight;
+  renderer.setSize(w, h, false);
+  renderer.setScissorTest(true);
+  const panes = scenes.length;
+  camera.aspect = w / panes / h;
+  camera.updateProjectionMatrix();
+  placeCamera();
+  scenes.forEach((s, i) => {
+    renderer.setViewport(i * w / panes, 0, w / panes, h);
+    renderer.setScissor(i * w / panes, 0, w / panes, h);
+    renderer.render(s, camera);
+  });
+}
+
+// Mouse: drag turns, wheel zooms (both panes: one camera).
+let drag = null;
+canvas.addEventListener('pointerdown', (e) => { drag = [e.clientX, e.clientY]; canvas.setPointerCapture(e.pointerId); });
+canvas.addEventListener('pointerup', () => { drag = null; });
+canvas.addEventListener('pointermove', (e) => {
+  if (!drag) return;
+  azimuth -= (e.clientX - drag[0]) * 0.01;
+  elevation = Math.max(-1.5, Math.min(1.5, elevation + (e.clientY - drag[1]) * 0.01));
+  drag = [e.clientX, e.clientY];
+  render();
+});
+canvas.addEventListener('wheel', (e) => { e.preventDefault(); distance *= Math.exp(e.deltaY * 0.001); render(); }, {passive: false});
+
+const slider = document.getElementById('vsk-frame');
+slider.max = left.length - 1;
+slider.addEventListener('input', () => setFrame(+slider.value));
+let playing = false, last = 0;
+const play = document.getElementById('vsk-play');
+play.hidden = left.length < 2;
+slider.hidden = left.length < 2;
+play.addEventListener('click', () => { playing = !playing; play.textContent = playing ? 'pause' : 'play'; last = 0; });
+const span = D.times.length > 1 ? D.times[D.times.length - 1] - D.times[0] : 0;
+function tick(now) {
+  if (playing && span > 0) {
+    if (!last) last = now;
+    const t = D.times[frame] + (now - last) / 1000;
+    last = now;
+    let f = frame;
+    while (f + 1 < D.times.length && D.times[f + 1] <= t) ++f;
+    setFrame(t > D.times[D.times.length - 1] ? 0 : f);
+  }
+  requestAnimationFrame(tick);
+}
+requestAnimationFrame(tick);
+addEventListener('resize', render);
+document.getElementById('vsk-left').textContent = D.left_label;
+document.getElementById('vsk-right').textContent = D.right_label;
+document.getElementById('vsk-legend-max').textContent = dmax.toPrecision(3);
+document.getElementById('vsk-legend-label').textContent = D.colour_label;
+// Links to a frame (#frame-K, the worst frames) move the viewer there too.
+function follow() {
+  const m = /^#frame-(\d+)$/.exec(location.hash);
+  const i = m ? D.frames.indexOf(+m[1]) : -1;
+  if (i >= 0) setFrame(i);
+}
+addEventListener('hashchange', follow);
+
+// For the tests (and a console): pixel statistics of each pane.
+function paneStats(i) {
+  render();
+  const gl = renderer.getContext(), w = gl.drawingBufferWidth, h = gl.drawingBufferHeight, panes = scenes.length;
+  const x0 = Math.floor(i * w / panes), pw = Math.floor(w / panes), px = new Uint8Array(pw * h * 4);
+  gl.readPixels(x0, 0, pw, h, gl.RGBA, gl.UNSIGNED_BYTE, px);
+  let sum = 0, changed = 0, hash = 0;
+  for (let k = 0; k < px.length; k += 4) {
+    const v = px[k] + px[k + 1] + px[k + 2];
+    sum += v;
+    if (Math.abs(px[k] - 244) + Math.abs(px[k + 1] - 244) + Math.abs(px[k + 2] - 244) > 6) ++changed;
+    hash = (hash * 31 + v) % 1000000007;
+  }
+  return {mean: sum / (px.length / 4), covered: changed / (px.length / 4), hash};
+}
+setFrame(0);
+follow();
+window.volskinViewer = {setFrame, paneStats, frames: D.frames, dmax, ready: true};
