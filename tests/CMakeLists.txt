@@ -72,6 +72,14 @@ add_test(NAME make_testdata_check_names_changed_missing_extra_files
 add_test(NAME render_compare COMMAND "${PROJECT_SOURCE_DIR}/scripts/test_render_compare.sh")
 set_tests_properties(render_compare PROPERTIES SKIP_REGULAR_EXPRESSION "SKIPPED:")
 
+# The HTML report in headless Chromium (scripts/test_html_report.py): pages load
+# from file:// without console errors, plots hold the CSV, the viewer draws.
+# Skipped (reason printed) where chromium or python3-websocket is missing.
+add_test(NAME html_report_in_chromium
+         COMMAND "${PROJECT_SOURCE_DIR}/scripts/test_html_report.sh" "$<TARGET_FILE:volskin_cli>"
+                 "${PROJECT_SOURCE_DIR}/testdata" "${CMAKE_CURRENT_BINARY_DIR}/scratch/html_report")
+set_tests_properties(html_report_in_chromium PROPERTIES SKIP_REGULAR_EXPRESSION "SKIPPED:" LABELS external TIMEOUT 300)
+
 # ctest runs each doctest case by name, and a ';' in a name splits it into a
 # filter that matches nothing (the case would silently not run).
 add_test(NAME test_names_are_ctest_safe

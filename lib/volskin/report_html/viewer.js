@@ -160,13 +160,18 @@ function paneStats(i) {
   const x0 = Math.floor(i * w / panes), pw = Math.floor(w / panes), px = new Uint8Array(pw * h * 4);
   gl.readPixels(x0, 0, pw, h, gl.RGBA, gl.UNSIGNED_BYTE, px);
   let sum = 0, changed = 0, hash = 0;
+  const box = [pw, h, -1, -1];  // the covered pixels' bounding box: x0, y0, x1, y1
   for (let k = 0; k < px.length; k += 4) {
     const v = px[k] + px[k + 1] + px[k + 2];
     sum += v;
-    if (Math.abs(px[k] - 244) + Math.abs(px[k + 1] - 244) + Math.abs(px[k + 2] - 244) > 6) ++changed;
+    if (Math.abs(px[k] - 244) + Math.abs(px[k + 1] - 244) + Math.abs(px[k + 2] - 244) > 6) {
+      ++changed;
+      const x = (k / 4) % pw, y = Math.floor(k / 4 / pw);
+      box[0] = Math.min(box[0], x), box[1] = Math.min(box[1], y), box[2] = Math.max(box[2], x), box[3] = Math.max(box[3], y);
+    }
     hash = (hash * 31 + v) % 1000000007;
   }
-  return {mean: sum / (px.length / 4), covered: changed / (px.length / 4), hash};
+  return {mean: sum / (px.length / 4), covered: changed / (px.length / 4), hash, box};
 }
 setFrame(0);
 follow();
