@@ -43,6 +43,7 @@ add_executable(volskin_tests
   cli/cli_farm_test.cpp
   cli/cli_farm_files_test.cpp
   cli/cli_outputs_test.cpp
+  report_html/html_report_test.cpp
 )
 # White-box tests: the library's private headers and dependencies too.
 target_include_directories(volskin_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/lib/volskin)
