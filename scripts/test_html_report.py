@@ -117,6 +117,8 @@ def check_vat_and_rig(cli, browser, src, work):
         browser.errors.clear()
         browser.open(page, READY)
         check(not browser.errors, "%s page loads with no console error %s" % (fmt, browser.errors or ""))
+        if fmt == "vat":
+            check(browser.evaluate("window.volskinViewer.vat"), "the VAT page draws positions.exr through its shader")
         boxes[fmt] = stats(browser, 1, browser.evaluate("window.volskinViewer.frames.length - 1"))
     r, v = boxes["rig"], boxes["vat"]
     box_diff = max(abs(a - b) for a, b in zip(r["box"], v["box"]))

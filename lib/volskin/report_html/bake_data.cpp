@@ -12,6 +12,7 @@
 #include "core/file_util.h"
 #include "mesh/volume.h"
 #include "output/bake_folder.h"
+#include "output/vat_reader.h"
 #include "volskin/errors.h"
 #include "volskin/frame_evaluator.h"
 #include "volskin/pose.h"
@@ -98,6 +99,20 @@ void add_parts(BakeData& d, PlainLbs& lbs, size_t row, const ObjMesh* frame) {
   }
 }
 
+// A VAT bake: the texture and the lookup, for the viewer's shader; texture frame j is the j-th row baked.
+void add_vat(const std::string& dir, const std::vector<size_t>& shown, ViewerData& v) {
+  const VatBake bake = open_vat_bake(dir);
+  if (bake.rest.size() != 3 * size_t(v.vertices)) return;
+  auto vat = std::make_unique<VatViewerData>();
+  vat->exr = read_file(bake.positions_path);
+  vat->rest = bake.rest;
+  vat->uv = bake.lookup_uv;
+  vat->rows_per_frame = bake.layout.rows_per_frame;
+  vat->absolute = bake.encoding == VatEncoding::Absolute;
+  for (size_t i : shown) vat->texture_frames.push_back(uint32_t(i));
+  v.vat = std::move(vat);
+}
+
 }  // namespace
 
 bool read_quality_columns(const std::string& path, std::vector<FrameRow>& rows) {
@@ -167,6 +182,7 @@ BakeData gather_bake_data(const BakeReportInput& in) {
     v.left.push_back(plain ? to_float(lbs->ev->positions()) : v.right.back());
     if (lbs && !plain) d.plain_note = "no plain LBS in the viewer: the frames have another vertex count than the input";
   }
+  if (!v.frames.empty() && is_vat_folder(in.bake_dir)) add_vat(in.bake_dir, shown, v);
   return d;
 }
 

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cstdint>
+#include <memory>
 #include <string>
 #include <utility>
 #include <vector>
@@ -20,6 +21,16 @@ std::string base64_uint32(const uint32_t* values, size_t count);
 /// A two-column table of (name, value) pairs, escaped.
 std::string facts_table(const std::vector<std::pair<std::string, std::string>>& rows);
 
+/// A VAT bake played as an engine would: positions.exr decoded by three.js's
+/// EXRLoader and looked up in a vertex shader by each vertex's TEXCOORD_1.
+struct VatViewerData {
+  std::string exr;                   // positions.exr's bytes
+  std::vector<float> rest, uv;       // mesh.glb's POSITION (3 per vertex) and TEXCOORD_1 (2 per vertex)
+  uint32_t rows_per_frame = 0;
+  bool absolute = false;             // --vat-encoding absolute: the texel is the position
+  std::vector<uint32_t> texture_frames;  // per viewer frame: its frame in the texture
+};
+
 /// What the 3D viewer shows: frames of two shapes over the same triangles,
 /// side by side (bake: plain LBS | corrected) or overlaid (diff: A, B).
 struct ViewerData {
@@ -30,6 +41,9 @@ struct ViewerData {
   std::vector<size_t> frames;             // grid indices of the frames embedded
   std::vector<double> times;
   std::vector<std::vector<float>> left, right;  // per frame, 3 per vertex
+  // With a VAT bake: the right pane drawn from the texture by the shader
+  // (right still holds the library's decoding of the same texels, for the colours).
+  std::unique_ptr<VatViewerData> vat;
 };
 
 /// The viewer's data as a JSON object (positions in base64 float32).

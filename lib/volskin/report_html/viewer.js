@@ -2,8 +2,13 @@
 // side (one camera: synchronised) or overlaid, coloured by the per-vertex
 // distance between them. three.js is inlined in #vsk-three and imported from
 // a blob: URL, so the page works from file:// with no server.
-const THREE = await import(URL.createObjectURL(
-    new Blob([document.getElementById('vsk-three').textContent], {type: 'text/javascript'})));
+function moduleUrl(id, imports = {}) {
+  let src = document.getElementById(id).textContent;
+  for (const [from, to] of Object.entries(imports)) src = src.split("from '" + from + "'").join("from '" + to + "'");
+  return URL.createObjectURL(new Blob([src], {type: 'text/javascript'}));
+}
+const threeUrl = moduleUrl('vsk-three');
+const THREE = await import(threeUrl);
 const D = JSON.parse(document.getElementById('vsk-data').textContent);
 
 function bytes(b64) {
@@ -51,10 +56,56 @@ function sceneWith(...meshes) {
   for (const m of meshes) s.add(m);
   return s;
 }
-const meshL = makeMesh(D.overlay), meshR = makeMesh(false);
-const scenes = D.overlay ? [sceneWith(meshL, meshR)] : [sceneWith(meshL), sceneWith(meshR)];
+// A VAT bake: the corrected pane is the texture looked up in a vertex shader,
+// as an engine plays it. three.js's EXRLoader stores the file's first scanline
+// as the texture's LAST row (row 0 at the bottom), so the README's row
+// r = floor(v * H) + k * R is fetched at H - 1 - r.
+async function vatMesh(vat) {
+  const {EXRLoader} = await import(moduleUrl('vsk-exrloader',
+      {'three': threeUrl, '../libs/fflate.module.js': moduleUrl('vsk-fflate')}));
+  const exr = new EXRLoader().setDataType(THREE.FloatType).parse(bytes(vat.exr));
+  const tex = new THREE.DataTexture(exr.data, exr.width, exr.height, THREE.RGBAFormat, THREE.FloatType);
+  tex.minFilter = tex.magFilter = THREE.NearestFilter;
+  tex.needsUpdate = true;
+  const g = new THREE.BufferGeometry();
+  g.setIndex(new THREE.BufferAttribute(tris, 1));
+  g.setAttribute('position', new THREE.BufferAttribute(new Float32Array(bytes(vat.rest)), 3));
+  g.setAttribute('vat_uv', new THREE.BufferAttribute(new Float32Array(bytes(vat.uv)), 2));
+  g.setAttribute('colour', new THREE.BufferAttribute(new Float32Array(3 * n), 3));
+  g.boundingSphere = new THREE.Sphere(centre, radius * 4);  // the shader moves the vertices
+  const m = new THREE.ShaderMaterial({
+    glslVersion: THREE.GLSL3, side: THREE.DoubleSide,
+    uniforms: {u_positions: {value: tex}, u_frame: {value: 0}, u_rows: {value: vat.rows_per_frame},
+               u_absolute: {value: vat.absolute}},
+    vertexShader: `
+      uniform highp sampler2D u_positions;
+      uniform int u_frame, u_rows;
+      uniform bool u_absolute;
+      in vec2 vat_uv;
+      in vec3 colour;
+      out vec3 v_colour, v_view;
+      void main() {
+        ivec2 size = textureSize(u_positions, 0);
+        int row = int(vat_uv.y * float(size.y)) + u_frame * u_rows;   // the README's row, counted from the top
+        vec3 t = texelFetch(u_positions, ivec2(int(vat_uv.x * float(size.x)), size.y - 1 - row), 0).rgb;
+        vec4 mv = modelViewMatrix * vec4(u_absolute ? t : position + t, 1.0);
+        v_colour = colour;
+        v_view = mv.xyz;
+        gl_Position = projectionMatrix * mv;
+      }`,
+    fragmentShader: `
+      in vec3 v_colour, v_view;
+      out vec4 fragColour;
+      void main() {
+        vec3 n = normalize(cross(dFdx(v_view), dFdy(v_view)));
+        fragColour = vec4(v_colour * (0.55 + 0.45 * abs(n.z)), 1.0);
+      }`});
+  const mesh = new THREE.Mesh(g, m);
+  mesh.frustumCulled = false;
+  mesh.vat = vat;
+  return mesh;
+}
 
-// The camera frames every embedded frame's bounding box.
 const box = new THREE.Box3();
 for (const p of left.concat(right)) {
   const b = new THREE.Box3();
@@ -62,6 +113,10 @@ for (const p of left.concat(right)) {
   box.union(b);
 }
 const centre = box.getCenter(new THREE.Vector3()), radius = Math.max(1e-9, box.getSize(new THREE.Vector3()).length() / 2);
+const meshL = makeMesh(D.overlay), meshR = D.vat ? await vatMesh(D.vat) : makeMesh(false);
+const scenes = D.overlay ? [sceneWith(meshL, meshR)] : [sceneWith(meshL), sceneWith(meshR)];
+
+// The camera frames every embedded frame's bounding box (box, centre, radius above).
 const up = new THREE.Vector3(0, 1, 0);
 const canvas = document.getElementById('vsk-canvas');
 const renderer = new THREE.WebGLRenderer({canvas, antialias: true, preserveDrawingBuffer: true});
@@ -80,10 +135,16 @@ let frame = 0;
 function setFrame(f) {
   frame = Math.max(0, Math.min(left.length - 1, f | 0));
   for (const [mesh, pos] of [[meshL, left[frame]], [meshR, right[frame]]]) {
-    const g = mesh.geometry, col = g.attributes.color.array, d = dist[frame];
-    g.attributes.position.array.set(pos);
+    const g = mesh.geometry, d = dist[frame];
+    const col = (g.attributes.color || g.attributes.colour).array;
     for (let i = 0; i < n; ++i) colour(dmax > 0 ? d[i] / dmax : 0, col, 3 * i);
-    g.attributes.position.needsUpdate = g.attributes.color.needsUpdate = true;
+    (g.attributes.color || g.attributes.colour).needsUpdate = true;
+    if (mesh.vat) {  // the shader places the vertices
+      mesh.material.uniforms.u_frame.value = mesh.vat.frames[frame];
+      continue;
+    }
+    g.attributes.position.array.set(pos);
+    g.attributes.position.needsUpdate = true;
     g.computeVertexNormals();
     g.computeBoundingSphere();
   }
@@ -175,4 +236,4 @@ function paneStats(i) {
 }
 setFrame(0);
 follow();
-window.volskinViewer = {setFrame, paneStats, frames: D.frames, dmax, ready: true};
+window.volskinViewer = {setFrame, paneStats, frames: D.frames, dmax, vat: !!D.vat, ready: true};
