@@ -52,6 +52,7 @@ class Browser:
         self.next_id = 0
         self.errors = []
         self.loaded = False
+        self.navigated = self.load_seconds = 0
         for domain in ("Page", "Runtime", "Log"):
             self.call(domain + ".enable")
         self.call("Emulation.setDeviceMetricsOverride", width=width, height=height, deviceScaleFactor=1, mobile=False)
@@ -68,6 +69,7 @@ class Browser:
             self.errors.append("log: " + p["entry"]["text"])
         elif method == "Page.loadEventFired":
             self.loaded = True
+            self.load_seconds = time.time() - self.navigated
 
     def call(self, method, **params):
         self.next_id += 1
@@ -91,7 +93,7 @@ class Browser:
         """Navigates to file://path and waits for the load event and for `ready` (JS) to be true.
         Returns the seconds from navigation to ready."""
         self.loaded = False
-        start = time.time()
+        start = self.navigated = time.time()
         self.call("Page.navigate", url="file://" + os.path.abspath(path))
         while time.time() - start < timeout:
             if self.loaded and self.evaluate("!!(%s)" % ready):

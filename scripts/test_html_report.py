@@ -152,12 +152,12 @@ def check_diff_page(cli, browser, src, work):
 def images(cli, browser, src, work, out_dir):
     page = bake(cli, src, os.path.join(work, "shot"), "--quality")
     seconds = browser.open(page, READY)
-    print("page weight: %s: %d bytes; loaded (to the viewer ready) in %.2f s in headless Chromium" %
-          (os.path.basename(src), os.path.getsize(page), seconds))
+    print("page weight: %s: %d bytes; load event after %.2f s, viewer ready after %.2f s in headless Chromium" %
+          (os.path.basename(src), os.path.getsize(page), browser.load_seconds, seconds))
     os.makedirs(out_dir, exist_ok=True)
     browser.evaluate("window.volskinViewer.setFrame(14)")
     browser.screenshot(os.path.join(out_dir, "report_bake.png"), height=1300)
-    run(cli, "bake", src, "-o", os.path.join(work, "shot_none"), "-q", "--correction", "none")
+    run(cli, "bake", src, "-o", os.path.join(work, "shot_none"), "-q", "--force", "--correction", "none")
     diff = os.path.join(work, "shot_diff.html")
     run(cli, "diff", os.path.join(work, "shot"), os.path.join(work, "shot_none"), "--html", diff, code=1)
     browser.open(diff, READY)
