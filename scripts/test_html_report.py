@@ -110,8 +110,9 @@ def bake(cli, src, out, *args):
 
 
 def check_vat_and_rig(cli, browser, src, work):
-    """The rig (replayed) and the VAT (rebuilt from its textures) of one bake show the same frame."""
-    boxes = {}
+    """The rig (played by three.js) and the VAT (drawn by the shader) of one bake show the same
+    frames, and not plain LBS: the morph targets and the texture are applied."""
+    shown = {}
     for fmt in ("rig", "vat"):
         page = bake(cli, src, os.path.join(work, fmt), "--format", fmt)
         browser.errors.clear()
@@ -119,12 +120,20 @@ def check_vat_and_rig(cli, browser, src, work):
         check(not browser.errors, "%s page loads with no console error %s" % (fmt, browser.errors or ""))
         if fmt == "vat":
             check(browser.evaluate("window.volskinViewer.vat"), "the VAT page draws positions.exr through its shader")
-        boxes[fmt] = stats(browser, 1, browser.evaluate("window.volskinViewer.frames.length - 1"))
-    r, v = boxes["rig"], boxes["vat"]
-    box_diff = max(abs(a - b) for a, b in zip(r["box"], v["box"]))
-    check(box_diff <= 2 and abs(r["covered"] - v["covered"]) < 0.002,
-          "VAT and rig show the last frame within %d pixel(s) (covered %.4f vs %.4f)" %
-          (box_diff, r["covered"], v["covered"]))
+        else:
+            check(browser.evaluate("window.volskinViewer.rig"), "the rig page plays the rig glb in three.js")
+        last = browser.evaluate("window.volskinViewer.frames.length - 1")
+        shown[fmt] = [(stats(browser, 0, f), stats(browser, 1, f)) for f in (last // 2, last)]
+    for i, (r, v) in enumerate(zip(shown["rig"], shown["vat"])):
+        box_diff = max(abs(a - b) for a, b in zip(r[1]["box"], v[1]["box"]))
+        check(box_diff <= 2 and abs(r[1]["covered"] - v[1]["covered"]) < 0.002,
+              "VAT and rig show the same %s frame within %d pixel(s) (covered %.4f vs %.4f)" %
+              (("middle", "last")[i], box_diff, r[1]["covered"], v[1]["covered"]))
+    for fmt in ("rig", "vat"):
+        plain, corrected = shown[fmt][1]
+        check(abs(plain["covered"] - corrected["covered"]) > 0.001,
+              "%s page: the corrected pane is not plain LBS (covered %.4f vs %.4f)" %
+              (fmt, corrected["covered"], plain["covered"]))
 
 
 def check_diff_page(cli, browser, src, work):

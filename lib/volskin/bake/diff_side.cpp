@@ -110,6 +110,8 @@ void check_rows_match_frames(const std::string& dir, Side& side) {
                             side.geometry->describe() + " lack");
 }
 
+}  // namespace
+
 std::vector<std::string> rig_files(const std::string& dir) {
   std::vector<std::string> glbs;
   std::error_code ec;
@@ -122,6 +124,8 @@ std::vector<std::string> rig_files(const std::string& dir) {
   std::sort(glbs.begin(), glbs.end());
   return glbs;
 }
+
+namespace {
 
 Side open_folder(const std::string& path) {
   Side side;

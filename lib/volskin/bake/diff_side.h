@@ -34,6 +34,10 @@ struct Side {
   std::vector<std::string> problems;      // the folder's report and frames disagree (a difference)
 };
 
+/// The rig candidates of a bake folder: its .glb/.gltf files other than
+/// frame files and hidden ones, sorted (one: the rig).
+std::vector<std::string> rig_files(const std::string& dir);
+
 /// Opens a bake folder (frame_NNNN.obj/.glb files or a rig .glb, and/or
 /// volume.csv), a report (.csv), a frame file (.obj, static .glb/.gltf) or a
 /// rig file (a .glb/.gltf with a skin: replayed). Throws InputError when it is

@@ -183,6 +183,7 @@ BakeData gather_bake_data(const BakeReportInput& in) {
     if (lbs && !plain) d.plain_note = "no plain LBS in the viewer: the frames have another vertex count than the input";
   }
   if (!v.frames.empty() && is_vat_folder(in.bake_dir)) add_vat(in.bake_dir, shown, v);
+  else if (!v.frames.empty() && d.geometry.rfind("rig", 0) == 0) v.rig_glb = read_file(rig_files(in.bake_dir).at(0));
   return d;
 }
 

@@ -145,8 +145,9 @@ std::string bake_report_html(const BakeReportInput& in) {
   std::vector<double> x;
   for (const FrameRow& r : d.rows) x.push_back(double(r.frame));
   d.viewer.left_label = d.plain_note.empty() ? "plain LBS" : "corrected (no plain LBS)";
-  d.viewer.right_label = d.viewer.vat ? "corrected (positions.exr looked up in a vertex shader)"
-                                      : "corrected (" + d.geometry + ")";
+  d.viewer.right_label = d.viewer.vat              ? "corrected (positions.exr looked up in a vertex shader)"
+                         : !d.viewer.rig_glb.empty() ? "corrected (the rig, played by three.js: skin and morph targets)"
+                                                     : "corrected (" + d.geometry + ")";
   d.viewer.colour_label = "|u| = |corrected - plain LBS|, scene units:";
   const std::string before = header_section(in, d) + drift_plot(d, x);
   return html_page("volskin report: " + in.bake_dir, before, d.viewer, quality_section(d) + run_section(in));

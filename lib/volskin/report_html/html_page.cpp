@@ -13,6 +13,8 @@ extern const char* const kThreeModuleJs;
 extern const char* const kViewerJs;
 extern const char* const kExrLoaderJs;
 extern const char* const kFflateJs;
+extern const char* const kGltfLoaderJs;
+extern const char* const kBufferGeometryUtilsJs;
 
 std::string html_escape(const std::string& text) {
   std::string out;
@@ -116,6 +118,8 @@ std::string viewer_json(const ViewerData& d) {
     for (size_t i = 0; i < v.texture_frames.size(); ++i) out += (i ? "," : "") + std::to_string(v.texture_frames[i]);
     out += "]}";
   }
+  if (!d.rig_glb.empty())
+    out += ",\"rig\":\"" + base64(reinterpret_cast<const unsigned char*>(d.rig_glb.data()), d.rig_glb.size()) + "\"";
   return out + "}";
 }
 
@@ -155,6 +159,13 @@ std::string viewer_markup(const ViewerData& d) {
     out += kExrLoaderJs;
     out += "</script>\n<script id=\"vsk-fflate\" type=\"text/plain\">";
     out += kFflateJs;
+    out += "</script>\n";
+  }
+  if (!d.rig_glb.empty()) {  // the rig's loader (three.js addons)
+    out += "<script id=\"vsk-gltfloader\" type=\"text/plain\">";
+    out += kGltfLoaderJs;
+    out += "</script>\n<script id=\"vsk-geometryutils\" type=\"text/plain\">";
+    out += kBufferGeometryUtilsJs;
     out += "</script>\n";
   }
   out += "<script type=\"module\">\n";

@@ -44,6 +44,9 @@ struct ViewerData {
   // With a VAT bake: the right pane drawn from the texture by the shader
   // (right still holds the library's decoding of the same texels, for the colours).
   std::unique_ptr<VatViewerData> vat;
+  // With a rig bake: the rig file's bytes, played by three.js's GLTFLoader (its
+  // skin and morph targets) in the right pane at the frame times its marker records.
+  std::string rig_glb;
 };
 
 /// The viewer's data as a JSON object (positions in base64 float32).

@@ -106,6 +106,41 @@ async function vatMesh(vat) {
   return mesh;
 }
 
+// A rig bake: the corrected pane is the rig itself, played by three.js (its
+// skin and morph targets) at the frame times its marker (asset.extras.volskin) records.
+async function rigPlayer(b64) {
+  const utils = moduleUrl('vsk-geometryutils', {'three': threeUrl});
+  const {GLTFLoader} = await import(moduleUrl('vsk-gltfloader',
+      {'three': threeUrl, '../utils/BufferGeometryUtils.js': utils}));
+  const gltf = await new GLTFLoader().parseAsync(bytes(b64), '');
+  const marker = (gltf.asset.extras || {}).volskin || {clip: 0, first_frame: D.frames[0], times: D.times};
+  const mixer = new THREE.AnimationMixer(gltf.scene);
+  const action = gltf.animations.length ? mixer.clipAction(gltf.animations[marker.clip]) : null;
+  if (action) action.setLoop(THREE.LoopOnce), action.clampWhenFinished = true;
+  const meshes = [];
+  gltf.scene.traverse((o) => { if (o.isMesh) meshes.push(o); });
+  const total = meshes.reduce((s, m) => s + m.geometry.attributes.position.count, 0);
+  for (const m of meshes) {  // coloured by |u| when its vertices are the frames' (in glTF order)
+    m.material = new THREE.MeshLambertMaterial({vertexColors: total === n, color: total === n ? 0xffffff : 0xbbbbbb,
+                                                side: THREE.DoubleSide});
+    m.geometry.setAttribute('color', new THREE.BufferAttribute(new Float32Array(3 * m.geometry.attributes.position.count), 3));
+    m.frustumCulled = false;
+  }
+  return {scene: gltf.scene, setFrame(f) {
+    if (action) {
+      action.reset().play();
+      mixer.setTime(marker.times[D.frames[f] - marker.first_frame]);
+    }
+    let o = 0;
+    for (const m of meshes) {
+      const col = m.geometry.attributes.color.array, c = col.length / 3;
+      if (total === n) for (let i = 0; i < c; ++i) colour(dmax > 0 ? dist[f][o + i] / dmax : 0, col, 3 * i);
+      m.geometry.attributes.color.needsUpdate = true;
+      o += c;
+    }
+  }};
+}
+
 const box = new THREE.Box3();
 for (const p of left.concat(right)) {
   const b = new THREE.Box3();
@@ -114,7 +149,8 @@ for (const p of left.concat(right)) {
 }
 const centre = box.getCenter(new THREE.Vector3()), radius = Math.max(1e-9, box.getSize(new THREE.Vector3()).length() / 2);
 const meshL = makeMesh(D.overlay), meshR = D.vat ? await vatMesh(D.vat) : makeMesh(false);
-const scenes = D.overlay ? [sceneWith(meshL, meshR)] : [sceneWith(meshL), sceneWith(meshR)];
+const rig = D.rig ? await rigPlayer(D.rig) : null;
+const scenes = D.overlay ? [sceneWith(meshL, meshR)] : [sceneWith(meshL), sceneWith(rig ? rig.scene : meshR)];
 
 // The camera frames every embedded frame's bounding box (box, centre, radius above).
 const up = new THREE.Vector3(0, 1, 0);
@@ -148,6 +184,7 @@ function setFrame(f) {
     g.computeVertexNormals();
     g.computeBoundingSphere();
   }
+  if (rig) rig.setFrame(frame);
   document.getElementById('vsk-frame').value = frame;
   document.getElementById('vsk-frame-label').textContent = 'frame ' + D.frames[frame] + ' (t = ' + D.times[frame].toFixed(4) + ' s)';
   render();
@@ -236,4 +273,4 @@ function paneStats(i) {
 }
 setFrame(0);
 follow();
-window.volskinViewer = {setFrame, paneStats, frames: D.frames, dmax, vat: !!D.vat, ready: true};
+window.volskinViewer = {setFrame, paneStats, frames: D.frames, dmax, vat: !!D.vat, rig: !!rig, ready: true};
