@@ -418,6 +418,8 @@ Command add_bake(CLI::App& app, const std::atomic<bool>& cancel) {
                           ->expected(0, 1);
   return [args, &cancel, bake, html] {
     args->html_given = html->count() > 0;
+    if (args->html_given && args->task != SIZE_MAX)
+      throw volskin::OptionError("html", "goes with a bake, not with --task: run volskin report on the merged folder");
     for (const CLI::Option* opt : bake->get_options())  // the options as given, for the page
       if (opt->count() > 0 && !opt->get_lnames().empty() && opt->get_lnames()[0] != "help")
         args->given.emplace_back("--" + opt->get_lnames()[0], opt->as<std::string>());

@@ -77,7 +77,7 @@ TEST_CASE("html report: the bake page's plot holds the report, plain LBS comes f
   CHECK(html.find("\"frames\":[0,1,2,") != std::string::npos);
 }
 
-TEST_CASE("html report: without the character the page says why there is no plain LBS; the viewer's frames are capped") {
+TEST_CASE("html report: without the character the page says why there is no plain LBS, and the viewer's frames are capped") {
   const std::string dir = bake_elbow("html_noinput");
   BakeReportInput in;
   in.bake_dir = dir;
@@ -88,7 +88,7 @@ TEST_CASE("html report: without the character the page says why there is no plai
   CHECK(html.find("\"frames\":[0,10,20,30]") != std::string::npos);
 }
 
-TEST_CASE("html report: a folder without a report is an InputError naming the file; no page is left") {
+TEST_CASE("html report: a folder without a report is an InputError naming the file, and no page is left") {
   const std::string dir = test::scratch_dir("html_empty");
   BakeReportInput in;
   in.bake_dir = dir;

@@ -88,7 +88,7 @@ ViewerData worst_frame(const DiffResult& r, const std::string& a, const std::str
   const ObjMesh ma = sa.geometry->read(k), mb = sb.geometry->read(k);
   if (ma.positions.size() != mb.positions.size() || ma.positions.empty()) return v;
   v.left_label = "A (wireframe) and B (coloured by distance), frame " + std::to_string(k);
-  v.right_label = "B";
+  v.right_label = std::string(1, 'B');
   v.colour_label = "|B - A|, scene units:";
   v.overlay = true;
   v.vertices = uint32_t(mb.positions.size() / 3);

@@ -95,7 +95,10 @@ std::string viewer_json(const ViewerData& d) {
                     ",\"colour_label\":" + json_string(d.colour_label) + ",\"overlay\":" +
                     (d.overlay ? "true" : "false") + ",\"vertices\":" + std::to_string(d.vertices) +
                     ",\"triangles\":\"" + base64_uint32(d.triangles.data(), d.triangles.size()) + "\",\"frames\":[";
-  for (size_t i = 0; i < d.frames.size(); ++i) out += (i ? "," : "") + std::to_string(d.frames[i]);
+  for (size_t i = 0; i < d.frames.size(); ++i) {
+    if (i) out += ',';
+    out += std::to_string(d.frames[i]);
+  }
   out += "],\"times\":[";
   for (size_t i = 0; i < d.times.size(); ++i) {
     if (i) out += ',';
@@ -115,7 +118,10 @@ std::string viewer_json(const ViewerData& d) {
            base64_floats(v.rest.data(), v.rest.size()) + "\",\"uv\":\"" + base64_floats(v.uv.data(), v.uv.size()) +
            "\",\"rows_per_frame\":" + std::to_string(v.rows_per_frame) +
            ",\"absolute\":" + (v.absolute ? "true" : "false") + ",\"frames\":[";
-    for (size_t i = 0; i < v.texture_frames.size(); ++i) out += (i ? "," : "") + std::to_string(v.texture_frames[i]);
+    for (size_t i = 0; i < v.texture_frames.size(); ++i) {
+      if (i) out += ',';
+      out += std::to_string(v.texture_frames[i]);
+    }
     out += "]}";
   }
   if (!d.rig_glb.empty())
