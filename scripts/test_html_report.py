@@ -199,6 +199,8 @@ def main():
         report = os.path.join(a.work, "obj", "again.html")
         run(a.cli, "report", os.path.join(a.work, "obj"), "-o", report, "--input", elbow, "-q")
         check_bake_page(browser, report, os.path.join(a.work, "obj", "volume.csv"), "volskin report page")
+        glb = bake(a.cli, elbow, os.path.join(a.work, "glb"), "--format", "glb")
+        check_bake_page(browser, glb, os.path.join(a.work, "glb", "volume.csv"), "bake page (glb frames)")
         check_vat_and_rig(a.cli, browser, elbow, a.work)
         check_diff_page(a.cli, browser, elbow, a.work)
     finally:
