@@ -8,4 +8,4 @@ cd "$root/build-asan"
 # The glTF-Validator installed for the main build (scripts/install_validator.sh) serves here too.
 VOLSKIN_VALIDATOR_DIR="${VOLSKIN_VALIDATOR_DIR:-$root/build/tools/validator}" \
 ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
-  ctest --output-on-failure -j"$(nproc)"
+  ctest --output-on-failure -j"$(nproc)" -LE external  # Blender, Chromium and Python run uninstrumented programs
