@@ -814,6 +814,20 @@ def draw_sections(ax, lax, meshes, ref_index, ref, ids, point, nrm, cam, rest, w
 # Drift plots
 
 
+def is_corrected(rep):
+    """False for a bake that moved nothing (--correction none): its corrected
+    drift is its skinned drift and no vertex moved, so it is no "corrected" curve."""
+    same = np.allclose(rep["corrected_drift"], rep["skinned_drift"], rtol=0, atol=0, equal_nan=True)
+    moved = "max_displacement" in rep and bool(np.any(np.nan_to_num(rep["max_displacement"]) != 0))
+    return moved or not same
+
+
+def drift_label(label, rep):
+    """The legend entry of a bake's written drift: "volskin: corrected", or
+    "plain LBS (uncorrected)" for a bake that corrected nothing."""
+    return f"{label}: corrected" if is_corrected(rep) else f"{label} (uncorrected)"
+
+
 def cmd_drift(args):
     series = [(label, read_csv(path), path) for label, path in map(parse_pair, args.reports)]
     for label, rep, path in series:
@@ -840,8 +854,9 @@ def cmd_drift(args):
             groups.append(([label], rep))
     ax = axes[0]
     for label, rep, _ in series:
-        ax.plot(rep[xkey], 100 * rep["corrected_drift"], color=colours[label], ls="-", lw=1.5,
-                label=f"{label}: corrected")
+        if is_corrected(rep):  # an uncorrected bake is its skinned (dashed) curve
+            ax.plot(rep[xkey], 100 * rep["corrected_drift"], color=colours[label], ls="-", lw=1.5,
+                    label=drift_label(label, rep))
     for labels, rep in groups:
         colour = "k" if len(groups) == 1 else colours[labels[0]]
         ax.plot(rep[xkey], 100 * rep["skinned_drift"], color=colour, ls="--", lw=1.1, zorder=3,
@@ -863,7 +878,8 @@ def cmd_drift(args):
             ok = np.isfinite(y)
             small = ok & (y < floor)
             below |= bool(small.any())
-            ax.semilogy(x[ok], np.maximum(y[ok], floor), color=colours[label], lw=1.3, label=f"{label}")
+            ax.semilogy(x[ok], np.maximum(y[ok], floor), color=colours[label], lw=1.3,
+                        label=label if is_corrected(rep) else drift_label(label, rep))
             if "exact_drift" in rep:
                 ye = np.abs(rep["exact_drift"])
                 oke = np.isfinite(ye)

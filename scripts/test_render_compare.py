@@ -204,6 +204,15 @@ class PictureTest(unittest.TestCase):
                                   f"fixed={os.path.join(self.dirs['fixed'], 'volume.csv')}"]), 0)
         self.assertEqual(png_size(out), (500, 200))
 
+    def test_an_uncorrected_bake_is_not_called_corrected(self):
+        # The demo's plain LBS bake (--correction none): corrected drift = skinned, nothing moved.
+        plain = {"skinned_drift": np.array([0, -0.02]), "corrected_drift": np.array([0, -0.02]),
+                 "max_displacement": np.array([0.0, 0.0])}
+        fixed = {"skinned_drift": np.array([0, -0.02]), "corrected_drift": np.array([0, 1e-16]),
+                 "max_displacement": np.array([0.0, 0.01])}
+        self.assertEqual(rc.drift_label("plain LBS", plain), "plain LBS (uncorrected)")
+        self.assertEqual(rc.drift_label("volskin", fixed), "volskin: corrected")
+
     def test_different_meshes_are_refused(self):
         other = os.path.join(self.tmp.name, "other")
         os.makedirs(other)
