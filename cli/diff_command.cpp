@@ -21,8 +21,10 @@ void print_diff(const volskin::DiffResult& r, const volskin::DiffOptions& opt) {
   for (const auto& d : r.differences) std::printf("differs: %s\n", d.c_str());
   if (!r.frames.empty()) {
     const volskin::FrameDiff& w = r.frames[r.worst_frame];
-    std::printf("%zu frames compared (A: %s; B: %s); worst frame %zu: ", r.frames.size(), r.a_kind.c_str(),
-                r.b_kind.c_str(), w.frame);
+    std::printf("%zu frame%s compared (A: %s; B: %s), paired %s; worst frame %zu", r.frames.size(),
+                r.frames.size() == 1 ? "" : "s", r.a_kind.c_str(), r.b_kind.c_str(), r.pairing.c_str(), w.frame);
+    if (w.frame_b != w.frame) std::printf(" (B's frame %zu, at %.6g s)", w.frame_b, w.time);
+    std::printf(": ");
     if (!r.positions_compared) std::printf("positions not compared (%s)", r.not_compared.c_str());
     else if (!w.problem.empty()) std::printf("%s", w.problem.c_str());
     else std::printf("max distance %.3g (allowed %.3g), rms %.3g", w.max_distance, w.allowed_distance, w.rms_distance);

@@ -207,10 +207,14 @@ TEST_CASE("diff: one line per kind of difference, positions not compared said so
   CHECK(diff(a, b, &out) == 1);
   size_t lines = out.rfind("differs: ", 0) == 0;
   for (size_t at = out.find("\ndiffers: "); at != std::string::npos; at = out.find("\ndiffers: ", at + 1)) ++lines;
-  CHECK(lines == 4);  // frame count, frames 21-30 only in A, positions, volumes
-  CHECK(out.find("frames 21-30 only in A") != std::string::npos);
-  CHECK(out.find("positions differ beyond tolerance in frames 1-20") != std::string::npos);
-  CHECK(out.find("volumes differ beyond tolerance in frames 1-20") != std::string::npos);
+  // Paired by time (both record times): frame count, frame times, A's and B's
+  // frames at times the other lacks, positions, volumes.
+  CHECK(lines == 6);
+  CHECK(out.find("frame times differ: A every 0.0333 s (30 fps), B every 0.05 s (20 fps); compared at the 11 common "
+                 "times") != std::string::npos);
+  CHECK(out.find("frames 1-2, 4-5, 7-8") != std::string::npos);
+  CHECK(out.find("positions differ beyond tolerance in frames 3, 6, 9") != std::string::npos);
+  CHECK(out.find("volumes differ beyond tolerance in frames 3, 6, 9") != std::string::npos);
   CHECK(out.find("extent") != std::string::npos);
   // Reports alone: no positions, and no "nan" printed for them.
   CHECK(diff(a + "/volume.csv", a + "/volume.csv", &out) == 0);

@@ -24,7 +24,9 @@ struct DiffOptions {
 void validate(const DiffOptions& options);
 
 struct FrameDiff {
-  size_t frame = 0;
+  size_t frame = 0;                               // A's frame index
+  size_t frame_b = 0;                             // B's frame paired with it (the same index when paired by index)
+  double time = NAN;                              // A's frame time, when both sides record times
   double max_distance = NAN, rms_distance = NAN;  // NaN when no positions were compared
   double extent = NAN;                            // bounding-box diagonal of A's frame
   double allowed_distance = NAN;                  // the position tolerance for this frame
@@ -47,9 +49,15 @@ struct DiffResult {
   bool volumes_compared = false;         // some frame has a volume on both sides
   std::string not_compared;              // why positions were not compared, when they were not
   double max_extent = NAN;               // largest extent of A's compared frames
+  // Frames are paired by time when both sides record frame times (their
+  // reports: a bake folder's volume.csv, or a report): after an fps change
+  // only the frames at common times are compared. Otherwise by index.
+  bool paired_by_time = false;
+  std::string pairing;                   // how, for the summary: "by time, as both sides record frame times", "by index, as B records no frame times"
 };
 
-/// Compares `a` and `b`. Throws InputError when either is missing, unreadable,
+/// Compares `a` and `b`, frame by frame (paired by time or by index, see
+/// DiffResult::paired_by_time). Throws InputError when either is missing, unreadable,
 /// malformed (an OBJ that does not parse, a non-finite number, a report whose
 /// rows do not match its folder's frames) or when they hold nothing to
 /// compare (exit code 2 in the CLI); OptionError for bad options.

@@ -128,25 +128,77 @@ struct Comparison {
     return ks;
   }
 
-  // The frame indices both sides have; the others are differences.
-  std::vector<size_t> pair_frames() {
-    const std::vector<size_t> ka = frames_of(a), kb = frames_of(b);
-    std::vector<size_t> both, only_a, only_b;
-    std::set_intersection(ka.begin(), ka.end(), kb.begin(), kb.end(), std::back_inserter(both));
-    std::set_difference(ka.begin(), ka.end(), kb.begin(), kb.end(), std::back_inserter(only_a));
-    std::set_difference(kb.begin(), kb.end(), ka.begin(), ka.end(), std::back_inserter(only_b));
-    if (ka.size() != kb.size())
-      result.differences.push_back("frame count differs: " + std::to_string(ka.size()) + " vs " + std::to_string(kb.size()));
-    if (!only_a.empty()) result.differences.push_back(frame_list(only_a) + " only in A (" + a.path + ")");
-    if (!only_b.empty()) result.differences.push_back(frame_list(only_b) + " only in B (" + b.path + ")");
+  // Both sides record a time for every frame: their reports.
+  bool times_known(const std::vector<size_t>& ka, const std::vector<size_t>& kb) const {
+    if (!a.has_report || !b.has_report) return false;
+    for (const auto& [s, ks] : {std::pair{&a, &ka}, std::pair{&b, &kb}})
+      for (size_t k : *ks)
+        if (!row_for(*s, k) || !std::isfinite(row_for(*s, k)->time)) return false;
+    return true;
+  }
+
+  // Pairs (A's frame, B's frame) at equal times, increasing; the others in only_a / only_b.
+  std::vector<std::pair<size_t, size_t>> pair_by_time(const std::vector<size_t>& ka, const std::vector<size_t>& kb,
+                                                      std::vector<size_t>& only_a, std::vector<size_t>& only_b) const {
+    constexpr double kSameTime = 1e-6;  // seconds: frame steps are at least 1e-4 s (fps <= 10000)
+    std::vector<std::pair<size_t, size_t>> both;
+    size_t i = 0, j = 0;
+    while (i < ka.size() || j < kb.size()) {
+      const double ta = i < ka.size() ? row_for(a, ka[i])->time : INFINITY;
+      const double tb = j < kb.size() ? row_for(b, kb[j])->time : INFINITY;
+      if (std::abs(ta - tb) <= kSameTime) both.push_back({ka[i++], kb[j++]});
+      else if (ta < tb) only_a.push_back(ka[i++]);
+      else only_b.push_back(kb[j++]);
+    }
     return both;
   }
 
-  FrameDiff compare(size_t k) const {
+  // The frame step of a side, for the message: the median interval of its frames' times.
+  double step_of(const Side& s, const std::vector<size_t>& ks) const {
+    std::vector<double> dt;
+    for (size_t i = 1; i < ks.size(); ++i) dt.push_back(row_for(s, ks[i])->time - row_for(s, ks[i - 1])->time);
+    if (dt.empty()) return NAN;
+    std::nth_element(dt.begin(), dt.begin() + long(dt.size() / 2), dt.end());
+    return dt[dt.size() / 2];
+  }
+
+  // The frames both sides have (by time when both record times, else by
+  // index); the others are differences.
+  std::vector<std::pair<size_t, size_t>> pair_frames() {
+    const std::vector<size_t> ka = frames_of(a), kb = frames_of(b);
+    std::vector<size_t> only_a, only_b;
+    std::vector<std::pair<size_t, size_t>> both;
+    result.paired_by_time = times_known(ka, kb);
+    if (result.paired_by_time) {
+      both = pair_by_time(ka, kb, only_a, only_b);
+      result.pairing = "by time, as both sides record frame times";
+    } else {
+      std::vector<size_t> common;
+      std::set_intersection(ka.begin(), ka.end(), kb.begin(), kb.end(), std::back_inserter(common));
+      std::set_difference(ka.begin(), ka.end(), kb.begin(), kb.end(), std::back_inserter(only_a));
+      std::set_difference(kb.begin(), kb.end(), ka.begin(), ka.end(), std::back_inserter(only_b));
+      for (size_t k : common) both.push_back({k, k});
+      result.pairing = std::string("by index, as ") + (a.has_report ? "B" : "A") + " records no frame times";
+    }
+    if (ka.size() != kb.size())
+      result.differences.push_back("frame count differs: " + std::to_string(ka.size()) + " vs " + std::to_string(kb.size()));
+    const double sa = result.paired_by_time ? step_of(a, ka) : NAN, sb = result.paired_by_time ? step_of(b, kb) : NAN;
+    if (std::abs(sa - sb) > 1e-6)
+      result.differences.push_back("frame times differ: A every " + g3(sa) + " s (" + g3(1 / sa) + " fps), B every " +
+                                   g3(sb) + " s (" + g3(1 / sb) + " fps); compared at the " +
+                                   std::to_string(both.size()) + " common times");
+    const char* at = result.paired_by_time ? ", at times the other has not" : "";
+    if (!only_a.empty()) result.differences.push_back(frame_list(only_a) + " only in A (" + a.path + ")" + at);
+    if (!only_b.empty()) result.differences.push_back(frame_list(only_b) + " only in B (" + b.path + ")" + at);
+    return both;
+  }
+
+  FrameDiff compare(size_t k, size_t kb) const {
     FrameDiff d;
-    d.frame = k;
+    d.frame = k, d.frame_b = kb;
+    if (result.paired_by_time) d.time = row_for(a, k)->time;
     if (geometry) {
-      const ObjMesh ma = a.geometry->read(k), mb = b.geometry->read(k);
+      const ObjMesh ma = a.geometry->read(k), mb = b.geometry->read(kb);
       compare_geometry(ma, mb, d);
       d.extent = extent_of(ma.positions);
       d.allowed_distance = std::max(opt.tolerance_position, opt.tolerance_position_relative * d.extent);
@@ -156,7 +208,7 @@ struct Comparison {
       }
     }
     const FrameRow* ra = reports ? row_for(a, k) : nullptr;
-    const FrameRow* rb = reports ? row_for(b, k) : nullptr;
+    const FrameRow* rb = reports ? row_for(b, kb) : nullptr;
     if (ra && rb) {
       d.volume_a = row_volume(*ra), d.volume_b = row_volume(*rb);
       d.drift_a = row_drift(*ra), d.drift_b = row_drift(*rb);
@@ -197,8 +249,8 @@ DiffResult diff_bakes(const std::string& a_path, const std::string& b_path, cons
     for (const std::string& p : s->problems) result.differences.push_back(p);
   Classes classes;
   double worst_distance = -1, worst_volume = -1;
-  for (size_t k : cmp.pair_frames()) {
-    const FrameDiff d = cmp.compare(k);
+  for (const auto& [k, kb] : cmp.pair_frames()) {
+    const FrameDiff d = cmp.compare(k, kb);
     classes.add(d, opt, cmp.geometry);
     result.volumes_compared |= !std::isnan(d.volume_difference);
     if (!std::isnan(d.extent)) result.max_extent = std::isnan(result.max_extent) ? d.extent : std::max(result.max_extent, d.extent);
