@@ -107,9 +107,11 @@ static void add_limit_options(CLI::App* bake, volskin::BakeOptions& o) {
   bake->add_option("--max-frames", o.max_frames, "Refuse to sample more frames than this (default 30000: 16'40\" at 30 fps)");
   bake->add_option("--max-vertex-frames", o.max_vertex_frames,
                    "Refuse more vertices x frames than this (default 4294967296 = 2^32)");
-  bake->add_option("--max-output-bytes", o.max_output_bytes,
-                   "Refuse a bake whose files would take more bytes than this, as estimated first (default 2^40 = 1 TiB; "
-                   "they must also fit the free space)");
+  bake->add_option("--max-output-size", o.max_output_bytes,
+                   "Refuse a bake whose files would take more than this, as estimated first: bytes, or with a suffix "
+                   "K, M, G, T (powers of 1024), e.g. 200G (default 16G; they must also fit the free space)")
+      ->transform(CLI::AsSizeValue(false));
+  bake->add_option("--max-output-bytes", o.max_output_bytes, "The same as --max-output-size");
   bake->add_option("--max-vertices", o.max_vertices,
                    "Refuse to skin more vertices than this in all, checked from the file's counts before loading them "
                    "(a mesh shared by several skinned nodes counts once per node; default 16777216 = 2^24)");
@@ -219,6 +221,9 @@ void add_options(CLI::App* bake, BakeArgs& a) {
                  "per frame");
   bake->add_flag("--strict", o.strict, "Fail when a component is open instead of leaving it uncorrected");
   bake->add_flag("--force", o.force, "Write into a non-empty output folder, replacing earlier frames");
+  bake->add_flag("--dry-run", o.dry_run,
+                 "Print the frames, the parts corrected, the estimated bytes and time, and write nothing (no folder "
+                 "is made); the limits are checked as for a bake");
   bake->add_flag("-q,--quiet", a.verbosity.quiet, "No progress or summary (-qq: no warnings either)");
   bake->add_flag("--quiet-warnings", a.verbosity.quiet_warnings, "No warnings");
   bake->add_option("--check", a.check_golden,
@@ -246,7 +251,7 @@ std::vector<Job> plan_clips(const volskin::Character& ch, const std::string& ani
   std::set<std::string> used;
   for (size_t i = 0; i < ch.clips.size(); ++i)
     jobs.push_back({clip_spec(ch, i), folder_name(ch.clips[i].name, "animation_" + std::to_string(i), used),
-                    input_label + "'" + ch.clips[i].name + "': "});
+                    input_label + "'" + volskin::clip_label(ch, i) + "': "});
   return jobs;
 }
 
@@ -260,10 +265,15 @@ std::string under(const std::string& root, const std::string& a, const std::stri
 int bake_job(const volskin::Character& ch, const BakeArgs& a, volskin::BakeOptions o, const std::string& golden,
              const std::string& label) {
   const Verbosity& v = a.verbosity;
+  if (o.dry_run) {
+    print_dry_run(o, volskin::estimate_bake(ch, o), v, label);
+    return 0;
+  }
   Progress progress(v.progress() && ::isatty(STDERR_FILENO), label);
-  o.on_start = [&v](const volskin::BakeSummary& s) {
+  o.on_start = [&](const volskin::BakeSummary& s) {
     g_bake_writing = true;
     print_start(s, v);
+    print_estimate(o, s, v, label);
   };
   // g_bake_writing stays set: a signal after the report is written must not
   // turn a finished bake into exit 130 (the next input's load then defers it).
@@ -317,6 +327,8 @@ void check_plan(const BakeArgs& a) {
 }
 
 int run_bake(BakeArgs& a, const std::atomic<bool>& cancel) {
+  if (a.task != SIZE_MAX && a.options.dry_run)
+    throw volskin::OptionError("dry_run", "estimates a bake: not with --task (a task bakes its chunk)");
   if (a.task != SIZE_MAX) return run_task(a, cancel);
   if (a.skip_existing) throw volskin::OptionError("skip_existing", "goes with --task I MANIFEST");
   to_options(a);
@@ -372,7 +384,8 @@ std::string flag_for_option(const std::string& option) {
       {"vat.max_width", "--vat-max-width"},
       {"max_frames", "--max-frames"},
       {"max_vertex_frames", "--max-vertex-frames"},
-      {"max_output_bytes", "--max-output-bytes"},
+      {"max_output_bytes", "--max-output-size"},
+      {"dry_run", "--dry-run"},
       {"max_instancing", "--max-instancing"},
       {"max_vertices", "--max-vertices"},
   };

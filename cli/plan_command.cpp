@@ -45,9 +45,11 @@ int run_plan(PlanArgs& a, const CLI::App& plan) {
   to_options(a.bake);
   if (!a.bake.check_golden.empty())
     throw volskin::OptionError("check", "a plan checks nothing: diff the merged folders against the golden");
+  if (a.bake.options.dry_run)
+    throw volskin::OptionError("dry_run", "a plan writes only its manifest: bake --dry-run estimates a bake");
   const volskin::FarmPlan p = volskin::plan_farm(a.bake.inputs, a.bake.options, a.chunk, task_args(plan));
   volskin::write_manifest(p, a.bake.options.force);
-  std::printf("%zu tasks in %s\n", p.tasks.size(), p.manifest.c_str());
+  if (a.bake.verbosity.summary()) std::printf("%s in %s\n", count_of(p.tasks.size(), "task").c_str(), p.manifest.c_str());
   return 0;
 }
 
@@ -55,7 +57,7 @@ int run_plan(PlanArgs& a, const CLI::App& plan) {
 // refuses: never in a header's bake_args.
 const std::set<std::string> kNotInBakeArgs = {"--output", "-o", "--frames", "--start", "--end", "--animation", "--force",
                                               "--check", "--report", "--report-components", "--task", "--skip-existing",
-                                              "--help", "-h"};
+                                              "--dry-run", "--help", "-h"};
 
 void check_bake_args(const volskin::FarmPlan& plan) {
   for (const std::string& a : plan.bake_args) {
@@ -106,9 +108,10 @@ int bake_one_task(const BakeArgs& a, const std::atomic<bool>& cancel) {
   if (cancel) throw volskin::Interrupted("interrupted");
   const Verbosity& v = a.verbosity;
   Progress progress(v.progress() && ::isatty(STDERR_FILENO), label);
-  o.on_start = [&v](const volskin::BakeSummary& s) {
+  o.on_start = [&](const volskin::BakeSummary& s) {
     g_bake_writing = true;
     print_start(s, v);
+    print_estimate(o, s, v, label);
   };
   const volskin::BakeSummary s = volskin::bake_task(ch, o, t, [&](size_t done, size_t total) { progress(done, total); });
   print_end(o, s, v, label);

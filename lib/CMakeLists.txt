@@ -74,6 +74,7 @@ add_library(volskin STATIC
   volskin/output/vat_writer.cpp
 
   volskin/bake/bake.cpp
+  volskin/bake/bake_estimate.cpp
   volskin/bake/memory_bake.cpp
   volskin/bake/work_limits.cpp
   volskin/bake/bake_warnings.cpp

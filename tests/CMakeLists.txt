@@ -35,6 +35,7 @@ add_executable(volskin_tests
   bake/farm_test.cpp
   bake/frame_selection_test.cpp
   bake/hardening_test.cpp
+  bake/estimate_test.cpp
   cli/cli_test.cpp
   cli/cli_gltf_test.cpp
   cli/cli_everyday_test.cpp
@@ -43,6 +44,7 @@ add_executable(volskin_tests
   cli/cli_farm_test.cpp
   cli/cli_farm_files_test.cpp
   cli/cli_outputs_test.cpp
+  cli/cli_messages_test.cpp
 )
 # White-box tests: the library's private headers and dependencies too.
 target_include_directories(volskin_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/lib/volskin)

@@ -55,7 +55,7 @@ TEST_CASE("warnings are grouped: one line per kind with a count and the largest 
   CHECK(count_with(s.warnings, "open") == 1);
   CHECK(count_with(s.warnings, "4 open parts left uncorrected") == 1);
   CHECK(count_with(s.warnings, "part 8") == 1);  // the largest open box
-  CHECK(count_with(s.warnings, "try --close-holes") == 1);
+  CHECK(count_with(s.warnings, "--close-holes (the default) closes them all") == 1);
   CHECK(count_with(s.warnings, "5 parts rigidly bound to one joint: plain skinning keeps their volume") == 1);
   CHECK(count_with(s.warnings, "gamma = 0") == 0);  // said once, as "rigidly bound"
   // Every closed part is rigid: nothing to correct, said before the frames.
@@ -68,7 +68,43 @@ TEST_CASE("warnings are grouped: one line per kind with a count and the largest 
   opt.force = true;
   const BakeSummary capped = bake(ch, opt);
   CHECK(count_with(capped.warnings, "4 parts: holes capped with 8 virtual triangles") == 1);
-  CHECK(count_with(capped.warnings, "try --close-holes") == 0);
+  CHECK(count_with(capped.warnings, "--close-holes") == 1);  // the capped note, no advice
+  CHECK(count_with(capped.warnings, "closes") == 0);
+}
+
+TEST_CASE("hole-closing advice only where capping closes parts, with the count it closes") {
+  // Two boxes missing a face (capping closes them) and a flat strip of 4 quads,
+  // as SimpleSkin's (capped on both sides it becomes non-manifold: it cannot).
+  std::vector<double> p;
+  std::vector<uint32_t> t;
+  for (int i = 0; i < 2; ++i) {
+    std::vector<double> bp;
+    std::vector<uint32_t> bt;
+    test::box(3.0 * i, 0, 0, 3.0 * i + 1, 1, 1, bp, bt);
+    bt.resize(bt.size() - 6);
+    for (uint32_t& v : bt) v += uint32_t(p.size() / 3);
+    p.insert(p.end(), bp.begin(), bp.end());
+    t.insert(t.end(), bt.begin(), bt.end());
+  }
+  const uint32_t s0 = uint32_t(p.size() / 3);
+  std::vector<uint32_t> strip;
+  for (uint32_t i = 0; i < 5; ++i) p.insert(p.end(), {9.0 + i, 0, 0, 9.0 + i, 1, 0});
+  for (uint32_t i = 0; i < 4; ++i) strip.insert(strip.end(), {2 * i, 2 * i + 2, 2 * i + 3, 2 * i, 2 * i + 3, 2 * i + 1});
+  for (uint32_t v : strip) t.push_back(s0 + v);
+  Character ch = test::rigid_character(p, t);
+  test::add_joint_clip(ch, ChannelPath::Scale, {0, 1}, {1, 1, 1, 1.5, 1.5, 1.5});
+  BakeOptions opt = report_only("warn_holes_count");
+  const BakeSummary s = bake(ch, opt);
+  CHECK(count_with(s.warnings, "3 open parts") == 1);
+  CHECK(count_with(s.warnings, "--close-holes (the default) closes 2 of them") == 1);
+  // The sheet alone: nothing to advise.
+  std::vector<double> sp(p.end() - 30, p.end());
+  Character sheet = test::rigid_character(sp, strip);
+  test::add_joint_clip(sheet, ChannelPath::Scale, {0, 1}, {1, 1, 1, 1.5, 1.5, 1.5});
+  opt.force = true;
+  const BakeSummary flat = bake(sheet, opt);
+  CHECK(count_with(flat.warnings, "open component") == 1);
+  CHECK(count_with(flat.warnings, "--close-holes") == 0);
 }
 
 TEST_CASE("a part rigidly bound to one joint needs correcting where the target does not scale with the joint") {

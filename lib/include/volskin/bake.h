@@ -21,6 +21,17 @@
 namespace volskin {
 
 struct BakeSummary;
+
+/// What a bake will cost, estimated before anything is written (and printed
+/// with the warnings): the sink's bytes, and the wall-clock time from a few
+/// frames evaluated first (bake/bake_estimate.h).
+struct BakeEstimate {
+  uint64_t bytes = 0;         // the files the format writes, the report excluded (FrameSink::estimated_bytes)
+  double seconds = 0;         // the whole bake, wall clock, the set-up so far included
+  double frame_seconds = 0;   // one frame's evaluation on one thread, as measured
+  size_t sampled_frames = 0;  // frames evaluated to measure it
+};
+
 /// How the exact volume of the written frames (the report's exact_volume) is
 /// computed and checked.
 enum class ExactCheck {
@@ -76,6 +87,10 @@ struct BakeOptions {
   // summary so far (clip, frames, the rest-time warnings, the verdict): lets a
   // front end print them before a long bake starts.
   std::function<void(const BakeSummary&)> on_start;
+  // Set up, check the limits and estimate the cost, then return the summary
+  // so far (frames, parts, warnings, estimate; no rows) before anything is
+  // written: no folder is made, no report, on_start is not called.
+  bool dry_run = false;
   // Work limits, checked before the output folder is touched (LimitError).
   // Beyond a real character -- a 1M-vertex, 1,000-frame bake is 1e9
   // vertex-frames and ~200 GB of OBJ -- they stop a small file from asking for
@@ -83,7 +98,10 @@ struct BakeOptions {
   // the free space of its filesystem (OutputError).
   size_t max_frames = 30000;                       // frames sampled: 16'40" at 30 fps (at most 1e9)
   uint64_t max_vertex_frames = uint64_t(1) << 32;  // vertices x frames
-  uint64_t max_output_bytes = uint64_t(1) << 40;   // the sink's estimate of the bytes it writes (1 TiB)
+  // The sink's estimate of the bytes it writes: 16 GiB, well above a real
+  // character's bake at the defaults (README, "Work limits"), below a mistaken
+  // --fps 200 of a long clip.
+  uint64_t max_output_bytes = uint64_t(16) << 30;
   // Vertices skinned in all (LoadLimits::max_vertices: checked from the
   // file's counts when it is loaded, and again here): a mesh shared by several
   // skinned nodes is skinned (and written, and measured) once per node.
@@ -99,13 +117,14 @@ struct BakeOptions {
 void validate(const BakeOptions& options);
 
 struct BakeSummary {
-  std::string clip_name;           // empty when the file has no animation (bind pose)
+  std::string clip_name;           // clip_label (pose.h): "animation_i" when unnamed; empty when the file has no animation (bind pose)
   size_t frames = 0;               // frames baked
   size_t first_frame = 0;          // grid index of the first frame baked
   size_t measured_frames = 0;      // frames with a defined drift (0: no closed part; the max_abs_* are then 0 but mean nothing)
   double max_abs_skinned_drift = 0;  // over frames, of skinned_drift
   double max_abs_drift = 0;        // over frames, of corrected_drift
   double max_abs_exact_drift = 0;  // over frames, of exact_drift (exact check on)
+  double max_abs_lbs_drift = NAN;  // base other than LBS: over frames, of plain LBS's drift (FrameRow::lbs_drift)
   bool drift_defined = false;      // some frame has a drift (a closed part with a target): else the maxima mean nothing
   double seconds = 0;
   size_t parts = 0, closed_parts = 0;  // the character's parts, and those closed (corrected unless the correction is none)
@@ -126,7 +145,13 @@ struct BakeSummary {
   // Set before the first frame when the correction has nothing to do (every
   // closed part rigidly bound to one joint, or no closed part at all).
   std::string verdict;
+  BakeEstimate estimate;           // set before the first frame (what on_start sees)
 };
+
+/// bake() with options.dry_run: what the bake of `options` would write and
+/// take, and its warnings, with nothing written. Throws as bake() (a work or
+/// output-size limit is refused alike).
+BakeSummary estimate_bake(const Character& ch, BakeOptions options);
 
 /// Called after each finished frame with (frames done, frames in all); from
 /// worker threads, one call at a time.

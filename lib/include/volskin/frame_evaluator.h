@@ -98,6 +98,7 @@ private:
   std::vector<double> deltas_;
   std::vector<uint32_t> delta_vertices_;  // vertices whose delta is non-zero this frame
   size_t damped_ = 0;
+  double lbs_volume_ = NAN;  // a base other than LBS: the closed parts' volume under plain LBS
 };
 
 }  // namespace volskin

@@ -23,10 +23,15 @@ struct Pose {
 /// Buffers sized for `ch`, holding its rest pose.
 Pose make_pose(const Character& ch);
 
-/// The clip named `spec`, or numbered `spec` when no clip has that name; the
-/// first clip when `spec` is empty; nullptr when the file has no animation and
-/// `spec` is empty. Throws InputError listing the clips when `spec` matches none.
+/// The clip named `spec`, or numbered `spec` when no clip has that name (an
+/// unnamed clip i also as its label, "animation_i"); the first clip when `spec`
+/// is empty; nullptr when the file has no animation and `spec` is empty.
+/// Throws InputError listing the clips when `spec` matches none.
 const Clip* find_clip(const Character& ch, const std::string& spec);
+
+/// How messages name clip i: its name, or for an unnamed clip "animation_i",
+/// as `bake --animation all` names its folder.
+std::string clip_label(const Character& ch, size_t i);
 
 /// Frame times for a clip: k = 0..K, K = round((end - start) * fps),
 /// t_k = min(start + k / fps, end). A single frame at `start` when end == start.

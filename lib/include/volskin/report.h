@@ -37,6 +37,7 @@ struct FrameRow {
   double corrected_volume = 0;
   double skinned_drift = NAN;
   double corrected_drift = NAN;
+  double lbs_drift = NAN;  // a base other than LBS: plain LBS's drift of the frame (not in volume.csv)
   double exact_volume = NAN;
   double exact_drift = NAN;
   double max_displacement = 0;

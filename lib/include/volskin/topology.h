@@ -75,6 +75,10 @@ struct TopologyOptions {
 /// measures their rest volumes and areas.
 Topology build_topology(const MeshArrays& mesh, const TopologyOptions& options = {});
 
+/// Open parts of `topo` (built without close_holes) that close_holes would
+/// close: what `--close-holes` is worth advising for.
+size_t closable_parts(const Topology& topo);
+
 /// The same for a character: each skinned mesh node welded on its own, parts
 /// labelled by node, mesh, primitive and part number, input normals kept.
 Topology build_topology(const Character& ch, const TopologyOptions& options = {});

@@ -9,6 +9,7 @@
 #include <stdexcept>
 #include <thread>
 
+#include "bake/bake_estimate.h"
 #include "bake/bake_warnings.h"
 #include "bake/frame_pool.h"
 #include "bake/frame_selection.h"
@@ -207,6 +208,7 @@ void summarise(const std::vector<FrameRow>& rows, BakeSummary& s) {
     if (!std::isnan(r.skinned_drift)) s.max_abs_skinned_drift = std::max(s.max_abs_skinned_drift, std::abs(r.skinned_drift));
     if (!std::isnan(r.corrected_drift)) s.max_abs_drift = std::max(s.max_abs_drift, std::abs(r.corrected_drift));
     if (!std::isnan(r.exact_drift)) s.max_abs_exact_drift = std::max(s.max_abs_exact_drift, std::abs(r.exact_drift));
+    if (!std::isnan(r.lbs_drift)) s.max_abs_lbs_drift = std::max(std::isnan(s.max_abs_lbs_drift) ? 0 : s.max_abs_lbs_drift, std::abs(r.lbs_drift));
   }
 }
 
@@ -320,7 +322,7 @@ BakeSummary bake(const Character& ch, const BakeOptions& opt, const ProgressFn& 
 
   BakeSummary summary;
   const Clip* clip = find_clip(ch, opt.animation);
-  summary.clip_name = clip ? clip->name : "";
+  summary.clip_name = clip ? clip_label(ch, size_t(clip - ch.clips.data())) : "";
   // The clip's grid (refused beyond max_frames before it is allocated), then
   // the frames selected from it.
   const std::vector<double> grid = sample_times(ch, clip, opt);
@@ -361,10 +363,13 @@ BakeSummary bake(const Character& ch, const BakeOptions& opt, const ProgressFn& 
   if (sink->needs().quantized_positions) eo.quantize = [&sink](double* p) { sink->quantize(p); };
   eo.bind_deltas = sink->needs().bind_deltas;
   summary.early_warnings = summary.warnings.size();
+  const double so_far = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  summary.estimate = estimate_bake_cost({ch, topo, corrector.get(), eo, clip, times, *sink, opt, so_far});
   check_cancel(opt);
   // Held until the report is written: a second bake into the folder is refused.
   const std::vector<std::string> inputs = input_files(ch);
   check_outputs_not_inputs(ch, opt, inputs);
+  if (opt.dry_run) return summary;
   const std::unique_ptr<OutputDirLock> lock =
       opt.output_dir.empty() ? nullptr : prepare_output_dir(opt.output_dir, opt.force, inputs);
   summary.report_path = opt.in_memory ? ""

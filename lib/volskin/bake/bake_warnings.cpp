@@ -36,17 +36,17 @@ const Component* largest(const std::vector<const Component*>& parts) {
   });
 }
 
-bool nearly_closed(const Component& c) { return c.boundary_edges && !c.nonmanifold_edges && !c.misoriented_edges; }
-
-void open_warning(const std::vector<const Component*>& open, bool correcting, bool close_holes,
+// The advice to cap holes only where capping closes parts (never a flat
+// sheet), with the count it closes.
+void open_warning(const std::vector<const Component*>& open, bool correcting, size_t closable,
                   std::vector<std::string>& out) {
   if (open.empty()) return;
   const char* fate = correcting ? "left uncorrected and not in the volumes" : "not in the volumes";
-  const size_t holes = size_t(std::count_if(open.begin(), open.end(), [](const Component* c) { return nearly_closed(*c); }));
-  const std::string hint = holes && !close_holes ? (open.size() == 1 || holes == open.size()
-                                                       ? std::string("; try --close-holes")
-                                                       : "; " + std::to_string(holes) + " have only holes: try --close-holes")
-                                                 : "";
+  const std::string hint = !closable              ? ""
+                           : open.size() == 1     ? "; --close-holes (the default) closes it"
+                           : closable == open.size() ? "; --close-holes (the default) closes them all"
+                                                     : "; --close-holes (the default) closes " + std::to_string(closable) +
+                                                           " of them";
   if (open.size() == 1) {
     out.push_back("open component " + open[0]->label + ": " + open[0]->open_reason + "; " + fate + hint);
     return;
@@ -97,7 +97,7 @@ void add_topology_warnings(const Character& ch, const Topology& topo, const Warn
   else if (!inside_out.empty())
     out.push_back(std::to_string(inside_out.size()) + " closed parts are inside out (negative volume; largest: " +
                   largest(inside_out)->label + "); their signed volumes are kept");
-  open_warning(open, ctx.correcting, ctx.close_holes, out);
+  open_warning(open, ctx.correcting, ctx.close_holes ? 0 : closable_parts(topo), out);
   if (topo.degenerate_triangles)
     out.push_back(std::to_string(topo.degenerate_triangles) +
                   " degenerate triangles (a repeated vertex after welding) carry no volume");

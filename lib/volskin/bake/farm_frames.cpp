@@ -2,6 +2,7 @@
 // as chunks merged into one folder.
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cctype>
 #include <charconv>
 #include <cstdio>
@@ -109,6 +110,14 @@ void add_run(BakeSummary& all, BakeSummary run) {
   all.max_abs_drift = std::max(all.max_abs_drift, run.max_abs_drift);
   all.max_abs_exact_drift = std::max(all.max_abs_exact_drift, run.max_abs_exact_drift);
   all.drift_defined |= run.drift_defined;
+  if (!std::isnan(run.max_abs_lbs_drift))
+    all.max_abs_lbs_drift = std::isnan(all.max_abs_lbs_drift) ? run.max_abs_lbs_drift
+                                                              : std::max(all.max_abs_lbs_drift, run.max_abs_lbs_drift);
+  all.estimate.bytes += run.estimate.bytes;
+  all.estimate.seconds += run.estimate.seconds;
+  all.estimate.frame_seconds = run.estimate.frame_seconds;
+  all.estimate.sampled_frames += run.estimate.sampled_frames;
+  all.parts = run.parts, all.closed_parts = run.closed_parts, all.closed_vertex_share = run.closed_vertex_share;
   all.exact_seconds += run.exact_seconds;
   all.cgal_check_seconds += run.cgal_check_seconds;
   for (const std::string& w : run.warnings)
@@ -133,9 +142,14 @@ BakeSummary bake_frame_list(const Character& ch, const BakeOptions& options, con
   check_frames_in_grid(ch, clip, options.frames, sample_times(ch, clip, options).size());
   const std::vector<std::string> inputs = input_files(ch);
   check_outputs_not_inputs(ch, options, inputs);
+  BakeSummary all;
+  if (options.dry_run) {  // each run set up and estimated, nothing written
+    for (const FrameRun& run : runs) o.first_frame = run.first, o.last_frame = run.last, add_run(all, bake(ch, o));
+    all.first_frame = runs.front().first;
+    return all;
+  }
   const std::unique_ptr<OutputDirLock> lock = prepare_output_dir(options.output_dir, options.force, inputs);
   const fs::path chunks = fs::path(options.output_dir) / kChunksFolderName;
-  BakeSummary all;
   size_t done = 0;
   try {
     fs::remove_all(chunks);

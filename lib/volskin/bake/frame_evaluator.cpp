@@ -56,7 +56,7 @@ FrameEvaluator::FrameEvaluator(const Character& ch, const Topology& topo, const 
   deltas_.assign(options.bind_deltas ? positions_.size() : 0, 0.0);
   if (!plain_lbs(options.skinner))
     skin_scratch_ = std::make_unique<SkinScratch>(SkinScratch{options.skinner->make_workspace()});
-  if (options.keep_lbs || (options.bind_deltas && !plain_lbs(options.skinner))) lbs_.resize(positions_.size());
+  if (options.keep_lbs || !plain_lbs(options.skinner)) lbs_.resize(positions_.size());
   if (options.keep_base) base_.resize(positions_.size());
 }
 
@@ -109,8 +109,15 @@ void FrameEvaluator::skin() {
   else options_.skinner->skin(pose_, skin_scratch_->ws, positions_.data());
   if (!base_.empty()) std::copy(positions_.begin(), positions_.end(), base_.begin());
   if (lbs_.empty()) return;
-  if (lbs_base) std::copy(positions_.begin(), positions_.end(), lbs_.begin());
-  else skin_positions(ch_, pose_, lbs_.data());
+  if (lbs_base) {
+    std::copy(positions_.begin(), positions_.end(), lbs_.begin());
+    return;
+  }
+  // Plain LBS's volume beside the base's: what a user compares against.
+  skin_positions(ch_, pose_, lbs_.data());
+  gather_welded(topo_, lbs_.data(), welded_.data());
+  lbs_volume_ = 0;
+  for (uint32_t ci : topo_.closed_components) lbs_volume_ += component_volume(topo_, topo_.components[ci], welded_.data());
 }
 
 // The rig plays over glTF's LBS: every vertex's offset of the final shape from
@@ -194,6 +201,7 @@ void FrameEvaluator::fill_row(double time, double max_sq, double sum_sq, FrameRo
   const bool measurable = row.target_volume != 0 && nc > 0;
   row.skinned_drift = measurable ? row.skinned_volume / row.target_volume - 1 : NAN;
   row.corrected_drift = measurable ? row.corrected_volume / row.target_volume - 1 : NAN;
+  row.lbs_drift = measurable && !std::isnan(lbs_volume_) ? lbs_volume_ / row.target_volume - 1 : NAN;
   if (oracle_ || fast_exact_) {
     // The written coordinates are these numbers exactly: shortest round-trip
     // text for OBJ, float32 (rounded above) for glb.

@@ -25,6 +25,14 @@ std::string named(const std::string& kind, int i, const std::string& name) {
   return kind + " " + std::to_string(i) + (name.empty() ? "" : " '" + name + "'");
 }
 
+// "animation 0 'Walk'", or for an unnamed clip "animation 0 animation_0
+// (unnamed)": as bake names its folder and accepts it for --animation.
+std::string clip_text(const std::string& kind, const json& a) {
+  const std::string name = a["name"];
+  if (!name.empty()) return named(kind, a["index"], name);
+  return kind + " " + std::to_string(int(a["index"])) + " " + std::string(a["label"]) + " (unnamed)";
+}
+
 const char* path_name(ChannelPath p) {
   switch (p) {
     case ChannelPath::Translation: return "translation";
@@ -70,7 +78,7 @@ json animations_info(const Character& ch) {
       ++paths[path_name(chn.path)];
       interps.insert(interp_name(chn.interpolation));
     }
-    anims.push_back({{"index", i}, {"name", c.name}, {"start", c.start}, {"end", c.end},
+    anims.push_back({{"index", i}, {"name", c.name}, {"label", clip_label(ch, i)}, {"start", c.start}, {"end", c.end},
                      {"channels", c.channels.size()}, {"paths", paths}, {"interpolations", interps}});
   }
   return anims;
@@ -136,6 +144,7 @@ json gather(const Character& ch, const Topology& topo, bool exact) {
             {"exact", exact},
             {"degenerate_triangles", topo.degenerate_triangles},
             {"extent", extent_info(ch)},
+            {"closable_parts", closable_parts(topo)},
             {"warnings", ch.warnings}};
   return j;
 }
@@ -155,7 +164,7 @@ std::string animation_text(const json& a) {
   std::string ps, is;
   for (const auto& [k, v] : a["paths"].items()) ps += (ps.empty() ? "" : ", ") + std::to_string(int(v)) + " " + k;
   for (const json& k : a["interpolations"]) is += (is.empty() ? "" : ", ") + std::string(k);
-  return "  " + named("animation", a["index"], a["name"]) + ": keys " + num(a["start"]) + " s to " + num(a["end"]) +
+  return "  " + clip_text("animation", a) + ": keys " + num(a["start"]) + " s to " + num(a["end"]) +
          " s, " + std::to_string(int(a["channels"])) + " channels (" + ps + "), " + (is.empty() ? "no keys" : is) + "\n";
 }
 
@@ -192,6 +201,9 @@ std::string text(const json& j) {
     if (int(c["cap_triangles"])) s += "capped with " + std::to_string(int(c["cap_triangles"])) + " virtual triangles, ";
     s += "closed, rest volume " + num(v) + (exact ? " (exact)" : "") + (v < 0 ? " (negative: faces point inward)" : "") + "\n";
   }
+  if (const size_t n = j["closable_parts"]; n)
+    s += std::to_string(n) + " open part" + (n == 1 ? "" : "s") + " close" + (n == 1 ? "s" : "") +
+         " with --close-holes (the default of info and bake)\n";
   if (!j["rest_volume"].is_null())
     s += "rest volume of closed components: " + num(j["rest_volume"]) + (exact ? " (exact)" : "") + "\n";
   if (int(j["degenerate_triangles"])) s += "degenerate triangles after welding: " + std::to_string(int(j["degenerate_triangles"])) + "\n";
@@ -218,12 +230,13 @@ std::string summary(const json& j) {
     }
     char range[64];
     std::snprintf(range, sizeof range, " %.4g-%.4g s", double(a["start"]), double(a["end"]));
-    s += (shown == 1 ? ": " : ", ") + named("", a["index"], a["name"]).substr(1) + range;
+    s += (shown == 1 ? ": " : ", ") + clip_text("", a).substr(1) + range;
   }
   const size_t parts = j["components"].size(), closed = j["closed_components"];
   s += "\ncomponents: " + std::to_string(parts) + " (" + std::to_string(closed) + " closed, " +
        std::to_string(parts - closed) + " open)";
   if (!j["rest_volume"].is_null()) s += ", rest volume " + num(j["rest_volume"]) + (j["exact"] ? " (exact)" : "");
+  if (const size_t n = j["closable_parts"]; n) s += "; --close-holes (the default) closes " + std::to_string(n);
   s += "\n" + extent_text(j["extent"]);
   s += "warnings: " + std::to_string(j["warnings"].size()) +
        (j["warnings"].empty() ? "\n" : " (volskin info without --summary lists them)\n");

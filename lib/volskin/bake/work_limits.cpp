@@ -19,6 +19,15 @@ std::string count_text(double n) {
   return buf;
 }
 
+std::string frames_text(size_t n) { return count_text(double(n)) + (n == 1 ? " frame" : " frames"); }
+
+// "39012345 bytes (37.2 MiB)".
+std::string bytes_text(uint64_t bytes) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, " bytes (%.3g GiB)", double(bytes) / double(uint64_t(1) << 30));
+  return count_text(double(bytes)) + buf;
+}
+
 std::string fps_text(double fps) {
   char buf[32];
   std::snprintf(buf, sizeof buf, "%g", fps);
@@ -45,7 +54,7 @@ void check_work_limits(const Character& ch, const BakeOptions& opt, size_t frame
   const double vertex_frames = double(ch.vertex_count()) * double(frames);
   if (vertex_frames > double(opt.max_vertex_frames))
     throw LimitError(ch.source, "", "max_vertex_frames",
-                     count_text(double(frames)) + " frames of " + count_text(ch.vertex_count()) + " vertices are " +
+                     frames_text(frames) + " of " + count_text(ch.vertex_count()) + " vertices are " +
                          count_text(vertex_frames) + " vertex-frames, more than the limit of " +
                          count_text(double(opt.max_vertex_frames)));
   if (ch.vertex_count() > opt.max_vertices)
@@ -85,14 +94,13 @@ void check_output_limit(const Character& ch, const FrameSink& sink, const BakeOp
   const uint64_t bytes = sink.estimated_bytes(frames);
   if (bytes > opt.max_output_bytes)
     throw LimitError(ch.source, "", "max_output_bytes",
-                     count_text(double(frames)) + " frames would write about " + count_text(double(bytes)) +
-                         " bytes, more than the limit of " + count_text(double(opt.max_output_bytes)));
+                     frames_text(frames) + " would write about " + bytes_text(bytes) + ", more than the limit of " +
+                         bytes_text(opt.max_output_bytes) + "; nothing was written");
   if (bytes == 0 || opt.output_dir.empty()) return;
   const uint64_t space = space_for(opt.output_dir, opt.force);
   if (bytes > space)
-    throw OutputError(opt.output_dir + ": " + count_text(double(frames)) + " frames would write about " +
-                      count_text(double(bytes)) + " bytes, but its filesystem has " + count_text(double(space)) +
-                      " bytes free");
+    throw OutputError(opt.output_dir + ": " + frames_text(frames) + " would write about " + bytes_text(bytes) +
+                      ", but its filesystem has " + bytes_text(space) + " free");
 }
 
 }  // namespace volskin

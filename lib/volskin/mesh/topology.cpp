@@ -110,26 +110,31 @@ void group_by_component(const Grouping& g, Topology& topo) {
   }
 }
 
+// An open part's triangles with caps appended (in `capped`), when capping its
+// boundary loops closes it: not so for a non-manifold or misoriented part, nor
+// a flat strip (capped on both sides it becomes non-manifold instead).
+bool caps_close(const Topology& topo, const Component& c, std::vector<uint32_t>& capped) {
+  if (c.closed || c.nonmanifold_edges || c.misoriented_edges) return false;
+  const uint32_t* tris = topo.component_triangles.data() + size_t(c.first_triangle) * 3;
+  capped.assign(tris, tris + size_t(c.triangle_count) * 3);
+  return cap_boundary_loops(tris, c.triangle_count, topo.welded_rest.data(), capped) &&
+         count_edges(capped.data(), uint32_t(capped.size() / 3)).closed();
+}
+
 // Caps go at the end of each component's range, so its real triangles stay first.
 void close_holes(Topology& topo) {
-  std::vector<uint32_t> grouped;
+  std::vector<uint32_t> grouped, capped;
   grouped.reserve(topo.component_triangles.size());
   uint32_t offset = 0;
   for (Component& c : topo.components) {
     const uint32_t* tris = topo.component_triangles.data() + size_t(c.first_triangle) * 3;
     grouped.insert(grouped.end(), tris, tris + size_t(c.triangle_count) * 3);
-    if (!c.closed && c.nonmanifold_edges == 0 && c.misoriented_edges == 0) {
-      std::vector<uint32_t> capped(tris, tris + size_t(c.triangle_count) * 3);
-      // Keep the caps only if they really close the part (a flat strip capped
-      // on both sides, say, becomes non-manifold instead).
-      if (cap_boundary_loops(tris, c.triangle_count, topo.welded_rest.data(), capped) &&
-          count_edges(capped.data(), uint32_t(capped.size() / 3)).closed()) {
-        grouped.insert(grouped.end(), capped.begin() + long(c.triangle_count) * 3, capped.end());
-        c.cap_triangles = uint32_t(capped.size() / 3) - c.triangle_count;
-        c.closed = true;
-        c.boundary_edges = 0;
-        c.open_reason.clear();
-      }
+    if (caps_close(topo, c, capped)) {
+      grouped.insert(grouped.end(), capped.begin() + long(c.triangle_count) * 3, capped.end());
+      c.cap_triangles = uint32_t(capped.size() / 3) - c.triangle_count;
+      c.closed = true;
+      c.boundary_edges = 0;
+      c.open_reason.clear();
     }
     c.first_triangle = offset;
     c.triangle_count += c.cap_triangles;
@@ -195,6 +200,12 @@ void gather_welded(const Topology& topo, const double* positions, double* welded
 
 double component_volume(const Topology& topo, const Component& c, const double* welded) {
   return signed_volume(topo.component_triangles.data() + size_t(c.first_triangle) * 3, c.triangle_count, welded);
+}
+
+size_t closable_parts(const Topology& topo) {
+  std::vector<uint32_t> capped;
+  return size_t(std::count_if(topo.components.begin(), topo.components.end(),
+                              [&](const Component& c) { return caps_close(topo, c, capped); }));
 }
 
 Topology build_topology(const MeshArrays& mesh, const TopologyOptions& options) {

@@ -86,6 +86,8 @@ const Clip* find_clip(const Character& ch, const std::string& spec) {
   if (spec.empty()) return ch.clips.empty() ? nullptr : &ch.clips.front();
   for (const auto& c : ch.clips)
     if (c.name == spec) return &c;
+  for (size_t i = 0; i < ch.clips.size(); ++i)
+    if (ch.clips[i].name.empty() && clip_label(ch, i) == spec) return &ch.clips[i];
   const bool numeric = !spec.empty() && std::all_of(spec.begin(), spec.end(), [](char c) { return c >= '0' && c <= '9'; });
   if (numeric && spec.size() < 9) {
     const size_t i = std::stoul(spec);
@@ -93,10 +95,14 @@ const Clip* find_clip(const Character& ch, const std::string& spec) {
   }
   std::string list;
   for (size_t i = 0; i < ch.clips.size(); ++i)
-    list += (i ? ", " : "") + std::to_string(i) + " '" + ch.clips[i].name + "'";
+    list += (i ? ", " : "") + std::to_string(i) + " '" + clip_label(ch, i) + "'";
   throw InputError(ch.source, "animations",
                    "no animation named or numbered '" + spec + "' (" +
                        (ch.clips.empty() ? std::string("the file has none") : "available: " + list) + ")");
+}
+
+std::string clip_label(const Character& ch, size_t i) {
+  return ch.clips.at(i).name.empty() ? "animation_" + std::to_string(i) : ch.clips[i].name;
 }
 
 std::vector<double> frame_times(double start, double end, double fps) {
