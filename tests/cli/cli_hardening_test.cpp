@@ -119,7 +119,7 @@ TEST_CASE("CLI: a bake beyond a work limit exits 2 and names the flag that raise
   const std::pair<const char*, const char*> limits[] = {
       {"--max-frames 30", "--max-frames"},
       {"--max-vertex-frames 1000", "--max-vertex-frames"},
-      {"--max-output-bytes 100000", "--max-output-bytes"},
+      {"--max-output-bytes 100000", "--max-output-size"},  // the same limit, named by its main flag
   };
   for (const auto& [flag, named] : limits) {
     CAPTURE(flag);

@@ -21,7 +21,7 @@ bool has(const std::string& text, const std::string& what) { return text.find(wh
 
 }  // namespace
 
-TEST_CASE("CLI: a bake prints its estimated bytes and time before the frames; --dry-run only that, writing nothing") {
+TEST_CASE("CLI: a bake prints its estimated bytes and time before the frames, --dry-run only that, writing nothing") {
   const std::string dir = test::scratch_path("cli_dry_run");
   fs::remove_all(dir);
   std::string out;
@@ -65,7 +65,7 @@ TEST_CASE("CLI: --max-output-size takes a size with a suffix and refuses before 
   CHECK(has(out, "default 16G"));
 }
 
-TEST_CASE("CLI: one frame is 1 frame; durations under 0.01 s are < 0.01 s; plain LBS beside another base") {
+TEST_CASE("CLI: one frame is 1 frame, durations under 0.01 s are < 0.01 s, plain LBS beside another base") {
   const std::string dir = test::scratch_dir("cli_plurals");
   std::string out;
   REQUIRE(test::run_cli("bake " + elbow() + " --frames 3 --format none --force -o " + q(dir), &out) == 0);

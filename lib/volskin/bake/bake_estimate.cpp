@@ -5,6 +5,8 @@
 #include <cmath>
 #include <thread>
 
+#include "volskin/errors.h"
+
 
 namespace volskin {
 namespace {
@@ -39,7 +41,11 @@ double measure_frame_seconds(const EstimateInputs& in, size_t& sampled, double& 
   const Clock::time_point start = Clock::now();
   for (size_t k : sample_frames(in.times.size(), in.opt.exact_check == ExactCheck::Cgal)) {
     const Clock::time_point t0 = Clock::now();
-    eval.evaluate(in.clip, in.times[k], row);
+    try {
+      eval.evaluate(in.clip, in.times[k], row);
+    } catch (const InputError&) {
+      break;  // bad input in a frame: the bake finds it, in frame order, and says which
+    }
     const double s = std::chrono::duration<double>(Clock::now() - t0).count();
     (sampled ? rest : first) += s;
     ++sampled;
