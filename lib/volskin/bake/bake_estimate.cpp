@@ -11,8 +11,8 @@
 namespace volskin {
 namespace {
 
-// Writing, per byte and worker (formatting included: shortest round-trip
-// text for OBJ, the texture's encoding for VAT); and CGAL's exact volume of a
+// Writing, per byte (formatting included: shortest round-trip text for OBJ,
+// the texture's encoding for VAT), as if on one thread; and CGAL's exact volume of a
 // frame as a multiple of the fast exact volume's, measured in the sample
 // (volskin_bench_exact_volume: 822 in CPU time on a 200k-triangle sphere),
 // which follows the machine's speed and load as the sample does.
@@ -29,31 +29,38 @@ std::vector<size_t> sample_frames(size_t frames, bool cgal) {
   return picked;
 }
 
-// One frame's evaluation on one thread: the mean of the samples after the
-// first (which also warms the buffers), or the first alone.
+// The mean of the samples after the first (which also warms the buffers), or the first alone.
+double typical(const std::vector<double>& samples) {
+  if (samples.size() < 2) return samples.empty() ? 0 : samples[0];
+  double sum = 0;
+  for (size_t i = 1; i < samples.size(); ++i) sum += samples[i];
+  return sum / double(samples.size() - 1);
+}
+
+// One frame's evaluation on one thread, and of it the fast exact volume's.
 double measure_frame_seconds(const EstimateInputs& in, size_t& sampled, double& exact) {
   EvaluatorOptions eo = in.eo;
   eo.keep_lbs = eo.keep_base = in.opt.quality;
   FrameEvaluator eval(in.ch, in.topo, in.corrector, eo);
   FrameRow row;
-  double first = 0, rest = 0;
-  sampled = 0;
+  std::vector<double> seconds, exact_seconds;
   const Clock::time_point start = Clock::now();
   for (size_t k : sample_frames(in.times.size(), in.opt.exact_check == ExactCheck::Cgal)) {
     const Clock::time_point t0 = Clock::now();
+    const double exact_before = eval.exact_seconds();
     try {
       eval.evaluate(in.clip, in.times[k], row);
+      if (in.sink.needs().normals) eval.normals();  // as the bake's workers do for the sink
     } catch (const InputError&) {
       break;  // bad input in a frame: the bake finds it, in frame order, and says which
     }
-    const double s = std::chrono::duration<double>(Clock::now() - t0).count();
-    (sampled ? rest : first) += s;
-    ++sampled;
+    seconds.push_back(std::chrono::duration<double>(Clock::now() - t0).count());
+    exact_seconds.push_back(eval.exact_seconds() - exact_before);
     if (std::chrono::duration<double>(Clock::now() - start).count() > 0.3) break;
   }
-  exact = sampled ? eval.exact_seconds() / double(sampled) : 0;
-  const double seconds = sampled > 1 ? rest / double(sampled - 1) : first;
-  return in.opt.quality ? 2 * seconds : seconds;  // --quality evaluates the previous frame again
+  sampled = seconds.size();
+  exact = typical(exact_seconds);
+  return in.opt.quality ? 2 * typical(seconds) : typical(seconds);  // --quality evaluates the previous frame again
 }
 
 }  // namespace
@@ -66,12 +73,11 @@ BakeEstimate estimate_bake_cost(const EstimateInputs& in) {
   e.frame_seconds = measure_frame_seconds(in, e.sampled_frames, exact);
   unsigned threads = in.opt.threads ? in.opt.threads : std::max(1u, std::thread::hardware_concurrency());
   threads = unsigned(std::clamp<size_t>(frames, 1, threads));
-  const double write = double(e.bytes) / kWriteBytesPerSecond;
-  const double per_frame = e.frame_seconds + (frames ? write / double(frames) : 0);
+  const double write = double(e.bytes) / kWriteBytesPerSecond;  // one disk, and rig and vat finish on one thread
   double cgal = 0;
   if (in.opt.exact_check == ExactCheck::Fast && !in.topo.closed_components.empty())
-    cgal = kCgalPerFastExact * exact * std::ceil(std::min<double>(3, double(frames)) / threads);
-  e.seconds = in.setup_seconds + std::ceil(double(frames) / threads) * per_frame + cgal;
+    cgal = kCgalPerFastExact * exact * std::min<double>(3, double(frames));  // measured: it does not gain from threads
+  e.seconds = in.setup_seconds + std::ceil(double(frames) / threads) * e.frame_seconds + write + cgal;
   return e;
 }
 

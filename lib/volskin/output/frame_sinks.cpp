@@ -9,6 +9,7 @@
 
 #include "core/file_util.h"
 #include "core/float_format.h"
+#include "gltf/document.h"
 #include "output/bake_folder.h"
 #include "output/glb_sequence.h"
 #include "output/obj_materials.h"
@@ -99,7 +100,8 @@ class RigSink : public FrameSink {
 public:
   explicit RigSink(const SinkSpec& spec)
       : path_(in_folder(spec.output_dir, std::filesystem::path(spec.character->source).stem().string() + ".glb")),
-        source_(spec.character->source), vertices_(spec.character->vertex_count()), storage_(spec.rig_storage),
+        source_(spec.character->source), source_document_(spec.character->document),
+        vertices_(spec.character->vertex_count()), storage_(spec.rig_storage),
         first_(spec.first_frame),
         writer_(*spec.character, spec.clip, spec.times,
                 {spec.first_frame, spec.time_before, spec.time_after, spec.rig_baked_clip_only}),
@@ -109,8 +111,14 @@ public:
     check_rig_deltas(source_, f.index, f.bind_deltas, vertices_);
     writer_.set_frame(f.index - first_, f.bind_deltas);
   }
-  // Dense targets: 12 bytes per vertex and frame (sparse ones are smaller).
-  uint64_t estimated_bytes(size_t frames) const override { return uint64_t(frames) * vertices_ * 12; }
+  // The input's buffers, and an upper bound of the targets: 12 bytes per
+  // vertex and frame dense, 16 sparse (an index beside each delta).
+  uint64_t estimated_bytes(size_t frames) const override {
+    uint64_t input = 0;
+    if (source_document_)
+      for (const auto& b : source_document_->model.buffers) input += b.data.size();
+    return input + uint64_t(frames) * vertices_ * (storage_ == MorphStorage::Sparse ? 16 : 12);
+  }
   void finish() override { write_file_atomic(path_, writer_.finish(storage_)); }
   std::string output() const override { return path_; }
   std::vector<std::string> warnings() const override {
@@ -121,6 +129,7 @@ public:
 
 private:
   std::string path_, source_;
+  std::shared_ptr<const GltfDocument> source_document_;
   uint32_t vertices_;
   MorphStorage storage_;
   size_t first_;
