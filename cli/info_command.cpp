@@ -12,7 +12,7 @@ namespace {
 
 struct InfoArgs {
   std::string input;
-  bool no_exact = false, close_holes = true, json = false, summary = false;
+  bool no_exact = false, close_holes = true, json = false, summary = false, quiet = false;
   volskin::LoadLimits limits;
 };
 
@@ -32,13 +32,14 @@ Command add_info(CLI::App& app) {
                    "vertices in all (default 16)");
   auto* json = info->add_flag("--json", args->json, "The same content as one JSON object");
   info->add_flag("--summary", args->summary, "A few lines: counts, animations, parts, extent")->excludes(json);
+  info->add_flag("-q,--quiet", args->quiet, "Print nothing but errors: the exit code says whether the file loads");
   return [args] {
     const volskin::Character ch = volskin::load_character(args->input, args->limits);
     const volskin::Topology topo = volskin::build_topology(ch, {.close_holes = args->close_holes});
     const volskin::InfoFormat format = args->json      ? volskin::InfoFormat::Json
                                        : args->summary ? volskin::InfoFormat::Summary
                                                        : volskin::InfoFormat::Text;
-    std::cout << volskin::describe(ch, topo, !args->no_exact, format);
+    if (!args->quiet) std::cout << volskin::describe(ch, topo, !args->no_exact, format);
     return 0;
   };
 }

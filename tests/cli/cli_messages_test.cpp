@@ -110,6 +110,10 @@ TEST_CASE("CLI: -q is quiet on every command") {
   CHECK(has(out, "nothing to merge"));
   REQUIRE(test::run_cli("diff " + q(dir + "/elbow") + " " + q(dir + "/elbow") + " -q", &out) == 0);
   CHECK(out.empty());
+  REQUIRE(test::run_cli("info -q " + elbow(), &out) == 0);
+  CHECK(out.empty());
+  CHECK(test::run_cli("info -q " + q(test::testdata("missing.gltf")), &out) == 2);
+  CHECK(has(out, "missing.gltf"));  // errors are always printed
   REQUIRE(test::run_cli("plan " + elbow() + " --chunk 40 --force -o " + q(dir), &out) == 0);
   CHECK(has(out, "1 task in "));
 }
