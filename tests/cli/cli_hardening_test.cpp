@@ -97,12 +97,13 @@ TEST_CASE("every fuzzer reproducer of the loader and the bake exits 0 or 2 with 
     CAPTURE(output);
     CHECK((code == 0 || code == 2));
     if (code == 2) {
-      // The refusal is one short line naming the file; notes and warnings
-      // printed before the first frame may come before it.
+      // The refusal is one short line naming the file; notes, warnings and
+      // the estimate printed before the first frame may come before it.
       std::vector<std::string> errors;
       std::istringstream lines(output);
       for (std::string line; std::getline(lines, line);)
-        if (line.rfind("note: ", 0) != 0 && line.rfind("warning: ", 0) != 0) errors.push_back(line);
+        if (line.rfind("note: ", 0) != 0 && line.rfind("warning: ", 0) != 0 && line.rfind("estimate: ", 0) != 0)
+          errors.push_back(line);
       REQUIRE(errors.size() == 1);
       CHECK(errors[0].find(input) != std::string::npos);
       CHECK(errors[0].size() < 400);
