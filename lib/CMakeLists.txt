@@ -67,6 +67,8 @@ add_library(volskin STATIC
   volskin/output/rig_edit.cpp
   volskin/output/rig_marker.cpp
   volskin/output/rig_weights.cpp
+  volskin/output/rig_skin_weights.cpp
+  volskin/output/rig_targets.cpp
   volskin/output/rig_writer.cpp
   volskin/output/vat_layout.cpp
   volskin/output/vat_reader.cpp

@@ -132,9 +132,17 @@ void check_replay(const Input& in, const Rig& rig, const std::string& glb_path) 
   REQUIRE(rigged.vertex_count() == in.ch.vertex_count());
   CHECK(rigged.triangles == in.ch.triangles);
   REQUIRE(rigged.instances.size() == in.ch.instances.size());
-  for (size_t i = 0; i < rigged.instances.size(); ++i)
-    CHECK(rigged.instances[i].morph_target_count ==
-          in.ch.instances[i].morph_target_count + int(rig.times.size()));
+  // One target per frame that moves one of the node's vertices in float32
+  // (the made-up corrections differ from frame to frame; frame 1 moves none).
+  for (size_t i = 0; i < rigged.instances.size(); ++i) {
+    const Instance& inst = in.ch.instances[i];
+    int moving = 0;
+    for (const auto& d : rig.deltas)
+      moving += std::any_of(d.begin() + long(inst.first_vertex) * 3,
+                            d.begin() + long(inst.first_vertex + inst.vertex_count) * 3,
+                            [](double x) { return float(x) != 0; });
+    CHECK(rigged.instances[i].morph_target_count == inst.morph_target_count + moving);
+  }
   const double tol = 1e-6 * size_of(in.ch);
   Pose pose = make_pose(rigged);
   for (size_t k = 0; k < rig.times.size(); ++k) {

@@ -51,13 +51,13 @@ TEST_CASE("rig: replaying the corrected elbow gives skinned + displacement at ev
   CHECK(m.animations[0].channels[1].target_path == "weights");
   CHECK(m.animations[0].samplers[1].interpolation == "LINEAR");
   const auto& prim = m.meshes[0].primitives[0];
-  REQUIRE(prim.targets.size() == 9);
+  REQUIRE(prim.targets.size() == 8);  // 9 frames, frame 1 moves nothing: no target
   const tinygltf::Accessor& t0 = m.accessors[size_t(prim.targets[0].at("POSITION"))];
   const tinygltf::Accessor& t1 = m.accessors[size_t(prim.targets[1].at("POSITION"))];
   CHECK(t0.sparse.isSparse);
   CHECK(t0.bufferView == -1);
   CHECK(t0.sparse.count == 175);
-  CHECK(t1.sparse.count == 1);  // the frame without correction
+  CHECK(t1.sparse.count == 175);  // frame 2's
   CHECK(t0.minValues.size() == 3);
 
   // Different frames set from several threads give the same file.
@@ -89,7 +89,7 @@ TEST_CASE("rig: existing morph targets and their weights channel keep working (m
     check_midpoints(*in, *rig, path);
     // Old targets first, untouched; mesh.weights defaults widened with zeros.
     const tinygltf::Model m = parse_glb(read_file(path));
-    REQUIRE(m.meshes[0].weights.size() == 2 + 11);
+    REQUIRE(m.meshes[0].weights.size() == 2 + 10);  // 11 frames, frame 1 without correction
     CHECK(m.meshes[0].weights[0] == 0.5);
     CHECK(m.meshes[0].weights[2] == 0);
     CHECK(m.meshes[0].primitives[0].targets[0].at("POSITION") == in->model.meshes[0].primitives[0].targets[0].at("POSITION"));

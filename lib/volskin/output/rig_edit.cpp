@@ -38,6 +38,8 @@ RigEdit::RigEdit(const tinygltf::Model& input) : m(input) {
   // Dense targets share one vertex view, which needs an explicit stride.
   dense.target = TINYGLTF_TARGET_ARRAY_BUFFER;
   dense.stride = 12;
+  weights.target = TINYGLTF_TARGET_ARRAY_BUFFER;
+  weights.stride = 16;
 }
 
 int RigEdit::push_view(const GlbBuilder::View& v) {
@@ -54,7 +56,7 @@ int RigEdit::push_view(const GlbBuilder::View& v) {
 int RigEdit::floats(RigPool& pool, const float* v, size_t count, int width, bool with_bounds) {
   tinygltf::Accessor a;
   a.componentType = TINYGLTF_COMPONENT_TYPE_FLOAT;
-  a.type = width == 1 ? TINYGLTF_TYPE_SCALAR : TINYGLTF_TYPE_VEC3;
+  a.type = width == 1 ? TINYGLTF_TYPE_SCALAR : width == 3 ? TINYGLTF_TYPE_VEC3 : TINYGLTF_TYPE_VEC4;
   a.count = count;
   a.byteOffset = pool.append(v, count * size_t(width) * 4);
   if (with_bounds) bounds(v, count, width, a);
@@ -105,7 +107,7 @@ int RigEdit::sparse_vec3(uint32_t count, const std::vector<uint32_t>& local, con
 }
 
 void RigEdit::lay_out_pools() {
-  for (RigPool* pool : {&dense, &sparse_indices, &sparse_values, &animation}) {
+  for (RigPool* pool : {&dense, &sparse_indices, &sparse_values, &animation, &weights}) {
     if (pool->bytes.empty()) continue;
     bin.add_view(pool->bytes.data(), pool->bytes.size(), pool->target, pool->stride);
     const int v = push_view(bin.views().back());

@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "output/glb_builder.h"
+#include "output/rig_targets.h"
 #include "volskin/character.h"
 
 namespace volskin {
@@ -31,7 +32,7 @@ struct RigPool {
 struct RigEdit {
   tinygltf::Model m;
   GlbBuilder bin;
-  RigPool sparse_indices, sparse_values, dense, animation;
+  RigPool sparse_indices, sparse_values, dense, animation, weights;
   std::vector<int> mesh_of;        // per Character instance: its mesh in m
   std::vector<int> node_instance;  // per node: Character instance, or -1
 
@@ -39,7 +40,7 @@ struct RigEdit {
 
   /// A new bufferView in m over the bytes of `view`; returns its index.
   int push_view(const GlbBuilder::View& view);
-  /// Tightly packed float SCALAR (width 1) or VEC3 (width 3) data in `pool`.
+  /// Tightly packed float SCALAR (width 1), VEC3 (3) or VEC4 (4) data in `pool`.
   int floats(RigPool& pool, const float* v, size_t count, int width, bool with_bounds);
   /// A VEC3 float accessor of `count` elements, zero but for the listed ones
   /// (`local` increasing, 3 values each), as a sparse accessor.
@@ -59,6 +60,10 @@ struct EmbeddedImage {
 void merge_buffers_and_images(const tinygltf::Model& input, const std::vector<EmbeddedImage>& images, RigEdit& e);
 /// Each skinned node gets a mesh of its own unless it is the mesh's only user.
 void assign_meshes(const tinygltf::Model& input, const Character& ch, RigEdit& e);
+/// WEIGHTS_n of the skinned primitives written again, normalised, where the
+/// glTF-Validator would find a vertex's not normalised (rig_skin_weights.cpp).
+void normalise_skin_weights(const tinygltf::Model& input, const std::string& input_path, const Character& ch,
+                            RigEdit& e);
 /// The key times of the new targets' weights: target k is 1 at times[k]
 /// (float32 frame times). fade_in / fade_out (NaN: none) are the grid times
 /// just outside a frame selection: there the new weights are 0, so that the
@@ -68,9 +73,22 @@ struct WeightKeys {
   float fade_in = NAN, fade_out = NAN;
 };
 
-/// The baked clip's weights channels (merged with an existing one) and, with
-/// `widen_others`, the other animations' weights channels widened with zeros.
+/// One corrected clip: its animation in the input (-1: the file has none),
+/// the key times of its frames, and where its frame 0 is among the rig's
+/// frames (InstanceTargets::of_frame).
+struct RigClipKeys {
+  int anim = -1;
+  WeightKeys keys;
+  size_t first = 0;
+};
+
+/// Each corrected clip's weights channels (merged with an existing one) for
+/// the nodes with targets and, with `widen_others`, the other animations'
+/// weights channels widened with zeros. Nothing at all when no node has a
+/// target. A single clip without animation and with several frames gets a
+/// new animation "volskin".
 void add_weights_channels(const tinygltf::Model& input, const std::string& input_path, const Character& ch,
-                          int clip, const WeightKeys& keys, bool widen_others, RigEdit& e);
+                          std::vector<RigClipKeys> clips, const std::vector<InstanceTargets>& targets,
+                          bool widen_others, RigEdit& e);
 
 }  // namespace volskin

@@ -7,6 +7,9 @@
 // clip: the corrected animation's index in the rig (-1: the file has none, the
 // one frame is the default pose); first_frame: the grid index k of times[0]
 // (frame first_frame + i is at times[i]); times: t_k in seconds, as doubles.
+// A rig correcting several clips also has "clips": [{clip, first_frame,
+// times, folder}, ...], one per corrected clip (the first is the one above;
+// folder: the bake's subfolder of that clip, with its volume.csv).
 #pragma once
 
 #include <cstddef>
@@ -19,10 +22,18 @@ class Model;
 
 namespace volskin {
 
-struct RigMarker {
+struct RigMarkerClip {
   int clip = -1;
   size_t first_frame = 0;
   std::vector<double> times;
+  std::string folder;  // "" in a one-clip rig
+};
+
+struct RigMarker {
+  int clip = -1;  // the first corrected clip (a one-clip rig's only one)
+  size_t first_frame = 0;
+  std::vector<double> times;
+  std::vector<RigMarkerClip> clips;  // every corrected clip when there are several, else empty
 };
 
 /// Stores `marker` in model.asset.extras.volskin. Leaves the model as it is

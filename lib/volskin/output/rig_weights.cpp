@@ -91,15 +91,17 @@ void set_weights_sampler(tinygltf::Animation& a, int c, int node, tinygltf::Anim
   a.channels.push_back(channel);
 }
 
-// The weights channel of one skinned node in the baked clip: its own targets
-// as before (sampled at the union of the keys), the new ones a hat function
-// per frame. `plain_times` is the key accessor shared by nodes that merge nothing.
-void add_baked_channel(const tinygltf::Model& input, const std::string& input_path, const Instance& inst, int anim,
-                       const WeightKeys& weight_keys, int& plain_times, RigEdit& e) {
+// The weights channel of one skinned node in a corrected clip: its own
+// targets as before (sampled at the union of the keys), the new ones the sum
+// of the hat functions of the clip's frames they store (0 for the targets of
+// other clips). `plain_times` is the key accessor shared by nodes that merge nothing.
+void add_baked_channel(const tinygltf::Model& input, const std::string& input_path, const Instance& inst,
+                       const InstanceTargets& targets, const RigClipKeys& clip, int& plain_times, RigEdit& e) {
+  const int anim = clip.anim;
   tinygltf::Animation& a = e.m.animations[size_t(anim)];
-  const std::vector<float>& key_times = weight_keys.times;
-  const size_t frames = key_times.size();
-  const size_t old_count = size_t(inst.morph_target_count), width = old_count + frames;
+  const WeightKeys& weight_keys = clip.keys;
+  const size_t frames = weight_keys.times.size();
+  const size_t old_count = size_t(inst.morph_target_count), width = old_count + targets.count();
   int c = -1;
   for (size_t j = 0; j < a.channels.size() && c < 0; ++j)
     if (a.channels[j].target_node == inst.node && a.channels[j].target_path == "weights") c = int(j);
@@ -107,20 +109,23 @@ void add_baked_channel(const tinygltf::Model& input, const std::string& input_pa
   std::vector<double> keys;
   Channel old;
   if (c >= 0) old = read_old_channel(input, input_path, anim, c, old_count, keys);
-  for (float t : key_times) keys.push_back(t);
+  for (float t : weight_keys.times) keys.push_back(t);
   for (float t : {weight_keys.fade_in, weight_keys.fade_out})
     if (!std::isnan(t)) keys.push_back(t);
   std::sort(keys.begin(), keys.end());
   keys.erase(std::unique(keys.begin(), keys.end()), keys.end());
 
-  std::vector<float> out(keys.size() * width);
+  std::vector<float> out(keys.size() * width, 0.0f), hats(frames);
   std::vector<double> old_w(old_count);
   for (size_t j = 0; j < keys.size(); ++j) {
     float* row = out.data() + j * width;
     if (c >= 0) sample_channel(old, keys[j], old_w.data());
     else old_w = inst.default_weights;
     for (size_t t = 0; t < old_count; ++t) row[t] = float(old_w[t]);
-    hat_weights(weight_keys, keys[j], row + old_count);
+    hat_weights(weight_keys, keys[j], hats.data());
+    for (size_t k = 0; k < frames; ++k)
+      if (const int target = targets.of_frame[clip.first + k]; target >= 0 && hats[k] != 0)
+        row[old_count + size_t(target)] += hats[k];
   }
   int input_accessor;
   if (c < 0 && plain_times >= 0) {
@@ -140,17 +145,20 @@ void add_baked_channel(const tinygltf::Model& input, const std::string& input_pa
 // Weights channels of the skinned nodes in the other animations: zeros for
 // the new targets (those animations play uncorrected).
 void widen_other_animations(const tinygltf::Model& input, const std::string& input_path, const Character& ch,
-                            int clip, size_t frames, RigEdit& e) {
+                            const std::vector<RigClipKeys>& clips, const std::vector<InstanceTargets>& targets,
+                            RigEdit& e) {
   for (size_t ai = 0; ai < input.animations.size(); ++ai) {
-    if (int(ai) == clip) continue;
+    if (std::any_of(clips.begin(), clips.end(), [&](const RigClipKeys& c) { return c.anim == int(ai); })) continue;
     tinygltf::Animation& a = e.m.animations[ai];
     for (size_t j = 0; j < a.channels.size(); ++j) {
       tinygltf::AnimationChannel& channel = a.channels[j];
       if (channel.target_path != "weights" || channel.target_node < 0 ||
           size_t(channel.target_node) >= e.node_instance.size() || e.node_instance[size_t(channel.target_node)] < 0)
         continue;
-      const Instance& inst = ch.instances[size_t(e.node_instance[size_t(channel.target_node)])];
-      const size_t old_count = size_t(inst.morph_target_count), width = old_count + frames;
+      const size_t i = size_t(e.node_instance[size_t(channel.target_node)]);
+      const Instance& inst = ch.instances[i];
+      if (targets[i].count() == 0) continue;
+      const size_t old_count = size_t(inst.morph_target_count), width = old_count + targets[i].count();
       const int s = channel.sampler;
       const std::string sf = field("animations", ai) + "." + field("samplers", size_t(s));
       const std::vector<double> v =
@@ -177,27 +185,33 @@ void widen_other_animations(const tinygltf::Model& input, const std::string& inp
 }  // namespace
 
 void add_weights_channels(const tinygltf::Model& input, const std::string& input_path, const Character& ch,
-                          int clip, const WeightKeys& keys, bool widen_others, RigEdit& e) {
-  const size_t frames = keys.times.size();
-  int anim = clip;
-  if (anim < 0 && frames > 1) {
+                          std::vector<RigClipKeys> clips, const std::vector<InstanceTargets>& targets,
+                          bool widen_others, RigEdit& e) {
+  const bool any = std::any_of(targets.begin(), targets.end(), [](const InstanceTargets& t) { return t.count() > 0; });
+  if (!any) return;  // nothing to correct: the input's animations as they were
+  if (clips.size() == 1 && clips[0].anim < 0 && clips[0].keys.times.size() > 1) {
     tinygltf::Animation a;
     a.name = "volskin";
     e.m.animations.push_back(a);
-    anim = int(e.m.animations.size()) - 1;
+    clips[0].anim = int(e.m.animations.size()) - 1;
   }
-  if (anim < 0) {
+  if (clips.size() == 1 && clips[0].anim < 0) {
     // No animation: the single frame's correction is the default pose.
-    for (const Instance& inst : ch.instances) {
-      tinygltf::Node& node = e.m.nodes[size_t(inst.node)];
-      node.weights = inst.default_weights;
+    for (size_t i = 0; i < ch.instances.size(); ++i) {
+      if (targets[i].count() == 0) continue;
+      tinygltf::Node& node = e.m.nodes[size_t(ch.instances[i].node)];
+      node.weights = ch.instances[i].default_weights;
       node.weights.push_back(1.0);
     }
   } else {
-    int plain_times = -1;
-    for (const Instance& inst : ch.instances) add_baked_channel(input, input_path, inst, anim, keys, plain_times, e);
+    for (const RigClipKeys& clip : clips) {
+      int plain_times = -1;
+      for (size_t i = 0; i < ch.instances.size(); ++i)
+        if (targets[i].count() > 0)
+          add_baked_channel(input, input_path, ch.instances[i], targets[i], clip, plain_times, e);
+    }
   }
-  if (widen_others) widen_other_animations(input, input_path, ch, clip, frames, e);
+  if (widen_others) widen_other_animations(input, input_path, ch, clips, targets, e);
 }
 
 }  // namespace volskin

@@ -49,27 +49,37 @@ bool keep_uri(const std::string*, const std::string*, const tinygltf::Image*, bo
 }  // namespace
 
 RigWriter::RigWriter(const Character& ch, int clip, std::vector<double> times, RigFrameSpan span)
-    : input_(document_of(ch).model), ch_(ch), input_path_(document_of(ch).path), clip_(clip), times_(std::move(times)),
-      span_(span) {
-  if (times_.empty()) throw InternalError("RigWriter: no frame times");
-  if (clip_ < -1 || clip_ >= int(input_.animations.size()))
-    throw InternalError("RigWriter: animation " + std::to_string(clip_) + " does not exist");
+    : RigWriter(ch, std::vector<RigClipFrames>{{clip, std::move(times), span, ""}}) {}
+
+RigWriter::RigWriter(const Character& ch, std::vector<RigClipFrames> clips)
+    : input_(document_of(ch).model), ch_(ch), input_path_(document_of(ch).path), clips_(std::move(clips)) {
+  if (clips_.empty()) throw InternalError("RigWriter: no clip");
   for (const Instance& inst : ch_.instances)
     if (inst.node < 0 || size_t(inst.node) >= input_.nodes.size() || input_.nodes[size_t(inst.node)].mesh != inst.mesh ||
         inst.mesh < 0 || size_t(inst.mesh) >= input_.meshes.size())
       throw InternalError("RigWriter: the Character was not built from this model");
-  for (size_t k = 0; k < times_.size(); ++k) {
-    key_times_.push_back(float(times_[k]));
-    if (k && !(key_times_[k] > key_times_[k - 1]))
-      throw InputError(input_path_, "", "frame times " + std::to_string(times_[k - 1]) + " s and " +
-                                            std::to_string(times_[k]) +
-                                            " s are the same float32 key time; use a lower frame rate");
+  for (size_t c = 0; c < clips_.size(); ++c) {
+    const RigClipFrames& clip = clips_[c];
+    if (clip.times.empty()) throw InternalError("RigWriter: no frame times");
+    if (clip.clip < -1 || clip.clip >= int(input_.animations.size()) || (clip.clip < 0 && clips_.size() > 1))
+      throw InternalError("RigWriter: animation " + std::to_string(clip.clip) + " does not exist");
+    for (size_t d = 0; d < c; ++d)
+      if (clips_[d].clip == clip.clip) throw InternalError("RigWriter: animation " + std::to_string(clip.clip) + " twice");
+    std::vector<float>& keys = key_times_.emplace_back();
+    for (size_t k = 0; k < clip.times.size(); ++k) {
+      keys.push_back(float(clip.times[k]));
+      if (k && !(keys[k] > keys[k - 1]))
+        throw InputError(input_path_, "", "frame times " + std::to_string(clip.times[k - 1]) + " s and " +
+                                              std::to_string(clip.times[k]) +
+                                              " s are the same float32 key time; use a lower frame rate");
+    }
+    for (double t : {clip.span.time_before, clip.span.time_after})
+      if (!std::isnan(t) && (float(t) == keys.front() || float(t) == keys.back()))
+        throw InputError(input_path_, "", "frame times " + std::to_string(t) +
+                                              " s and a selected frame's are the same float32 key time; use a lower frame rate");
+    first_.push_back(frames_.size());
+    frames_.resize(frames_.size() + clip.times.size());
   }
-  for (double t : {span_.time_before, span_.time_after})
-    if (!std::isnan(t) && (float(t) == key_times_.front() || float(t) == key_times_.back()))
-      throw InputError(input_path_, "", "frame times " + std::to_string(t) +
-                                            " s and a selected frame's are the same float32 key time; use a lower frame rate");
-  frames_.resize(times_.size());
 
   ImageReader reader(input_, input_path_);
   images_.resize(input_.images.size());
@@ -93,38 +103,40 @@ RigWriter::RigWriter(const Character& ch, int clip, std::vector<double> times, R
   }
 }
 
-void RigWriter::set_frame(size_t k, const double* deltas) {
-  if (k >= frames_.size())
-    throw InternalError("RigWriter::set_frame: frame " + std::to_string(k) + " of " +
-                            std::to_string(frames_.size()));
-  Frame f;
+void RigWriter::set_frame(size_t c, size_t k, const double* deltas) {
+  if (c >= clips_.size() || k >= clips_[c].times.size())
+    throw InternalError("RigWriter::set_frame: frame " + std::to_string(k) + " of clip " + std::to_string(c));
+  RigFrameDeltas f;
   const uint32_t n = ch_.vertex_count();
   for (uint32_t v = 0; v < n; ++v) {
-    const float d[3] = {float(deltas[size_t(v) * 3]), float(deltas[size_t(v) * 3 + 1]),
-                        float(deltas[size_t(v) * 3 + 2])};
+    // + 0.0f: -0 is stored as +0, so that equal corrections compare equal bit for bit.
+    const float d[3] = {float(deltas[size_t(v) * 3]) + 0.0f, float(deltas[size_t(v) * 3 + 1]) + 0.0f,
+                        float(deltas[size_t(v) * 3 + 2]) + 0.0f};
     if (d[0] == 0 && d[1] == 0 && d[2] == 0) continue;
     f.vertex.push_back(v);
     f.delta.insert(f.delta.end(), d, d + 3);
   }
-  frames_[k] = std::move(f);
+  frames_[first_[c] + k] = std::move(f);
 }
 
 size_t RigWriter::nonzero_deltas() const {
   size_t n = 0;
-  for (const Frame& f : frames_) n += f.vertex.size();
+  for (const RigFrameDeltas& f : frames_) n += f.vertex.size();
   return n;
 }
 
-void RigWriter::add_morph_targets(MorphStorage storage, RigEdit& e) const {
-  // Frame k of every primitive of every skinned node.
+void RigWriter::add_morph_targets(MorphStorage storage, const std::vector<InstanceTargets>& targets,
+                                  RigEdit& e) const {
+  // Target j of every primitive of every skinned node: the deltas of its frame.
   std::vector<uint32_t> local;
   std::vector<float> values, dense;
   for (const PrimitiveRange& r : ch_.primitives) {
     tinygltf::Primitive& prim = e.m.meshes[size_t(e.mesh_of[size_t(r.instance)])].primitives[size_t(r.primitive)];
-    for (const Frame& f : frames_) {
-      const auto lo = std::lower_bound(f.vertex.begin(), f.vertex.end(), r.first_vertex);
-      const auto hi = std::lower_bound(lo, f.vertex.end(), r.first_vertex + r.vertex_count);
-      const size_t first = size_t(lo - f.vertex.begin()), n = size_t(hi - lo);
+    for (size_t frame : targets[size_t(r.instance)].frame) {
+      const RigFrameDeltas& f = frames_[frame];
+      size_t first, hi;
+      vertex_span(f, r.first_vertex, r.vertex_count, first, hi);
+      const size_t n = hi - first;
       // Sparse: a 1, 2 or 4 byte index and 12 bytes of value per listed vertex.
       const size_t index_bytes = r.vertex_count <= 256 ? 1 : r.vertex_count <= 65536 ? 2 : 4;
       const bool sparse = storage == MorphStorage::Sparse ||
@@ -133,12 +145,12 @@ void RigWriter::add_morph_targets(MorphStorage storage, RigEdit& e) const {
       int accessor;
       if (sparse) {
         local.clear();
-        for (auto it = lo; it != hi; ++it) local.push_back(*it - r.first_vertex);
-        values.assign(f.delta.begin() + long(first * 3), f.delta.begin() + long((first + n) * 3));
+        for (size_t k = first; k < hi; ++k) local.push_back(f.vertex[k] - r.first_vertex);
+        values.assign(f.delta.begin() + long(first * 3), f.delta.begin() + long(hi * 3));
         accessor = e.sparse_vec3(r.vertex_count, local, values);
       } else {
         dense.assign(size_t(r.vertex_count) * 3, 0.0f);
-        for (size_t k = first; k < first + n; ++k)
+        for (size_t k = first; k < hi; ++k)
           std::copy_n(f.delta.begin() + long(k * 3), 3, dense.begin() + long((f.vertex[k] - r.first_vertex) * 3));
         accessor = e.floats(e.dense, dense.data(), r.vertex_count, 3, true);
       }
@@ -147,35 +159,57 @@ void RigWriter::add_morph_targets(MorphStorage storage, RigEdit& e) const {
   }
 }
 
-void RigWriter::extend_defaults(RigEdit& e) const {
-  const size_t frames = times_.size();
+void RigWriter::extend_defaults(const std::vector<InstanceTargets>& targets, RigEdit& e) const {
   for (size_t i = 0; i < ch_.instances.size(); ++i) {
     const Instance& inst = ch_.instances[i];
-    const size_t old_count = size_t(inst.morph_target_count);
+    const size_t old_count = size_t(inst.morph_target_count), added = targets[i].count();
+    if (added == 0) continue;
     tinygltf::Mesh& mesh = e.m.meshes[size_t(e.mesh_of[i])];
-    if (!mesh.weights.empty()) mesh.weights.resize(old_count + frames, 0.0);
+    if (!mesh.weights.empty()) mesh.weights.resize(old_count + added, 0.0);
     tinygltf::Node& node = e.m.nodes[size_t(inst.node)];
-    if (!node.weights.empty()) node.weights.resize(old_count + frames, 0.0);
-    append_target_names(mesh, inst.morph_target_count, frames);
+    if (!node.weights.empty()) node.weights.resize(old_count + added, 0.0);
+    append_target_names(mesh, inst.morph_target_count, added);
   }
+}
+
+// The marker, and with --rig-clips baked only the corrected animations, in
+// the order of clips_ (their key data stays in the buffer, unused).
+void RigWriter::write_marker(RigEdit& e) const {
+  std::vector<int> corrected;
+  for (const RigClipFrames& c : clips_) corrected.push_back(c.clip);
+  if (corrected.size() == 1 && corrected[0] < 0 && e.m.animations.size() > input_.animations.size())
+    corrected[0] = int(input_.animations.size());  // the new "volskin" animation
+  if (clips_.front().span.baked_clip_only && corrected.front() >= 0) {
+    std::vector<tinygltf::Animation> kept;
+    for (int& a : corrected) {
+      kept.push_back(e.m.animations[size_t(a)]);
+      a = int(kept.size()) - 1;
+    }
+    e.m.animations = std::move(kept);
+  }
+  RigMarker marker{corrected[0], clips_[0].span.first_frame, clips_[0].times, {}};
+  if (clips_.size() > 1)
+    for (size_t c = 0; c < clips_.size(); ++c)
+      marker.clips.push_back({corrected[c], clips_[c].span.first_frame, clips_[c].times, clips_[c].folder});
+  write_rig_marker(e.m, marker);
 }
 
 std::string RigWriter::finish(MorphStorage storage) const {
   RigEdit e(input_);
   merge_buffers_and_images(input_, images_, e);
   assign_meshes(input_, ch_, e);
-  add_morph_targets(storage, e);
-  extend_defaults(e);
-  WeightKeys keys{key_times_, float(span_.time_before), float(span_.time_after)};
-  add_weights_channels(input_, input_path_, ch_, clip_, keys, !span_.baked_clip_only, e);
+  normalise_skin_weights(input_, input_path_, ch_, e);
+  const std::vector<InstanceTargets> targets = distinct_targets(ch_, frames_);
+  add_morph_targets(storage, targets, e);
+  extend_defaults(targets, e);
+  std::vector<RigClipKeys> keys;
+  for (size_t c = 0; c < clips_.size(); ++c)
+    keys.push_back({clips_[c].clip,
+                    {key_times_[c], float(clips_[c].span.time_before), float(clips_[c].span.time_after)},
+                    first_[c]});
+  add_weights_channels(input_, input_path_, ch_, keys, targets, !clips_.front().span.baked_clip_only, e);
   e.lay_out_pools();
-  int corrected = clip_ >= 0 ? clip_ : e.m.animations.size() > input_.animations.size() ? int(input_.animations.size()) : -1;
-  if (span_.baked_clip_only && corrected >= 0) {
-    // The other animations go (their key data stays in the buffer, unused).
-    e.m.animations = {e.m.animations[size_t(corrected)]};
-    corrected = 0;
-  }
-  write_rig_marker(e.m, {corrected, span_.first_frame, times_});
+  write_marker(e);
 
   tinygltf::Buffer merged;
   if (!input_.buffers.empty()) {
@@ -194,14 +228,20 @@ std::string RigWriter::finish(MorphStorage storage) const {
 }
 
 std::string rig_clips_note(const Character& ch, int clip, bool baked_clip_only) {
+  return clip < 0 ? std::string() : rig_clips_note(ch, std::vector<int>{clip}, baked_clip_only);
+}
+
+std::string rig_clips_note(const Character& ch, const std::vector<int>& clips, bool baked_clip_only) {
   const size_t n = ch.clips.size();
-  if (clip < 0 || n < 2 || baked_clip_only) return "";
+  if (clips.empty() || clips.size() >= n || baked_clip_only) return "";
   auto name = [&](size_t a) {
     return ch.clips[a].name.empty() ? "animation " + std::to_string(a) : "'" + ch.clips[a].name + "'";
   };
-  std::string w = "rig: keeps the input's " + std::to_string(n) + " animations, only " + name(size_t(clip)) + " corrected";
-  if (clip != 0) w += "; viewers play the first, " + name(0) + ", unless told otherwise";
-  return w + ": --rig-clips baked keeps only " + name(size_t(clip));
+  std::string list;
+  for (int c : clips) list += (list.empty() ? "" : ", ") + name(size_t(c));
+  std::string w = "rig: keeps the input's " + std::to_string(n) + " animations, only " + list + " corrected";
+  if (clips[0] != 0) w += "; viewers play the first, " + name(0) + ", unless told otherwise";
+  return w + ": --rig-clips baked keeps only " + list;
 }
 
 }  // namespace volskin
