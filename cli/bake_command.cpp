@@ -17,6 +17,7 @@
 #include "bake_output.h"
 #include "commands.h"
 #include "volskin/bake.h"
+#include "volskin/clips_rig.h"
 #include "volskin/errors.h"
 #include "volskin/farm.h"
 #include "volskin/gltf.h"
@@ -152,6 +153,9 @@ void add_options(CLI::App* bake, BakeArgs& a) {
       ->check(CLI::IsMember({"on", "none"}));
   bake->add_option("--vat-max-width", o.vat.max_width, "vat: texels a row at most (default 4096)");
   bake->add_flag("--vat-power-of-two", o.vat.power_of_two, "vat: pad the textures' width and height to powers of two");
+  bake->add_flag("--embed-images", o.embed_images,
+                 "glb: embed the images in every frame (default: one copy of each, texture_<i>.<ext>, beside the "
+                 "frames, which refer to it by a relative uri)");
   bake->add_option("--rig-targets", a.rig_storage, "Rig morph targets: sparse, dense or smallest (default sparse)")
       ->check(CLI::IsMember({"sparse", "dense", "smallest"}));
   bake->add_option("--rig-clips", a.rig_clips,
@@ -257,8 +261,17 @@ std::string under(const std::string& root, const std::string& a, const std::stri
   return p.string();
 }
 
-int bake_job(const volskin::Character& ch, const BakeArgs& a, volskin::BakeOptions o, const std::string& golden,
-             const std::string& label) {
+int check_job(const BakeArgs& a, const volskin::BakeOptions& o, const std::string& golden, const std::string& label) {
+  if (golden.empty()) return 0;
+  const volskin::DiffResult r = volskin::diff_bakes(golden, o.output_dir.empty() ? o.report_path : o.output_dir, a.check);
+  if (a.verbosity.summary()) {
+    if (!label.empty()) std::printf("%scheck against %s:\n", label.c_str(), golden.c_str());
+    print_diff(r, a.check);
+  }
+  return r.within_tolerance ? 0 : 1;
+}
+
+void bake_job(const volskin::Character& ch, const BakeArgs& a, volskin::BakeOptions o, const std::string& label) {
   const Verbosity& v = a.verbosity;
   Progress progress(v.progress() && ::isatty(STDERR_FILENO), label);
   o.on_start = [&v](const volskin::BakeSummary& s) {
@@ -269,13 +282,25 @@ int bake_job(const volskin::Character& ch, const BakeArgs& a, volskin::BakeOptio
   // turn a finished bake into exit 130 (the next input's load then defers it).
   const volskin::BakeSummary s = volskin::bake(ch, o, [&](size_t done, size_t total) { progress(done, total); });
   print_end(o, s, v, label);
-  if (golden.empty()) return 0;
-  const volskin::DiffResult r = volskin::diff_bakes(golden, o.output_dir.empty() ? o.report_path : o.output_dir, a.check);
-  if (v.summary()) {
-    if (!label.empty()) std::printf("%scheck against %s:\n", label.c_str(), golden.c_str());
-    print_diff(r, a.check);
+}
+
+// --format rig with several clips: one rig, each clip baked into its folder
+// first, the rig written once all are, then the checks.
+int bake_clips_rig(const volskin::Character& ch, const BakeArgs& a, const std::vector<Job>& jobs,
+                   const std::vector<std::string>& goldens, volskin::BakeOptions base) {
+  volskin::ClipsRig rig(ch, base);
+  std::vector<volskin::BakeOptions> done;
+  for (const Job& j : jobs) {
+    done.push_back(rig.options_for(base, j.clip, j.subdir));
+    bake_job(ch, a, done.back(), j.label);
   }
-  return r.within_tolerance ? 0 : 1;
+  const std::string path = rig.finish();
+  if (a.verbosity.warnings())
+    for (const std::string& w : rig.warnings()) std::cerr << "warning: " << w << "\n";
+  if (a.verbosity.summary()) std::printf("rig of %zu clips: %s\n", jobs.size(), path.c_str());
+  int worst = 0;
+  for (size_t j = 0; j < jobs.size(); ++j) worst = std::max(worst, check_job(a, done[j], goldens[j], jobs[j].label));
+  return worst;
 }
 
 // The bakes of one input: its clips, each golden checked before any bakes.
@@ -290,13 +315,17 @@ int bake_input(const BakeArgs& a, size_t i, const std::string& subdir, const std
     goldens.push_back(a.check_golden.empty() ? "" : under(a.check_golden, subdir, j.subdir));
     if (!goldens.back().empty()) volskin::check_diff_input(goldens.back());
   }
+  volskin::BakeOptions base = a.options;
+  base.cancel = &cancel;
+  if (!base.output_dir.empty()) base.output_dir = under(base.output_dir, subdir, "");
+  if (base.format == volskin::OutputFormat::Rig && jobs.size() > 1) return bake_clips_rig(ch, a, jobs, goldens, base);
   int worst = 0;
   for (size_t j = 0; j < jobs.size(); ++j) {
-    volskin::BakeOptions o = a.options;
-    o.cancel = &cancel;
+    volskin::BakeOptions o = base;
     o.animation = jobs[j].clip;
-    if (!o.output_dir.empty()) o.output_dir = under(o.output_dir, subdir, jobs[j].subdir);
-    worst = std::max(worst, bake_job(ch, a, o, goldens[j], jobs[j].label));
+    if (!o.output_dir.empty()) o.output_dir = under(o.output_dir, jobs[j].subdir, "");
+    bake_job(ch, a, o, jobs[j].label);
+    worst = std::max(worst, check_job(a, o, goldens[j], jobs[j].label));
   }
   return worst;
 }
@@ -363,6 +392,7 @@ std::string flag_for_option(const std::string& option) {
       {"task", "--task"},
       {"skip_existing", "--skip-existing"},
       {"format", "--format"},
+      {"animation", "--animation"},
       {"report", "--report"},
       {"check", "--check"},
       {"correction.mu", "--mu"},

@@ -95,6 +95,7 @@ add_library(volskin STATIC
   volskin/bake/frame_pool.cpp
   volskin/bake/info.cpp
   volskin/bake/rig_replay.cpp
+  volskin/bake/clips_rig.cpp
   volskin/bake/misplaced_volume.cpp
   volskin/bake/quality.cpp
   $<TARGET_OBJECTS:volskin_cgal>

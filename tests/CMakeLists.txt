@@ -30,6 +30,7 @@ add_executable(volskin_tests
   bake/diff_test.cpp
   bake/diff_input_test.cpp
   bake/diff_rig_test.cpp
+  bake/lean_outputs_test.cpp
   bake/bake_warnings_test.cpp
   bake/frame_pool_test.cpp
   bake/farm_test.cpp

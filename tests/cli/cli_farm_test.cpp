@@ -293,7 +293,8 @@ TEST_CASE("farm CLI: a textured character's OBJ materials and every clip merge a
   CHECK(rig_merged.size() == rig_whole.size() + 1);
   size_t rigs = 0;
   for (const auto& [name, bytes] : rig_whole) rigs += name.size() > 4 && name.substr(name.size() - 4) == ".glb";
-  CHECK(rigs == 4);  // CesiumMan's clip and the Fox's three
+  CHECK(rigs == 2);  // CesiumMan's clip, and one for the Fox's three
+  CHECK(rig_whole.count("Fox/Fox.glb"));
 }
 
 TEST_CASE("farm CLI: a task ended by SIGTERM exits 75 and leaves no chunk") {

@@ -72,6 +72,7 @@ struct BakeOptions {
   // farm's rig tasks write per-frame deltas through it (farm.h).
   std::function<std::unique_ptr<FrameSink>(const SinkSpec&)> make_sink;
   bool rig_baked_clip_only = false;  // rig: keep only the corrected animation (else every animation)
+  bool embed_images = false;  // glb: each frame embeds the images (else one shared copy, texture_<i>.<ext>, beside them)
   // Called once, after the set-up and before the first frame, with the
   // summary so far (clip, frames, the rest-time warnings, the verdict): lets a
   // front end print them before a long bake starts.

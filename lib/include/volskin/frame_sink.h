@@ -116,6 +116,7 @@ struct SinkSpec {
   size_t first_frame = 0;
   double time_before = NAN, time_after = NAN;
   bool rig_baked_clip_only = false;  // the rig keeps only the corrected animation
+  bool embed_images = false;     // Glb: images in every frame, not files beside them
   VatOptions vat;                // Vat
   const Topology* topology = nullptr;  // Vat: the character's (for mesh.glb's rest normals)
   double fps = 30;               // Vat: the sampling rate, for vat.json

@@ -242,6 +242,7 @@ SinkSpec sink_spec(const Character& ch, const BakeOptions& opt, const Topology& 
   spec.time_before = range.first > 0 ? grid[range.first - 1] : NAN;
   spec.time_after = range.last + 1 < grid.size() ? grid[range.last + 1] : NAN;
   spec.rig_baked_clip_only = opt.rig_baked_clip_only;
+  spec.embed_images = opt.embed_images;
   spec.vat = opt.vat;
   spec.topology = &topo;
   spec.fps = opt.fps;

@@ -6,6 +6,7 @@
 #include <filesystem>
 
 #include "bake/rig_replay.h"
+#include "output/rig_marker.h"
 #include "core/frame_list.h"
 #include "core/strings.h"
 #include "gltf/reader.h"
@@ -82,14 +83,16 @@ void read_side_report(const std::string& csv, Side& side) {
   if (side.report.empty()) throw InputError(csv, "", "has a header but no rows: not a finished bake's report");
 }
 
-// A .glb/.gltf with a skin is a rig, replayed; otherwise a static frame.
-std::unique_ptr<FrameSource> open_gltf(const std::string& path, const Side& side) {
+// A .glb/.gltf with a skin is a rig, replayed (its clip baked into folder
+// `clip_folder` when given); otherwise a static frame.
+std::unique_ptr<FrameSource> open_gltf(const std::string& path, const Side& side, const std::string& clip_folder = "") {
   tinygltf::Model model;
   read_gltf_model(path, model);
   if (model.skins.empty()) return std::make_unique<FrameFiles>(std::map<size_t, std::string>{{0, path}});
   std::map<size_t, double> times;
   for (const auto& [k, r] : side.report) times[k] = r.time;
-  return std::make_unique<RigFrames>(std::make_unique<RigReplay>(model, path, side.has_report ? &times : nullptr));
+  return std::make_unique<RigFrames>(
+      std::make_unique<RigReplay>(model, path, side.has_report ? &times : nullptr, clip_folder));
 }
 
 // The report and the frames of one folder describe the same frames; where
@@ -123,6 +126,25 @@ std::vector<std::string> rig_files(const std::string& dir) {
   return glbs;
 }
 
+// A clip folder of a rig of several clips (--format rig --animation all)
+// holds its report; the rig, one folder up, records the folder's name.
+std::unique_ptr<FrameSource> clips_rig_of(const std::string& path, const Side& side) {
+  const fs::path dir = fs::path(path).lexically_normal();
+  const std::string name = (dir.has_filename() ? dir : dir.parent_path()).filename().string();
+  const fs::path parent = (dir.has_filename() ? dir : dir.parent_path()).parent_path();
+  std::error_code ec;
+  if (name.empty() || !fs::is_directory(parent.empty() ? "." : parent, ec)) return nullptr;
+  const std::vector<std::string> rigs = rig_files(parent.empty() ? "." : parent.string());
+  if (rigs.size() != 1) return nullptr;
+  tinygltf::Model model;
+  read_gltf_model(rigs[0], model);
+  RigMarker marker;
+  if (!read_rig_marker(model, rigs[0], marker)) return nullptr;
+  for (const RigMarkerClip& c : marker.clips)
+    if (c.folder == name) return open_gltf(rigs[0], side, name);
+  return nullptr;
+}
+
 Side open_folder(const std::string& path) {
   Side side;
   side.path = path;
@@ -143,6 +165,7 @@ Side open_folder(const std::string& path) {
                                    fs::path(rigs[0]).filename().string() + ", " +
                                    fs::path(rigs[1]).filename().string() + "...): which is the rig?");
   }
+  if (!side.geometry && side.has_report) side.geometry = clips_rig_of(path, side);
   if (!side.geometry && !side.has_report)
     throw InputError(path, "", "no frame_NNNN.obj/.glb files, rig .glb, vat.json or volume.csv: not a volskin bake folder");
   check_rows_match_frames(path, side);

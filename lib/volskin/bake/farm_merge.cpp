@@ -207,6 +207,28 @@ void finish_folder(const FarmPlan& plan, const FarmTask& t, const std::vector<si
   else assemble_vat(t.folder, ch, o);
 }
 
+// The rig of an input's several clips, from the deltas in their folders
+// (each merged above); nothing when no folder holds deltas any more (the rig
+// was written by an earlier merge).
+void finish_clips_rig(const FarmPlan& plan, const std::vector<const FarmTask*>& tasks,
+                      const std::map<std::string, std::vector<size_t>>& expected, const TaskOptionsFn& options) {
+  if (!options) throw InternalError("merge_farm: a rig plan needs the tasks' options");
+  if (std::none_of(tasks.begin(), tasks.end(), [](const FarmTask* t) { return has_rig_deltas(t->folder); })) return;
+  std::vector<RigClipFolder> clips;
+  for (const FarmTask* t : tasks) {
+    const std::vector<size_t>& frames = expected.at(t->folder);
+    if (frame_runs(frames).size() != 1)
+      throw InputError(plan.manifest, "", t->folder + ": a rig's frames must be one range, the plan lists " +
+                                              frame_list(frames));
+    BakeOptions o = options(plan, *t);
+    o.animation = t->animation;
+    clips.push_back({t->folder, o, frames.front(), frames.back()});
+  }
+  const BakeOptions& o = clips.front().options;
+  const Character ch = load_character(tasks.front()->input, {o.max_vertices, o.max_instancing});
+  assemble_clips_rig(clips, ch);
+}
+
 }  // namespace
 
 namespace {
@@ -236,6 +258,10 @@ std::vector<std::string> merge_farm(const std::string& path, const TaskOptionsFn
     if (!expected.count(t.folder)) folders.push_back(&t);
     for (size_t k = t.first; k <= t.last; ++k) expected[t.folder].push_back(k);
   }
+  // A rig plan's input with several clip folders gets one rig of them all, once they are merged.
+  std::map<std::string, std::vector<const FarmTask*>> clips_of;
+  if (plan.format == "rig")
+    for (const FarmTask* t : folders) clips_of[t->input].push_back(t);
   std::vector<std::string> merged;
   for (const FarmTask* t : folders) {
     const std::string& folder = t->folder;
@@ -255,9 +281,11 @@ std::vector<std::string> merge_farm(const std::string& path, const TaskOptionsFn
     remove_temporaries(folder);  // a merge cut short left them
     if (vat && has_chunks) gather_vat_errors(folder);
     if (has_chunks || !(rig || vat)) merge_chunks(folder, frames);
-    if (rig || vat) finish_folder(plan, *t, frames, options);
+    if (vat || (rig && clips_of[t->input].size() == 1)) finish_folder(plan, *t, frames, options);
     merged.push_back(folder);
   }
+  for (const auto& [input, tasks] : clips_of)
+    if (tasks.size() > 1) finish_clips_rig(plan, tasks, expected, options);
   return merged;
 }
 

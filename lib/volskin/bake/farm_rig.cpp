@@ -47,15 +47,23 @@ bool has_rig_deltas(const std::string& folder) {
   return fs::is_directory(folder, ec) && !list_frame_files(folder, {".rigdelta"}).empty();
 }
 
-std::string assemble_rig(const std::string& folder, const Character& ch, const BakeOptions& o, size_t first,
-                         size_t last) {
+namespace {
+
+// The frames first..last of `o`'s clip of `ch` as the rig holds them.
+RigClipFrames clip_frames(const Character& ch, const BakeOptions& o, size_t first, size_t last,
+                          const std::string& folder) {
   const Clip* clip = find_clip(ch, o.animation);
   const std::vector<double> grid = sample_times(ch, clip, o);
   check_frames_in_grid(ch, clip, {last}, grid.size());
   const std::vector<double> times(grid.begin() + long(first), grid.begin() + long(last) + 1);
   const RigFrameSpan span{first, first > 0 ? grid[first - 1] : NAN, last + 1 < grid.size() ? grid[last + 1] : NAN,
                           o.rig_baked_clip_only};
-  RigWriter writer(ch, clip ? int(clip - ch.clips.data()) : -1, times, span);
+  return {clip ? int(clip - ch.clips.data()) : -1, times, span, folder};
+}
+
+// The .rigdelta files of frames first..last in `folder` into clip c of `writer`.
+void read_deltas(const std::string& folder, const Character& ch, size_t first, size_t last, size_t c,
+                 RigWriter& writer) {
   const std::map<size_t, std::string> files = list_frame_files(folder, {".rigdelta"});
   std::vector<double> deltas(size_t(ch.vertex_count()) * 3);
   for (size_t k = first; k <= last; ++k) {
@@ -66,12 +74,39 @@ std::string assemble_rig(const std::string& folder, const Character& ch, const B
       throw InputError(it->second, "", "holds " + std::to_string(bytes.size()) + " bytes, not the " +
                                            std::to_string(deltas.size() * sizeof(double)) + " of the rig's deltas");
     std::memcpy(deltas.data(), bytes.data(), bytes.size());
-    writer.set_frame(k - first, deltas.data());
+    writer.set_frame(c, k - first, deltas.data());
   }
+}
+
+void remove_deltas(const std::string& folder) {
+  std::error_code ec;
+  for (const auto& [k, file] : list_frame_files(folder, {".rigdelta"})) fs::remove(file, ec);
+}
+
+}  // namespace
+
+std::string assemble_rig(const std::string& folder, const Character& ch, const BakeOptions& o, size_t first,
+                         size_t last) {
+  RigWriter writer(ch, {clip_frames(ch, o, first, last, "")});
+  read_deltas(folder, ch, first, last, 0, writer);
   const std::string path = (fs::path(folder) / (fs::path(ch.source).stem().string() + ".glb")).string();
   write_file_atomic(path, writer.finish(o.rig_storage));
-  std::error_code ec;
-  for (const auto& [k, file] : files) fs::remove(file, ec);
+  remove_deltas(folder);
+  return path;
+}
+
+std::string assemble_clips_rig(const std::vector<RigClipFolder>& clips, const Character& ch) {
+  if (clips.empty()) throw InternalError("assemble_clips_rig: no clip");
+  RigWriter writer(ch);
+  for (const RigClipFolder& c : clips) {
+    const size_t index =
+        writer.add_clip(clip_frames(ch, c.options, c.first, c.last, fs::path(c.folder).filename().string()));
+    read_deltas(c.folder, ch, c.first, c.last, index, writer);
+  }
+  const fs::path parent = fs::path(clips.front().folder).parent_path();
+  const std::string path = (parent / (fs::path(ch.source).stem().string() + ".glb")).string();
+  write_file_atomic(path, writer.finish(clips.front().options.rig_storage));
+  for (const RigClipFolder& c : clips) remove_deltas(c.folder);
   return path;
 }
 

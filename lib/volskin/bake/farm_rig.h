@@ -4,6 +4,7 @@
 
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "volskin/bake.h"
 
@@ -26,5 +27,18 @@ bool has_rig_deltas(const std::string& folder);
 /// Throws InputError for a missing or short delta file, OutputError.
 std::string assemble_rig(const std::string& folder, const Character& ch, const BakeOptions& o, size_t first,
                          size_t last);
+
+/// One clip of a rig of several (--animation all): its folder (below the
+/// rig's), its options (animation set) and frames.
+struct RigClipFolder {
+  std::string folder;
+  BakeOptions options;
+  size_t first = 0, last = 0;
+};
+
+/// The rig of several clips of `ch` (ClipsRig's, byte for byte) from each
+/// clip folder's .rigdelta files, written as <parent folder>/<input stem>.glb;
+/// the .rigdelta files are removed. Returns its path.
+std::string assemble_clips_rig(const std::vector<RigClipFolder>& clips, const Character& ch);
 
 }  // namespace volskin

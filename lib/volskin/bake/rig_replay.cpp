@@ -11,13 +11,20 @@
 namespace volskin {
 
 RigReplay::RigReplay(const tinygltf::Model& model, const std::string& path,
-                     const std::map<size_t, double>* report_times)
+                     const std::map<size_t, double>* report_times, const std::string& clip_folder)
     : ch_(character_from_model(model, path)) {
   RigMarker marker;
   if (read_rig_marker(model, path, marker)) {
-    clip_ = marker.clip;
-    for (size_t i = 0; i < marker.times.size(); ++i) times_[marker.first_frame + i] = marker.times[i];
+    RigMarkerClip chosen{marker.clip, marker.first_frame, marker.times, ""};
+    for (const RigMarkerClip& c : marker.clips)
+      if (!clip_folder.empty() && c.folder == clip_folder) chosen = c;
+    if (!clip_folder.empty() && chosen.folder != clip_folder)
+      throw InputError(path, "asset.extras.volskin.clips", "records no clip baked into folder '" + clip_folder + "'");
+    clip_ = chosen.clip;
+    for (size_t i = 0; i < chosen.times.size(); ++i) times_[chosen.first_frame + i] = chosen.times[i];
     origin_ = std::to_string(times_.size()) + " frame times recorded in the rig";
+    if (marker.clips.size() > 1 && clip_folder.empty())
+      origin_ += " (the first of its " + std::to_string(marker.clips.size()) + " corrected clips; diff a clip's folder for another)";
   } else if (report_times && !report_times->empty()) {
     clip_ = ch_.clips.empty() ? -1 : 0;
     times_ = *report_times;

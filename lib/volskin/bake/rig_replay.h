@@ -23,7 +23,10 @@ public:
   /// `report_times` (frame -> time, e.g. a volume.csv beside it) on its first
   /// animation; without those, the first animation at 30 fps (frame_times), or
   /// the rest pose as frame 0 when it has none. Throws InputError.
-  RigReplay(const tinygltf::Model& model, const std::string& path, const std::map<size_t, double>* report_times);
+  /// A rig of several corrected clips replays the one recorded with folder
+  /// `clip_folder` (its bake's subfolder), the first without one.
+  RigReplay(const tinygltf::Model& model, const std::string& path, const std::map<size_t, double>* report_times,
+            const std::string& clip_folder = "");
 
   /// Frame index -> time, seconds.
   const std::map<size_t, double>& frames() const { return times_; }

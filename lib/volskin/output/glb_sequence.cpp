@@ -216,7 +216,7 @@ std::string GlbSequenceWriter::place_slots(const std::string& dumped) {
   return text;
 }
 
-GlbSequenceWriter::GlbSequenceWriter(const Character& ch, const std::vector<float>* texcoord1)
+GlbSequenceWriter::GlbSequenceWriter(const Character& ch, const std::vector<float>* texcoord1, bool embed_images)
     : vertex_count_(ch.vertex_count()) {
   if (!ch.document) throw InternalError("GlbSequenceWriter: the character has no input document");
   if (texcoord1 && texcoord1->size() != size_t(vertex_count_) * 2)
@@ -226,7 +226,8 @@ GlbSequenceWriter::GlbSequenceWriter(const Character& ch, const std::vector<floa
   GlbBuilder b;
   json accessors = json::array();
   json primitives = lay_out_primitives(input, ch, texcoord1, b, accessors);
-  Appearance look = carry_appearance(input, used_materials_, ch.document->path, b, warnings_);
+  Appearance look =
+      carry_appearance(input, used_materials_, ch.document->path, b, warnings_, embed_images ? nullptr : &image_files_);
   b.pad();
   const std::string text =
       place_slots(document(input, ch, std::move(accessors), std::move(primitives), std::move(look), b).dump());

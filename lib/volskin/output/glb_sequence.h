@@ -1,7 +1,8 @@
 // Per-frame binary glTF (.glb): the frame as one static mesh (no skin, no
 // animation), vertices in Character (glTF) order -- the OBJ output's order --
 // with the character's triangles, TEXCOORD_0 and, per primitive, the input's
-// material with its textures, samplers and images embedded.
+// material with its textures, samplers and images (embedded, or files beside
+// the frames that every frame refers to by a relative uri).
 //
 // Only positions, normals and the POSITION bounds change from frame to frame,
 // so the whole file is laid out once, in the constructor, as a byte template:
@@ -22,6 +23,7 @@
 #include <string>
 #include <vector>
 
+#include "output/obj_materials.h"
 #include "volskin/character.h"
 
 namespace tinygltf {
@@ -53,7 +55,12 @@ public:
   /// lookup); a primitive without TEXCOORD_0 then gets a zero TEXCOORD_0, as
   /// glTF numbers texture coordinate sets from 0 without gaps. Without it
   /// the file is as before, byte for byte.
-  explicit GlbSequenceWriter(const Character& ch, const std::vector<float>* texcoord1 = nullptr);
+  ///
+  /// `embed_images` false: the images are not in the .glb but files beside it
+  /// (image_files(), named by the images' relative uri), so that a sequence
+  /// of frames holds each image once.
+  explicit GlbSequenceWriter(const Character& ch, const std::vector<float>* texcoord1 = nullptr,
+                             bool embed_images = true);
 
   /// Formats one frame into `buffer` (reused between frames: no allocation
   /// once it has grown to size()). `positions`, `normals`: 3 doubles per
@@ -66,6 +73,8 @@ public:
   /// Bytes of every frame file.
   size_t size() const { return template_.size(); }
   const std::vector<std::string>& warnings() const { return warnings_; }
+  /// Without embedding: the image files every frame refers to (texture_<i>.<ext>).
+  const std::vector<ObjFile>& image_files() const { return image_files_; }
 
 private:
   struct Bounds {
@@ -87,6 +96,7 @@ private:
   size_t positions_at_ = 0, normals_at_ = 0;  // in template_
   std::vector<Bounds> bounds_;               // one per written primitive
   std::vector<std::string> warnings_;
+  std::vector<ObjFile> image_files_;
 };
 
 }  // namespace volskin

@@ -150,7 +150,8 @@ void collect_extensions(const json& j, std::set<std::string>& names) {
 }
 
 Appearance carry_appearance(const tinygltf::Model& input, const std::set<int>& used_materials,
-                            const std::string& input_path, GlbBuilder& bin, std::vector<std::string>& warnings) {
+                            const std::string& input_path, GlbBuilder& bin, std::vector<std::string>& warnings,
+                            std::vector<ObjFile>* image_files) {
   Appearance out;
   if (used_materials.empty()) return out;
   json all = serialize_appearance(input);
@@ -193,7 +194,14 @@ Appearance carry_appearance(const tinygltf::Model& input, const std::set<int>& u
   for (int i : images.order) {
     const ImageBytes& b = available.bytes(i);
     json ij = all["images"][size_t(i)];
-    ij["bufferView"] = bin.add_image(b);
+    ij.erase("uri");
+    if (image_files) {
+      ij.erase("bufferView");
+      ij["uri"] = "texture_" + std::to_string(i) + "." + image_extension(b.mime_type);
+      image_files->push_back({ij["uri"].get<std::string>(), b.bytes});
+    } else {
+      ij["bufferView"] = bin.add_image(b);
+    }
     ij["mimeType"] = b.mime_type;
     out.images.push_back(std::move(ij));
   }

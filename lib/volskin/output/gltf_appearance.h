@@ -10,6 +10,8 @@
 #include <string>
 #include <vector>
 
+#include "output/obj_materials.h"
+
 namespace tinygltf {
 class Model;
 }
@@ -28,8 +30,13 @@ struct Appearance {
 /// external images), as glTF JSON arrays, their images appended to `bin`. A
 /// texture whose image cannot be read, or that uses TEXCOORD_1 and up (only
 /// TEXCOORD_0 is written), is left out of its material with a warning.
+/// With `image_files`, the images are not appended to `bin`: each is a file
+/// texture_<input image>.<png|jpg|webp|ktx2|bin> (added to `image_files`,
+/// once) that the image's relative uri names, for the caller to write beside
+/// the .glb.
 Appearance carry_appearance(const tinygltf::Model& input, const std::set<int>& used_materials,
-                            const std::string& input_path, GlbBuilder& bin, std::vector<std::string>& warnings);
+                            const std::string& input_path, GlbBuilder& bin, std::vector<std::string>& warnings,
+                            std::vector<ObjFile>* image_files = nullptr);
 
 /// Names of the extensions used anywhere under `j` (extras excluded).
 void collect_extensions(const nlohmann::json& j, std::set<std::string>& names);

@@ -12,15 +12,16 @@
 #include "gltf/images.h"
 
 namespace volskin {
-namespace {
 
-const char* extension_for(const std::string& mime) {
+const char* image_extension(const std::string& mime) {
   if (mime == "image/png") return "png";
   if (mime == "image/jpeg") return "jpg";
   if (mime == "image/webp") return "webp";
   if (mime == "image/ktx2") return "ktx2";
   return "bin";
 }
+
+namespace {
 
 // MTL names are single tokens: white space and control characters become '_'.
 std::string mtl_name(const std::string& name, int index, std::set<std::string>& used) {
@@ -46,7 +47,7 @@ public:
       problem = "images[" + std::to_string(i) + "] is not a PNG, JPEG, WebP or KTX2 image (by its signature), left out";
       return names_[i] = "";
     }
-    const std::string name = "texture_" + std::to_string(i) + "." + extension_for(b.mime_type);
+    const std::string name = "texture_" + std::to_string(i) + "." + image_extension(b.mime_type);
     files_.push_back({name, std::move(b.bytes)});
     return names_[i] = name;
   }

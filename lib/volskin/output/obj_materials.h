@@ -30,6 +30,9 @@ struct ObjMaterials {
 /// out of its material with a note in `warnings`.
 ObjMaterials make_obj_materials(const Character& ch, std::vector<std::string>& warnings);
 
+/// The file extension of an image of MIME type `mime` (png, jpg, webp, ktx2; bin).
+const char* image_extension(const std::string& mime);
+
 /// Writes `m.files` into `dir`. Throws OutputError when it cannot.
 void write_obj_material_files(const ObjMaterials& m, const std::string& dir);
 

@@ -51,36 +51,47 @@ bool keep_uri(const std::string*, const std::string*, const tinygltf::Image*, bo
 RigWriter::RigWriter(const Character& ch, int clip, std::vector<double> times, RigFrameSpan span)
     : RigWriter(ch, std::vector<RigClipFrames>{{clip, std::move(times), span, ""}}) {}
 
-RigWriter::RigWriter(const Character& ch, std::vector<RigClipFrames> clips)
-    : input_(document_of(ch).model), ch_(ch), input_path_(document_of(ch).path), clips_(std::move(clips)) {
-  if (clips_.empty()) throw InternalError("RigWriter: no clip");
+RigWriter::RigWriter(const Character& ch, std::vector<RigClipFrames> clips) : RigWriter(ch) {
+  if (clips.empty()) throw InternalError("RigWriter: no clip");
+  for (RigClipFrames& c : clips) add_clip(std::move(c));
+}
+
+RigWriter::RigWriter(const Character& ch)
+    : input_(document_of(ch).model), ch_(ch), input_path_(document_of(ch).path) {
   for (const Instance& inst : ch_.instances)
     if (inst.node < 0 || size_t(inst.node) >= input_.nodes.size() || input_.nodes[size_t(inst.node)].mesh != inst.mesh ||
         inst.mesh < 0 || size_t(inst.mesh) >= input_.meshes.size())
       throw InternalError("RigWriter: the Character was not built from this model");
-  for (size_t c = 0; c < clips_.size(); ++c) {
-    const RigClipFrames& clip = clips_[c];
-    if (clip.times.empty()) throw InternalError("RigWriter: no frame times");
-    if (clip.clip < -1 || clip.clip >= int(input_.animations.size()) || (clip.clip < 0 && clips_.size() > 1))
-      throw InternalError("RigWriter: animation " + std::to_string(clip.clip) + " does not exist");
-    for (size_t d = 0; d < c; ++d)
-      if (clips_[d].clip == clip.clip) throw InternalError("RigWriter: animation " + std::to_string(clip.clip) + " twice");
-    std::vector<float>& keys = key_times_.emplace_back();
-    for (size_t k = 0; k < clip.times.size(); ++k) {
-      keys.push_back(float(clip.times[k]));
-      if (k && !(keys[k] > keys[k - 1]))
-        throw InputError(input_path_, "", "frame times " + std::to_string(clip.times[k - 1]) + " s and " +
-                                              std::to_string(clip.times[k]) +
-                                              " s are the same float32 key time; use a lower frame rate");
-    }
-    for (double t : {clip.span.time_before, clip.span.time_after})
-      if (!std::isnan(t) && (float(t) == keys.front() || float(t) == keys.back()))
-        throw InputError(input_path_, "", "frame times " + std::to_string(t) +
-                                              " s and a selected frame's are the same float32 key time; use a lower frame rate");
-    first_.push_back(frames_.size());
-    frames_.resize(frames_.size() + clip.times.size());
-  }
+  read_images();
+}
 
+size_t RigWriter::add_clip(RigClipFrames clip) {
+  if (clip.times.empty()) throw InternalError("RigWriter: no frame times");
+  if (clip.clip < -1 || clip.clip >= int(input_.animations.size()) ||
+      (clip.clip < 0 && !clips_.empty()) || (!clips_.empty() && clips_[0].clip < 0))
+    throw InternalError("RigWriter: animation " + std::to_string(clip.clip) + " does not exist or is not the only one");
+  for (const RigClipFrames& d : clips_)
+    if (d.clip == clip.clip) throw InternalError("RigWriter: animation " + std::to_string(clip.clip) + " twice");
+  std::vector<float> keys;
+  for (size_t k = 0; k < clip.times.size(); ++k) {
+    keys.push_back(float(clip.times[k]));
+    if (k && !(keys[k] > keys[k - 1]))
+      throw InputError(input_path_, "", "frame times " + std::to_string(clip.times[k - 1]) + " s and " +
+                                            std::to_string(clip.times[k]) +
+                                            " s are the same float32 key time; use a lower frame rate");
+  }
+  for (double t : {clip.span.time_before, clip.span.time_after})
+    if (!std::isnan(t) && (float(t) == keys.front() || float(t) == keys.back()))
+      throw InputError(input_path_, "", "frame times " + std::to_string(t) +
+                                            " s and a selected frame's are the same float32 key time; use a lower frame rate");
+  key_times_.push_back(std::move(keys));
+  first_.push_back(frames_.size());
+  frames_.resize(frames_.size() + clip.times.size());
+  clips_.push_back(std::move(clip));
+  return clips_.size() - 1;
+}
+
+void RigWriter::read_images() {
   ImageReader reader(input_, input_path_);
   images_.resize(input_.images.size());
   for (size_t i = 0; i < input_.images.size(); ++i) {
@@ -195,6 +206,7 @@ void RigWriter::write_marker(RigEdit& e) const {
 }
 
 std::string RigWriter::finish(MorphStorage storage) const {
+  if (clips_.empty()) throw InternalError("RigWriter::finish: no clip");
   RigEdit e(input_);
   merge_buffers_and_images(input_, images_, e);
   assign_meshes(input_, ch_, e);

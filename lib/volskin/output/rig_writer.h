@@ -92,6 +92,11 @@ public:
   /// (the targets of the other clips at weight 0 in it). Distinct animations
   /// of the input, none -1 when there are several.
   RigWriter(const Character& ch, std::vector<RigClipFrames> clips);
+  /// A rig whose clips are added one by one (add_clip), e.g. as each is baked.
+  explicit RigWriter(const Character& ch);
+  /// Adds a corrected clip (checked as the constructor checks them); returns
+  /// its index c for set_frame. Not concurrently with set_frame.
+  size_t add_clip(RigClipFrames clip);
 
   /// Frame k's bind-space deltas (of clip 0, or of clips[c]): 3 doubles per
   /// Character vertex, Character order. Stored as float32; only vertices with
@@ -119,6 +124,7 @@ private:
   void add_morph_targets(MorphStorage storage, const std::vector<InstanceTargets>& targets, RigEdit& e) const;
   void extend_defaults(const std::vector<InstanceTargets>& targets, RigEdit& e) const;
   void write_marker(RigEdit& e) const;
+  void read_images();
 
   const tinygltf::Model& input_;
   const Character& ch_;
