@@ -90,7 +90,7 @@ TEST_CASE("every bundled and shared character's rig (every clip) and glb frames 
       const std::string out = test::scratch_dir("validate_" + format + "_" + stem);
       std::string log;
       const int code = test::run_cli("bake \"" + in + "\" -qq --force -o \"" + out + "\" --format " + format +
-                                         " --animation all --fps 10 --end 0.3 --oracle off",
+                                         " --animation all --fps 2 --oracle off",
                                      &log);
       INFO(log);
       REQUIRE(code == 0);
