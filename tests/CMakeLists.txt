@@ -73,6 +73,13 @@ add_test(NAME make_testdata_check_names_changed_missing_extra_files
 add_test(NAME render_compare COMMAND "${PROJECT_SOURCE_DIR}/scripts/test_render_compare.sh")
 set_tests_properties(render_compare PROPERTIES SKIP_REGULAR_EXPRESSION "SKIPPED:")
 
+# glb frames' shared images load in Blender (scripts/test_blender_glb_images.sh); skipped
+# where Blender or the shared characters are missing.
+add_test(NAME blender_loads_glb_frames_with_shared_images
+         COMMAND bash "${PROJECT_SOURCE_DIR}/scripts/test_blender_glb_images.sh" "$<TARGET_FILE:volskin_cli>")
+set_tests_properties(blender_loads_glb_frames_with_shared_images PROPERTIES LABELS external
+                     SKIP_REGULAR_EXPRESSION "SKIPPED:" TIMEOUT 300)
+
 # ctest runs each doctest case by name, and a ';' in a name splits it into a
 # filter that matches nothing (the case would silently not run).
 add_test(NAME test_names_are_ctest_safe
