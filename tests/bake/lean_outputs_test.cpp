@@ -177,7 +177,7 @@ TEST_CASE("rig writes normalised skin weights where the input's are not (unnorma
   CHECK(e.meshes[0].primitives[0].attributes.at("WEIGHTS_0") == e_in.meshes[0].primitives[0].attributes.at("WEIGHTS_0"));
 }
 
-TEST_CASE("glb frames share one copy of each image by default; --embed-images embeds it in every frame") {
+TEST_CASE("glb frames share one copy of each image by default, --embed-images embeds it in every frame") {
   if (!test::shared_assets_available("glb frames' shared images (CesiumMan)")) return;
   const std::string in = test::asset("CesiumMan/glTF/CesiumMan.gltf");
   const std::string shared = bake_to(in, "lean_glb_shared", "--format glb --frames 0:2 --oracle off");

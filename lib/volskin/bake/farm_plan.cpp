@@ -84,10 +84,6 @@ FarmPlan plan_farm(const std::vector<std::string>& inputs, const BakeOptions& o,
       add_tasks(plan, input, animation, folder.string(), planned_frames(ch, find_clip(ch, animation), o), chunk);
       continue;
     }
-    if (o.format == OutputFormat::Rig && ch.clips.size() > 1)
-      throw OptionError("animation", "all with --format rig bakes one rig of " + std::to_string(ch.clips.size()) +
-                                         " clips (" + inputs[i] + "), which a farm does not yet assemble: bake it on "
-                                         "one machine, or plan one clip (--animation NAME) at a time");
     std::set<std::string> used_clips;
     for (size_t c = 0; c < ch.clips.size(); ++c) {
       const std::string sub = folder_name(ch.clips[c].name, "animation_" + std::to_string(c), used_clips);
