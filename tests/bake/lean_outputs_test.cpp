@@ -13,7 +13,9 @@
 #include "core/file_util.h"
 #include "gltf/accessor.h"
 #include "gltf/reader.h"
+#include "output/bake_folder.h"
 #include "output/rig_marker.h"
+#include "../cli/farm_cli_support.h"
 #include "test_support.h"
 #include "volskin/diff.h"
 
@@ -107,6 +109,26 @@ TEST_CASE("rig of every clip: one glb, each clip replays its own corrected frame
   CHECK(test::run_cli("bake " + q(in) + " -o " + q(test::scratch_dir("lean_clips_rig2")) +
                           " --format rig --animation all --fps 10 --check " + q(dir), &out) == 0);
   CHECK(out.find("rig of 2 clips") != std::string::npos);
+}
+
+TEST_CASE("rig of every clip on a farm: the merge assembles the same bytes as one machine") {
+  const std::string in = elbow_two_clips();
+  const std::string farm = test::scratch_dir("lean_clips_farm");
+  const std::string opts = "--format rig --animation all --fps 10 --oracle off";
+  test::run_farm_tasks(farm, test::plan_farm(q(in), farm, 4, opts + " --frames 1-7"));
+  std::string out;
+  REQUIRE(test::run_cli("merge " + q(farm), &out) == 0);
+  const std::string one = bake_to(in, "lean_clips_farm_one", opts + " --frames 1:7");
+  REQUIRE(fs::exists(farm + "/elbow2/elbow2.glb"));
+  CHECK(read_file(farm + "/elbow2/elbow2.glb") == read_file(one + "/elbow2.glb"));
+  for (const char* clip : {"bend", "bend_again"}) {
+    CAPTURE(clip);
+    CHECK(read_file(farm + "/elbow2/" + clip + "/volume.csv") == read_file(one + "/" + clip + "/volume.csv"));
+    CHECK(list_frame_files(farm + "/elbow2/" + clip, {".rigdelta"}).empty());
+  }
+  // A second merge leaves it as it is.
+  CHECK(test::run_cli("merge " + q(farm), &out) == 0);
+  CHECK(read_file(farm + "/elbow2/elbow2.glb") == read_file(one + "/elbow2.glb"));
 }
 
 TEST_CASE("rig of every clip with nothing to correct in any (multi_anim.gltf: translations only)") {
