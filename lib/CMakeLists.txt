@@ -68,6 +68,8 @@ add_library(volskin STATIC
   volskin/output/rig_edit.cpp
   volskin/output/rig_marker.cpp
   volskin/output/rig_weights.cpp
+  volskin/output/rig_skin_weights.cpp
+  volskin/output/rig_targets.cpp
   volskin/output/rig_writer.cpp
   volskin/output/vat_layout.cpp
   volskin/output/vat_reader.cpp
@@ -95,6 +97,7 @@ add_library(volskin STATIC
   volskin/bake/frame_pool.cpp
   volskin/bake/info.cpp
   volskin/bake/rig_replay.cpp
+  volskin/bake/clips_rig.cpp
   volskin/bake/misplaced_volume.cpp
   volskin/bake/quality.cpp
 

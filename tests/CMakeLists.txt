@@ -30,6 +30,7 @@ add_executable(volskin_tests
   bake/diff_test.cpp
   bake/diff_input_test.cpp
   bake/diff_rig_test.cpp
+  bake/lean_outputs_test.cpp
   bake/bake_warnings_test.cpp
   bake/frame_pool_test.cpp
   bake/farm_test.cpp
@@ -82,6 +83,12 @@ add_test(NAME html_report_in_chromium
          COMMAND "${PROJECT_SOURCE_DIR}/scripts/test_html_report.sh" "$<TARGET_FILE:volskin_cli>"
                  "${PROJECT_SOURCE_DIR}/testdata" "${CMAKE_CURRENT_BINARY_DIR}/scratch/html_report")
 set_tests_properties(html_report_in_chromium PROPERTIES SKIP_REGULAR_EXPRESSION "SKIPPED:" LABELS external TIMEOUT 300)
+# glb frames' shared images load in Blender (scripts/test_blender_glb_images.sh); skipped
+# where Blender or the shared characters are missing.
+add_test(NAME blender_loads_glb_frames_with_shared_images
+         COMMAND bash "${PROJECT_SOURCE_DIR}/scripts/test_blender_glb_images.sh" "$<TARGET_FILE:volskin_cli>")
+set_tests_properties(blender_loads_glb_frames_with_shared_images PROPERTIES LABELS external
+                     SKIP_REGULAR_EXPRESSION "SKIPPED:" TIMEOUT 300)
 
 # ctest runs each doctest case by name, and a ';' in a name splits it into a
 # filter that matches nothing (the case would silently not run).
