@@ -22,6 +22,7 @@ struct BakeArgs {
   std::vector<std::string> inputs;
   std::string format = "obj", rig_storage = "sparse", oracle = "fast", rig_clips = "all";
   std::string vat_encoding = "offset", vat_precision = "half", vat_normals = "on";
+  std::string up = "y";  // --up y|z
   std::string correction = "smooth", weighting = "joint", reference = "scaled", skinning = "lbs", constraint = "part", bend = "off", creases = "spare", cor_slide = "on";
   std::string frames;  // "A:B", "A:", ":B" or "A", or a farm's "1-3,5,7-20:2"
   std::string check_golden;

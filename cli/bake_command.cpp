@@ -65,7 +65,9 @@ void to_options(BakeArgs& a) {
       volskin::ReferenceVolume;
   o.format = pick<OutputFormat>(a.format, {{"obj", OutputFormat::Obj}, {"glb", OutputFormat::Glb},
                                            {"rig", OutputFormat::Rig}, {"none", OutputFormat::None},
-                                           {"vat", OutputFormat::Vat}});
+                                           {"vat", OutputFormat::Vat}, {"pc2", OutputFormat::Pc2},
+                                           {"mdd", OutputFormat::Mdd}});
+  o.axes.z_up = a.up == "z";
   o.vat.encoding = pick<volskin::VatEncoding>(
       a.vat_encoding, {{"offset", volskin::VatEncoding::Offset}, {"absolute", volskin::VatEncoding::Absolute}});
   o.vat.precision = pick<volskin::ExrPrecision>(
@@ -141,8 +143,17 @@ void add_options(CLI::App* bake, BakeArgs& a) {
   bake->add_option("--format", a.format,
                    "Output: obj (frame_NNNN.obj, exact doubles), glb (frame_NNNN.glb, float32), rig (one .glb: the input "
                    "rig with the correction as morph targets), vat (vertex animation textures for game engines: "
-                   "positions.exr, normals.exr, mesh.glb, vat.json) or none (report only); default obj")
-      ->check(CLI::IsMember({"obj", "glb", "rig", "vat", "none"}));
+                   "positions.exr, normals.exr, mesh.glb, vat.json), pc2 or mdd (a point cache mesh.pc2 / mesh.mdd of the whole "
+                   "character for Blender's Mesh Cache modifier, 3ds Max, Cinema 4D, Houdini, LightWave, and the rest "
+                   "pose it applies to, mesh.obj) or none (report only); default obj")
+      ->check(CLI::IsMember({"obj", "glb", "rig", "vat", "pc2", "mdd", "none"}));
+  bake->add_option("--up", a.up,
+                   "Up axis of the files: y (glTF's; default) or z ((x, y, z) -> (x, -z, y), as Blender's glTF importer "
+                   "does); every format (the rig gets a root node); the report stays in the input's axes and units")
+      ->check(CLI::IsMember({"y", "z"}));
+  bake->add_option("--scale", a.options.axes.scale,
+                   "Multiply the files' coordinates by S (finite, > 0; 100: metres to centimetres); every format (the "
+                   "rig gets a root node); the report's volumes stay in the input's units");
   bake->add_option("--vat-encoding", a.vat_encoding,
                    "vat texels: offset (from the rest position in mesh.glb; default) or absolute (the position)")
       ->check(CLI::IsMember({"offset", "absolute"}));
@@ -370,6 +381,7 @@ std::string flag_for_option(const std::string& option) {
       {"skinning.cor_sigma", "--cor-sigma"},
       {"skinning.cor_subdivision", "--cor-subdivision"},
       {"vat.max_width", "--vat-max-width"},
+      {"axes.scale", "--scale"},
       {"max_frames", "--max-frames"},
       {"max_vertex_frames", "--max-vertex-frames"},
       {"max_output_bytes", "--max-output-bytes"},

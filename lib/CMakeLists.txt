@@ -52,6 +52,7 @@ add_library(volskin STATIC
   volskin/correction/surface_terms.cpp
   volskin/correction/target_volume.cpp
 
+  volskin/output/axes_sink.cpp
   volskin/output/bake_folder.cpp
   volskin/output/exr_read.cpp
   volskin/output/exr_stream.cpp
@@ -63,7 +64,11 @@ add_library(volskin STATIC
   volskin/output/obj_materials.cpp
   volskin/output/obj_reader.cpp
   volskin/output/obj_writer.cpp
+  volskin/output/point_cache_format.cpp
+  volskin/output/point_cache_mesh.cpp
+  volskin/output/point_cache_sink.cpp
   volskin/output/report.cpp
+  volskin/output/rig_axes.cpp
   volskin/output/rig_edit.cpp
   volskin/output/rig_marker.cpp
   volskin/output/rig_weights.cpp

@@ -37,6 +37,7 @@ struct BakeOptions {
   OutputFormat format = OutputFormat::Obj;
   MorphStorage rig_storage = MorphStorage::Sparse;
   VatOptions vat;                  // format Vat: encoding, precision, normals, layout
+  OutputAxes axes;                 // the files' up axis and scale (every format; the report stays in input units)
   std::string report_path;         // empty: output_dir/volume.csv
   std::string component_report_path;  // empty: none; else one row per frame and closed component
   // Write no file: no output_dir, no report_path (the report is

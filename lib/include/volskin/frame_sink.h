@@ -21,6 +21,16 @@ enum class OutputFormat {
   Rig,   // <input-stem>.glb: the input rig plus the correction as morph targets
   None,  // report only
   Vat,   // vertex animation textures: positions.exr, normals.exr, mesh.glb, vat.json
+  Pc2,   // point cache mesh.pc2 (little-endian, float32) and the mesh it applies to, mesh.obj
+  Mdd,   // point cache mesh.mdd (big-endian, float32) and mesh.obj
+};
+
+/// The axes and units of the files written (BakeOptions::axes). glTF, and so
+/// volskin, is Y-up metres; the report's volumes stay in the input's units.
+struct OutputAxes {
+  bool z_up = false;  // (x, y, z) -> (x, -z, y), as Blender's glTF importer maps Y-up to Z-up
+  double scale = 1;   // every coordinate times this (finite, > 0; 100: centimetres)
+  bool identity() const { return !z_up && scale == 1; }
 };
 
 /// How the rig output stores its morph targets.
@@ -119,6 +129,11 @@ struct SinkSpec {
   VatOptions vat;                // Vat
   const Topology* topology = nullptr;  // Vat: the character's (for mesh.glb's rest normals)
   double fps = 30;               // Vat: the sampling rate, for vat.json
+  // The axes of the files. make_frame_sink's sinks write what they are given
+  // (the point cache notes the axes in mesh.obj), except the rig (a root node
+  // carries them); the bake hands a sink positions, normals and the rest pose
+  // already mapped (make_sink_in_axes, output/axes_sink.h).
+  OutputAxes axes;
 };
 
 /// The sink for `spec.format`.

@@ -18,6 +18,7 @@
 #include "core/file_util.h"
 #include "core/float_format.h"
 #include "bake/output_guard.h"
+#include "output/axes_sink.h"
 #include "output/bake_folder.h"
 #include "rig/skinner.h"
 #include "volskin/errors.h"
@@ -245,6 +246,7 @@ SinkSpec sink_spec(const Character& ch, const BakeOptions& opt, const Topology& 
   spec.vat = opt.vat;
   spec.topology = &topo;
   spec.fps = opt.fps;
+  spec.axes = opt.axes;
   return spec;
 }
 
@@ -290,6 +292,8 @@ void validate(const BakeOptions& opt) {
     check_in_memory(opt);
   else if (opt.output_dir.empty() && (opt.format != OutputFormat::None || opt.report_path.empty()))
     throw OptionError("output_dir", "an output folder is required");
+  if (!(opt.axes.scale > 0) || !std::isfinite(opt.axes.scale))
+    throw OptionError("axes.scale", "must be a finite number greater than 0 (100: centimetres)");
   if (opt.format == OutputFormat::Vat && opt.vat.max_width == 0)
     throw OptionError("vat.max_width", "must be at least 1");
   if (opt.max_frames < 1 || opt.max_frames > 1000000000) throw OptionError("max_frames", "must be in [1, 1e9]");
@@ -353,7 +357,7 @@ BakeSummary bake(const Character& ch, const BakeOptions& opt, const ProgressFn& 
   // The sink only keeps the folder's name until it writes: made first, so that
   // its size estimate is checked before the folder is touched.
   const SinkSpec spec = sink_spec(ch, opt, topo, clip, grid, range);
-  const std::unique_ptr<FrameSink> sink = opt.make_sink ? opt.make_sink(spec) : make_frame_sink(spec);
+  const std::unique_ptr<FrameSink> sink = make_sink_in_axes(spec, opt.make_sink);
   const std::vector<double>& times = spec.times;
   check_output_limit(ch, *sink, opt, times.size());
   const size_t setup_warnings = sink->warnings().size();

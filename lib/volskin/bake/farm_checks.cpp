@@ -26,6 +26,8 @@ std::string format_name(OutputFormat f) {
     case OutputFormat::Glb: return "glb";
     case OutputFormat::Rig: return "rig";
     case OutputFormat::Vat: return "vat";
+    case OutputFormat::Pc2: return "pc2";
+    case OutputFormat::Mdd: return "mdd";
     case OutputFormat::None: return "none";
   }
   return "";

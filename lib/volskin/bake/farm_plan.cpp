@@ -38,6 +38,9 @@ void check_plan_options(const BakeOptions& o, size_t chunk) {
     throw OptionError("report", "a plan writes each volume.csv into its bake folder: leave --report and "
                                 "--report-components out");
   if (o.output_dir.empty()) throw OptionError("output_dir", "an output folder is required");
+  if (o.format == OutputFormat::Pc2 || o.format == OutputFormat::Mdd)
+    throw OptionError("format", "a point cache is one file of every frame, not yet assembled from a plan's tasks: "
+                                "bake --format pc2/mdd without plan");
 }
 
 // The frames of the clip `o` plans: its list, or the range it selects.

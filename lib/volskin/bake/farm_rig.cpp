@@ -54,7 +54,7 @@ std::string assemble_rig(const std::string& folder, const Character& ch, const B
   check_frames_in_grid(ch, clip, {last}, grid.size());
   const std::vector<double> times(grid.begin() + long(first), grid.begin() + long(last) + 1);
   const RigFrameSpan span{first, first > 0 ? grid[first - 1] : NAN, last + 1 < grid.size() ? grid[last + 1] : NAN,
-                          o.rig_baked_clip_only};
+                          o.rig_baked_clip_only, o.axes};
   RigWriter writer(ch, clip ? int(clip - ch.clips.data()) : -1, times, span);
   const std::map<size_t, std::string> files = list_frame_files(folder, {".rigdelta"});
   std::vector<double> deltas(size_t(ch.vertex_count()) * 3);

@@ -14,6 +14,7 @@
 #include "bake/frame_selection.h"
 #include "bake/work_limits.h"
 #include "core/file_util.h"
+#include "output/axes_sink.h"
 #include "output/bake_folder.h"
 #include "output/vat_sink.h"
 #include "volskin/errors.h"
@@ -105,8 +106,10 @@ void assemble_vat(const std::string& folder, const Character& ch, const BakeOpti
   const Clip* clip = find_clip(ch, o.animation);
   const std::vector<double> grid = sample_times(ch, clip, o);
   const Topology topo = build_topology(ch, {.close_holes = o.close_holes});
+  // The tasks wrote their frames in o.axes (make_sink_in_axes): the rest pose follows.
+  const Character mapped = character_in_axes(ch, o.axes);
   SinkSpec spec;
-  spec.format = OutputFormat::Vat, spec.output_dir = folder, spec.character = &ch, spec.times = grid;
+  spec.format = OutputFormat::Vat, spec.output_dir = folder, spec.character = &mapped, spec.times = grid;
   spec.clip = clip ? int(clip - ch.clips.data()) : -1;
   spec.vat = o.vat, spec.topology = &topo, spec.fps = o.fps;
   const std::string errors = (fs::path(folder) / kVatErrorsFileName).string();

@@ -70,6 +70,8 @@ void check_frame_list(const BakeOptions& opt, bool range_selected) {
   if (opt.frames.back() - opt.frames.front() + 1 == opt.frames.size()) return;  // one run: a range
   if (opt.format == OutputFormat::Rig)
     throw OptionError("frames", "a rig holds the frames of one range: bake --format rig with FIRST:LAST, not a list");
+  if (opt.format == OutputFormat::Pc2 || opt.format == OutputFormat::Mdd)
+    throw OptionError("frames", "a point cache holds the frames of one range: bake --format pc2/mdd with FIRST:LAST, not a list");
   if (!opt.report_path.empty() || !opt.component_report_path.empty() || opt.output_dir.empty())
     throw OptionError("frames", "a list of frames writes its volume.csv into the output folder: give -o and no --report or --report-components");
 }

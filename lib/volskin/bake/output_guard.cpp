@@ -4,6 +4,7 @@
 
 #include "gltf/document.h"
 #include "output/bake_folder.h"
+#include "output/point_cache_sink.h"
 #include "volskin/errors.h"
 
 namespace fs = std::filesystem;
@@ -43,6 +44,10 @@ bool written_name(const std::string& name, const Character& ch, const BakeOption
       for (const char* f : {kVatPositionsFileName, kVatNormalsFileName, kVatMeshFileName, kVatDescriptionFileName})
         if (name == f) return true;
       return false;
+    case OutputFormat::Pc2:
+    case OutputFormat::Mdd:
+      return name == kPointCacheMeshFileName || name == kPc2FileName || name == kMddFileName ||
+             name == "materials.mtl" || name.rfind("texture_", 0) == 0;
     case OutputFormat::None: return false;
   }
   return false;

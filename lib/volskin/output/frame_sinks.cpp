@@ -13,6 +13,7 @@
 #include "output/glb_sequence.h"
 #include "output/obj_materials.h"
 #include "output/obj_writer.h"
+#include "output/point_cache_sink.h"
 #include "output/rig_writer.h"
 #include "output/vat_sink.h"
 #include "volskin/character.h"
@@ -102,7 +103,7 @@ public:
         source_(spec.character->source), vertices_(spec.character->vertex_count()), storage_(spec.rig_storage),
         first_(spec.first_frame),
         writer_(*spec.character, spec.clip, spec.times,
-                {spec.first_frame, spec.time_before, spec.time_after, spec.rig_baked_clip_only}),
+                {spec.first_frame, spec.time_before, spec.time_after, spec.rig_baked_clip_only, spec.axes}),
         clips_note_(rig_clips_note(*spec.character, spec.clip, spec.rig_baked_clip_only)) {}
   SinkNeeds needs() const override { return {.bind_deltas = true}; }
   void write(const FrameView& f, std::string&) override {
@@ -153,6 +154,8 @@ std::unique_ptr<FrameSink> make_frame_sink(const SinkSpec& spec) {
     case OutputFormat::Glb: return std::make_unique<GlbSequenceSink>(spec);
     case OutputFormat::Rig: return std::make_unique<RigSink>(spec);
     case OutputFormat::Vat: return make_vat_sink(spec);
+    case OutputFormat::Pc2:
+    case OutputFormat::Mdd: return make_point_cache_sink(spec);
     case OutputFormat::None: break;
   }
   return std::make_unique<NoSink>();

@@ -9,6 +9,7 @@
 #include "core/strings.h"
 #include "gltf/document.h"
 #include "gltf/images.h"
+#include "output/rig_axes.h"
 #include "output/rig_marker.h"
 #include "volskin/errors.h"
 
@@ -176,6 +177,7 @@ std::string RigWriter::finish(MorphStorage storage) const {
     corrected = 0;
   }
   write_rig_marker(e.m, {corrected, span_.first_frame, times_});
+  add_axes_root(e.m, span_.axes);
 
   tinygltf::Buffer merged;
   if (!input_.buffers.empty()) {

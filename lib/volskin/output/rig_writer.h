@@ -59,6 +59,7 @@ struct RigFrameSpan {
   size_t first_frame = 0;                  // grid index k of times[0]
   double time_before = NAN, time_after = NAN;  // grid times just outside a frame selection (NaN: none)
   bool baked_clip_only = false;            // drop the other animations (--rig-clips baked)
+  OutputAxes axes;                         // --up/--scale: a root node above the scenes (rig_axes.h)
 };
 
 class RigWriter {

@@ -1,0 +1,90 @@
+#include "output/axes_sink.h"
+
+#include <vector>
+
+namespace volskin {
+
+void to_output_axes(const OutputAxes& axes, double* p, size_t count) {
+  for (size_t i = 0; i < count; ++i, p += 3) {
+    if (axes.z_up) {
+      const double y = p[1];
+      p[1] = -p[2], p[2] = y;
+    }
+    if (axes.scale != 1) p[0] *= axes.scale, p[1] *= axes.scale, p[2] *= axes.scale;
+  }
+}
+
+void from_output_axes(const OutputAxes& axes, double* p, size_t count) {
+  for (size_t i = 0; i < count; ++i, p += 3) {
+    if (axes.scale != 1) p[0] /= axes.scale, p[1] /= axes.scale, p[2] /= axes.scale;
+    if (axes.z_up) {
+      const double z = p[2];
+      p[2] = -p[1], p[1] = z;
+    }
+  }
+}
+
+Character character_in_axes(const Character& ch, const OutputAxes& axes) {
+  Character out = ch;
+  to_output_axes(axes, out.rest_positions.data(), out.vertex_count());
+  // Normals turn with the axes; a uniform scale leaves them unit.
+  to_output_axes({axes.z_up, 1}, out.rest_normals.data(), out.rest_normals.size() / 3);
+  return out;
+}
+
+namespace {
+
+class AxesSink : public FrameSink {
+public:
+  AxesSink(const SinkSpec& spec, const SinkMaker& make)
+      : axes_(spec.axes), ch_(character_in_axes(*spec.character, spec.axes)), vertices_(ch_.vertex_count()) {
+    SinkSpec inner = spec;
+    inner.character = &ch_;
+    sink_ = make ? make(inner) : make_frame_sink(inner);
+    needs_ = sink_->needs();
+  }
+  SinkNeeds needs() const override { return needs_; }
+  void quantize(double* p) const override {
+    to_output_axes(axes_, p, vertices_);
+    sink_->quantize(p);
+    from_output_axes(axes_, p, vertices_);
+  }
+  void write(const FrameView& f, std::string& scratch) override {
+    // The worker's own buffers: write() runs on many threads at once.
+    thread_local std::vector<double> positions, normals;
+    const size_t n = size_t(vertices_) * 3;
+    FrameView mapped = f;
+    positions.assign(f.positions, f.positions + n);
+    to_output_axes(axes_, positions.data(), vertices_);
+    mapped.positions = positions.data();
+    if (f.normals) {
+      normals.assign(f.normals, f.normals + n);
+      to_output_axes({axes_.z_up, 1}, normals.data(), vertices_);
+      mapped.normals = normals.data();
+    }
+    sink_->write(mapped, scratch);
+  }
+  void finish() override { sink_->finish(); }
+  void discard_from(size_t first) override { sink_->discard_from(first); }
+  uint64_t estimated_bytes(size_t frames) const override { return sink_->estimated_bytes(frames); }
+  std::string output() const override { return sink_->output(); }
+  std::vector<std::string> warnings() const override { return sink_->warnings(); }
+
+private:
+  OutputAxes axes_;
+  Character ch_;  // before sink_, which keeps a pointer to it
+  uint32_t vertices_;
+  std::unique_ptr<FrameSink> sink_;
+  SinkNeeds needs_;
+};
+
+}  // namespace
+
+std::unique_ptr<FrameSink> make_sink_in_axes(const SinkSpec& spec, const SinkMaker& make) {
+  if (spec.axes.identity() || spec.format == OutputFormat::Rig || !spec.character ||
+      (spec.format == OutputFormat::None && !make))
+    return make ? make(spec) : make_frame_sink(spec);
+  return std::make_unique<AxesSink>(spec, make);
+}
+
+}  // namespace volskin
