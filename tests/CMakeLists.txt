@@ -23,6 +23,7 @@ add_executable(volskin_tests
   output/vat_layout_test.cpp
   output/obj_writer_test.cpp
   output/vat_sink_test.cpp
+  output/point_cache_test.cpp
   bake/bake_test.cpp
   bake/memory_bake_test.cpp
   bake/error_base_test.cpp
@@ -82,6 +83,12 @@ add_test(NAME test_names_are_ctest_safe
 # reason printed) where slurm-wlm and munge cannot be installed or started.
 add_test(NAME slurm_farm_bake COMMAND bash "${PROJECT_SOURCE_DIR}/scripts/test_slurm.sh" "$<TARGET_FILE:volskin_cli>")
 set_tests_properties(slurm_farm_bake PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600)
+
+# The Blender recipes (scripts/blender/) on Debian's Blender 3.4, headless:
+# point caches applied with the Mesh Cache modifier equal the OBJ bake at
+# float32. Skipped (exit 77, reason printed) where blender is missing.
+add_test(NAME blender_recipes COMMAND bash "${PROJECT_SOURCE_DIR}/scripts/blender/test_recipes.sh" "$<TARGET_FILE:volskin_cli>")
+set_tests_properties(blender_recipes PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600 LABELS external)
 
 # The installed package: cmake --install into a fresh prefix, then examples/
 # configured on its own with find_package(volskin), built and run.
