@@ -83,6 +83,7 @@ add_library(volskin STATIC
   volskin/bake/work_limits.cpp
   volskin/bake/bake_warnings.cpp
   volskin/bake/diff.cpp
+  volskin/bake/diff_point_cache.cpp
   volskin/bake/diff_side.cpp
   volskin/bake/frame_checks.cpp
   volskin/bake/frame_evaluator.cpp

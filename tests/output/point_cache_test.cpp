@@ -17,6 +17,7 @@
 #include "output/point_cache_format.h"
 #include "test_support.h"
 #include "volskin/bake.h"
+#include "volskin/diff.h"
 #include "volskin/errors.h"
 #include "volskin/gltf.h"
 
@@ -217,4 +218,26 @@ TEST_CASE("axes: the rig gets one root node with the turn and the scale; bad sca
     o.axes.scale = bad;
     CHECK_THROWS_WITH_AS(bake(ch, o), doctest::Contains("finite"), OptionError);
   }
+}
+
+TEST_CASE("point cache: volskin diff reads a pc2 or mdd folder, against OBJ frames and against itself") {
+  const Character ch = load_character(test::testdata("elbow.gltf"));
+  const std::string obj = test::scratch_dir("pc_diff_obj"), pc2 = test::scratch_dir("pc_diff_pc2"),
+                    mdd = test::scratch_dir("pc_diff_mdd"), scaled = test::scratch_dir("pc_diff_scaled");
+  bake_to(ch, obj, OutputFormat::Obj, {}, "3:6");
+  bake_to(ch, pc2, OutputFormat::Pc2, {}, "3:6");
+  bake_to(ch, mdd, OutputFormat::Mdd, {}, "3:6");
+  bake_to(ch, scaled, OutputFormat::Pc2, {false, 2}, "3:6");
+  const DiffResult same = diff_bakes(obj, pc2, DiffOptions{});
+  CHECK(same.within_tolerance);
+  CHECK(same.positions_compared);
+  CHECK(same.b_kind.find("PC2") != std::string::npos);
+  REQUIRE(same.frames.size() == 4);
+  CHECK(same.frames.front().frame == 3);
+  const DiffResult m = diff_bakes(pc2, mdd, DiffOptions{});
+  CHECK(m.within_tolerance);
+  REQUIRE(m.frames.size() == 4);
+  CHECK(m.frames.front().frame == 3);  // MDD's indices from its volume.csv
+  const DiffResult other = diff_bakes(pc2, scaled, DiffOptions{});
+  CHECK_FALSE(other.within_tolerance);
 }

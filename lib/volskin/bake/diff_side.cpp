@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <filesystem>
 
+#include "bake/diff_point_cache.h"
 #include "bake/rig_replay.h"
 #include "core/frame_list.h"
 #include "core/strings.h"
@@ -135,6 +136,8 @@ Side open_folder(const std::string& path) {
     side.geometry = std::make_unique<VatFrames>(open_vat_bake(path));
   } else if (!frames.empty()) {
     side.geometry = std::make_unique<FrameFiles>(std::move(frames));
+  } else if (std::unique_ptr<FrameSource> cache = open_point_cache(path, side.report)) {
+    side.geometry = std::move(cache);
   } else if (const std::vector<std::string> rigs = rig_files(path); rigs.size() == 1) {
     require_regular_file(rigs[0]);
     side.geometry = open_gltf(rigs[0], side);
@@ -144,7 +147,7 @@ Side open_folder(const std::string& path) {
                                    fs::path(rigs[1]).filename().string() + "...): which is the rig?");
   }
   if (!side.geometry && !side.has_report)
-    throw InputError(path, "", "no frame_NNNN.obj/.glb files, rig .glb, vat.json or volume.csv: not a volskin bake folder");
+    throw InputError(path, "", "no frame_NNNN.obj/.glb files, rig .glb, vat.json, point cache or volume.csv: not a volskin bake folder");
   check_rows_match_frames(path, side);
   return side;
 }

@@ -1,5 +1,6 @@
 #include "output/axes_sink.h"
 
+#include <algorithm>
 #include <vector>
 
 namespace volskin {
@@ -8,7 +9,7 @@ void to_output_axes(const OutputAxes& axes, double* p, size_t count) {
   for (size_t i = 0; i < count; ++i, p += 3) {
     if (axes.z_up) {
       const double y = p[1];
-      p[1] = -p[2], p[2] = y;
+      p[1] = 0.0 - p[2], p[2] = y;  // 0 - z: no -0 in the files
     }
     if (axes.scale != 1) p[0] *= axes.scale, p[1] *= axes.scale, p[2] *= axes.scale;
   }
@@ -47,15 +48,24 @@ public:
   void quantize(double* p) const override {
     to_output_axes(axes_, p, vertices_);
     sink_->quantize(p);
+    quantized().assign(p, p + size_t(vertices_) * 3);
     from_output_axes(axes_, p, vertices_);
+    mapped_back().assign(p, p + size_t(vertices_) * 3);
   }
   void write(const FrameView& f, std::string& scratch) override {
     // The worker's own buffers: write() runs on many threads at once.
     thread_local std::vector<double> positions, normals;
     const size_t n = size_t(vertices_) * 3;
     FrameView mapped = f;
-    positions.assign(f.positions, f.positions + n);
-    to_output_axes(axes_, positions.data(), vertices_);
+    // The frame this worker just quantized: its output positions as the inner
+    // sink's quantize() gave them (mapping back and forth again can move the
+    // last bit of a double, which the file would then not hold exactly).
+    if (mapped_back().size() == n && std::equal(f.positions, f.positions + n, mapped_back().begin())) {
+      positions = quantized();
+    } else {
+      positions.assign(f.positions, f.positions + n);
+      to_output_axes(axes_, positions.data(), vertices_);
+    }
     mapped.positions = positions.data();
     if (f.normals) {
       normals.assign(f.normals, f.normals + n);
@@ -71,6 +81,14 @@ public:
   std::vector<std::string> warnings() const override { return sink_->warnings(); }
 
 private:
+  static std::vector<double>& quantized() {
+    thread_local std::vector<double> q;
+    return q;
+  }
+  static std::vector<double>& mapped_back() {
+    thread_local std::vector<double> q;
+    return q;
+  }
   OutputAxes axes_;
   Character ch_;  // before sink_, which keeps a pointer to it
   uint32_t vertices_;
