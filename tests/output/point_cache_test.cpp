@@ -241,3 +241,24 @@ TEST_CASE("point cache: volskin diff reads a pc2 or mdd folder, against OBJ fram
   const DiffResult other = diff_bakes(pc2, scaled, DiffOptions{});
   CHECK_FALSE(other.within_tolerance);
 }
+
+TEST_CASE("point cache: a vertex no triangle uses is left out of the cache and of mesh.obj, the order kept") {
+  std::vector<double> p;
+  std::vector<uint32_t> t;
+  test::box(0, 0, 0, 1, 2, 3, p, t);
+  // An unused vertex between the box's vertices 3 and 4: the others shift by one after it.
+  p.insert(p.begin() + 12, {9, 9, 9});
+  for (uint32_t& v : t)
+    if (v >= 4) ++v;
+  const Character ch = test::rigid_character(p, t);
+  const std::string dir = test::scratch_dir("pc_unused");
+  bake_to(ch, dir, OutputFormat::Pc2);
+  const PointCache c = parse_point_cache(PointCacheKind::Pc2, read_file(dir + "/mesh.pc2"), "pc2");
+  CHECK(c.points == 8);
+  const ObjMesh mesh = read_obj(dir + "/mesh.obj");
+  std::vector<double> used = p;
+  used.erase(used.begin() + 12, used.begin() + 15);
+  CHECK(mesh.positions == used);
+  REQUIRE(c.frames.size() == 1);
+  for (size_t i = 0; i < used.size(); ++i) CHECK(c.frames[0][i] == float(used[i]));
+}
