@@ -262,3 +262,20 @@ TEST_CASE("point cache: a vertex no triangle uses is left out of the cache and o
   REQUIRE(c.frames.size() == 1);
   for (size_t i = 0; i < used.size(); ++i) CHECK(c.frames[0][i] == float(used[i]));
 }
+
+TEST_CASE("point cache: the CLI bakes --format pc2/mdd with --up/--scale and names --scale when it is bad") {
+  const std::string in = "'" + test::testdata("elbow.gltf") + "'";
+  const std::string dir = test::scratch_dir("pc_cli");
+  std::string out;
+  CHECK(test::run_cli("bake " + in + " -q --frames 0:2 --format mdd --up z --scale 100 -o '" + dir + "' --force", &out) == 0);
+  const PointCache c = parse_point_cache(PointCacheKind::Mdd, read_file(dir + "/mesh.mdd"), "mdd");
+  CHECK(c.frames.size() == 3);
+  CHECK(read_file(dir + "/mesh.obj").find("up z, scale 100\n") != std::string::npos);
+  for (const char* bad : {"0", "-2", "nan", "inf"}) {
+    CHECK(test::run_cli("bake " + in + " -q --scale " + bad + " -o '" + test::scratch_dir("pc_cli_bad") + "'", &out) == 2);
+    CHECK(out.find("--scale") != std::string::npos);
+  }
+  CHECK(test::run_cli("bake " + in + " -q --up x -o '" + test::scratch_dir("pc_cli_bad") + "'", &out) != 0);
+  CHECK(test::run_cli("plan " + in + " --format pc2 --chunk 5 -o '" + test::scratch_dir("pc_cli_plan") + "'", &out) == 2);
+  CHECK(out.find("point cache") != std::string::npos);
+}
