@@ -79,7 +79,8 @@ void check_values(const PointCache& c, const std::vector<ObjMesh>& frames) {
 
 TEST_CASE("point cache: pc2 and mdd hold the OBJ bake's frames at float32, in their byte orders, beside mesh.obj") {
   const Character ch = load_character(test::testdata("elbow.gltf"));
-  const std::string obj = test::scratch_dir("pc_obj"), pc2 = test::scratch_dir("pc_pc2"), mdd = test::scratch_dir("pc_mdd");
+  const std::string obj = test::scratch_dir("pc_obj"), pc2 = test::scratch_dir("pc_pc2"),
+                    mdd = test::scratch_dir("pc_mdd");
   const BakeSummary s = bake_to(ch, obj, OutputFormat::Obj);
   const BakeSummary s2 = bake_to(ch, pc2, OutputFormat::Pc2);
   const BakeSummary s3 = bake_to(ch, mdd, OutputFormat::Mdd);
@@ -197,7 +198,7 @@ TEST_CASE("axes: --up z --scale 100 maps obj and pc2 positions and normals, the 
   CHECK(read_file(pc2 + "/mesh.obj").find("up z, scale 100\n") != std::string::npos);
 }
 
-TEST_CASE("axes: the rig gets one root node with the turn and the scale; bad scales are refused") {
+TEST_CASE("axes: the rig gets one root node with the turn and the scale, and bad scales are refused") {
   const Character ch = load_character(test::testdata("elbow.gltf"));
   const std::string dir = test::scratch_dir("axes_rig");
   const BakeSummary s = bake_to(ch, dir, OutputFormat::Rig, {true, 0.01});
@@ -267,15 +268,18 @@ TEST_CASE("point cache: the CLI bakes --format pc2/mdd with --up/--scale and nam
   const std::string in = "'" + test::testdata("elbow.gltf") + "'";
   const std::string dir = test::scratch_dir("pc_cli");
   std::string out;
-  CHECK(test::run_cli("bake " + in + " -q --frames 0:2 --format mdd --up z --scale 100 -o '" + dir + "' --force", &out) == 0);
+  CHECK(test::run_cli("bake " + in + " -q --frames 0:2 --format mdd --up z --scale 100 -o '" + dir + "' --force",
+                      &out) == 0);
   const PointCache c = parse_point_cache(PointCacheKind::Mdd, read_file(dir + "/mesh.mdd"), "mdd");
   CHECK(c.frames.size() == 3);
   CHECK(read_file(dir + "/mesh.obj").find("up z, scale 100\n") != std::string::npos);
   for (const char* bad : {"0", "-2", "nan", "inf"}) {
-    CHECK(test::run_cli("bake " + in + " -q --scale " + bad + " -o '" + test::scratch_dir("pc_cli_bad") + "'", &out) == 2);
+    CHECK(test::run_cli("bake " + in + " -q --scale " + bad + " -o '" + test::scratch_dir("pc_cli_bad") + "'", &out) ==
+          2);
     CHECK(out.find("--scale") != std::string::npos);
   }
   CHECK(test::run_cli("bake " + in + " -q --up x -o '" + test::scratch_dir("pc_cli_bad") + "'", &out) != 0);
-  CHECK(test::run_cli("plan " + in + " --format pc2 --chunk 5 -o '" + test::scratch_dir("pc_cli_plan") + "'", &out) == 2);
+  CHECK(test::run_cli("plan " + in + " --format pc2 --chunk 5 -o '" + test::scratch_dir("pc_cli_plan") + "'", &out) ==
+        2);
   CHECK(out.find("point cache") != std::string::npos);
 }

@@ -45,14 +45,16 @@ bool entry_exists(const fs::path& p) {
 std::unique_ptr<FrameSource> open_point_cache(const std::string& dir, const std::map<size_t, FrameRow>& report) {
   const fs::path pc2 = fs::path(dir) / kPc2FileName, mdd = fs::path(dir) / kMddFileName;
   if (!entry_exists(pc2) && !entry_exists(mdd)) return nullptr;
-  if (entry_exists(pc2) && entry_exists(mdd)) throw InputError(dir, "", "holds both mesh.pc2 and mesh.mdd: two bakes in one folder");
+  if (entry_exists(pc2) && entry_exists(mdd))
+    throw InputError(dir, "", "holds both mesh.pc2 and mesh.mdd: two bakes in one folder");
   const bool is_pc2 = entry_exists(pc2);
   const std::string path = (is_pc2 ? pc2 : mdd).string();
   const PointCache cache = parse_point_cache(is_pc2 ? PointCacheKind::Pc2 : PointCacheKind::Mdd, read_file(path), path);
   ObjMesh mesh = read_obj((fs::path(dir) / kPointCacheMeshFileName).string());
   if (mesh.positions.size() != size_t(cache.points) * 3)
-    throw InputError(path, "", "has " + std::to_string(cache.points) + " points, mesh.obj " +
-                                   std::to_string(mesh.positions.size() / 3) + " vertices");
+    throw InputError(path, "",
+                     "has " + std::to_string(cache.points) + " points, mesh.obj " +
+                         std::to_string(mesh.positions.size() / 3) + " vertices");
   std::vector<size_t> ks;
   const size_t first = is_pc2 && cache.start_frame >= 0 ? size_t(cache.start_frame) : 0;
   for (size_t i = 0; i < cache.frames.size(); ++i) ks.push_back(first + i);

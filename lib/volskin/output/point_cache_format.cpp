@@ -7,7 +7,6 @@
 namespace volskin {
 namespace {
 
-
 // 4 bytes of `v` in the kind's order: little for PC2, big for MDD.
 template <class T>
 void put_word(PointCacheKind kind, std::string& out, T v) {

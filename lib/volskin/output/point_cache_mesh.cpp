@@ -51,7 +51,8 @@ std::string point_cache_mesh_obj(const Character& ch, const std::vector<uint32_t
   out += "s 1\n";
   for (size_t p = 0; p < ch.primitives.size(); ++p) {
     const PrimitiveRange& r = ch.primitives[p];
-    out += "g node_" + std::to_string(ch.instances[size_t(r.instance)].node) + "_primitive_" + std::to_string(r.primitive) + "\n";
+    out += "g node_" + std::to_string(ch.instances[size_t(r.instance)].node) + "_primitive_" +
+           std::to_string(r.primitive) + "\n";
     if (p < materials.usemtl.size() && !materials.usemtl[p].empty()) out += "usemtl " + materials.usemtl[p] + "\n";
     for (uint32_t t = r.first_triangle; t < r.first_triangle + r.triangle_count; ++t) {
       out += 'f';

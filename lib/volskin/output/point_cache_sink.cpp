@@ -58,12 +58,8 @@ private:
 };
 
 PointCacheSink::PointCacheSink(const SinkSpec& spec)
-    : ch_(*spec.character),
-      kind_(spec.format == OutputFormat::Mdd ? PointCacheKind::Mdd : PointCacheKind::Pc2),
-      dir_(spec.output_dir),
-      first_(spec.first_frame),
-      frames_(spec.times.size()),
-      vertices_(point_cache_vertices(ch_)),
+    : ch_(*spec.character), kind_(spec.format == OutputFormat::Mdd ? PointCacheKind::Mdd : PointCacheKind::Pc2),
+      dir_(spec.output_dir), first_(spec.first_frame), frames_(spec.times.size()), vertices_(point_cache_vertices(ch_)),
       materials_(make_obj_materials(ch_, warnings_)) {
   const char* name = kind_ == PointCacheKind::Mdd ? kMddFileName : kPc2FileName;
   path_ = (std::filesystem::path(dir_) / name).string();
