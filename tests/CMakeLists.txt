@@ -42,6 +42,7 @@ add_executable(volskin_tests
   cli/cli_hardening_test.cpp
   cli/cli_vat_test.cpp
   cli/cli_farm_test.cpp
+  cli/cli_axes_farm_test.cpp
   cli/cli_farm_files_test.cpp
   cli/cli_outputs_test.cpp
 )
