@@ -31,7 +31,7 @@ public:
            const std::string& path)
       : writer_(writer), source_(spec.character->source), vertices_(spec.character->vertex_count()),
         first_(spec.first_frame), path_(path),
-        clip_(writer.add_clip({spec.clip, spec.times, {spec.first_frame, spec.time_before, spec.time_after, baked_only},
+        clip_(writer.add_clip({spec.clip, spec.times, {spec.first_frame, spec.time_before, spec.time_after, baked_only, spec.axes},
                                folder})) {}
   SinkNeeds needs() const override { return {.bind_deltas = true}; }
   void write(const FrameView& f, std::string&) override {

@@ -57,7 +57,7 @@ RigClipFrames clip_frames(const Character& ch, const BakeOptions& o, size_t firs
   check_frames_in_grid(ch, clip, {last}, grid.size());
   const std::vector<double> times(grid.begin() + long(first), grid.begin() + long(last) + 1);
   const RigFrameSpan span{first, first > 0 ? grid[first - 1] : NAN, last + 1 < grid.size() ? grid[last + 1] : NAN,
-                          o.rig_baked_clip_only};
+                          o.rig_baked_clip_only, o.axes};
   return {clip ? int(clip - ch.clips.data()) : -1, times, span, folder};
 }
 

@@ -9,6 +9,7 @@
 #include "core/strings.h"
 #include "gltf/document.h"
 #include "gltf/images.h"
+#include "output/rig_axes.h"
 #include "output/rig_marker.h"
 #include "volskin/errors.h"
 
@@ -222,6 +223,7 @@ std::string RigWriter::finish(MorphStorage storage) const {
   add_weights_channels(input_, input_path_, ch_, keys, targets, !clips_.front().span.baked_clip_only, e);
   e.lay_out_pools();
   write_marker(e);
+  add_axes_root(e.m, clips_.front().span.axes);
 
   tinygltf::Buffer merged;
   if (!input_.buffers.empty()) {
