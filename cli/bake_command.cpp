@@ -3,6 +3,7 @@
 // the one-line summary, and --check against a golden bake.
 #include <unistd.h>
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <cstdlib>
@@ -12,11 +13,13 @@
 #include <map>
 #include <memory>
 #include <set>
+#include <sstream>
 
 #include "bake_args.h"
 #include "bake_output.h"
 #include "commands.h"
 #include "volskin/bake.h"
+#include "volskin/clip_list.h"
 #include "volskin/clips_rig.h"
 #include "volskin/errors.h"
 #include "volskin/farm.h"
@@ -135,7 +138,8 @@ void add_options(CLI::App* bake, BakeArgs& a) {
                    "Output folder (REQUIRED; created; must be empty unless --force; may be left out only with "
                    "--format none --report FILE)");
   bake->add_option("--animation", o.animation,
-                   "Animation to bake, by name or index (default: the first); 'all': each into OUTPUT/<clip name>/");
+                   "Animation to bake, by name or index (default: the first); 'all', or a list 'Walk,Run': each into "
+                   "OUTPUT/<clip name>/ (--format rig: one rig of them all)");
   bake->add_option("--fps", o.fps, "Frames per second of the sampling (default 30)");
   bake->add_option("--frames", a.frames,
                    "Bake only frames FIRST:LAST of the grid k = 0..K (inclusive; FIRST:, :LAST or K), or a farm's list "
@@ -270,10 +274,10 @@ struct Job {
 };
 
 std::vector<Job> plan_clips(const volskin::Character& ch, const std::string& animation, const std::string& input_label) {
-  if (animation != "all" || ch.clips.empty()) return {{animation == "all" ? "" : animation, "", input_label}};
+  if (!volskin::names_several_clips(ch, animation) || ch.clips.empty()) return {{animation == "all" ? "" : animation, "", input_label}};
   std::vector<Job> jobs;
   std::set<std::string> used;
-  for (size_t i = 0; i < ch.clips.size(); ++i)
+  for (size_t i : volskin::listed_clips(ch, animation))
     jobs.push_back({clip_spec(ch, i), folder_name(ch.clips[i].name, "animation_" + std::to_string(i), used),
                     input_label + "'" + volskin::clip_label(ch, i) + "': "});
   return jobs;
@@ -380,7 +384,7 @@ int bake_input(const BakeArgs& a, size_t i, const std::string& subdir, const std
 
 // Refused before anything is read: what cannot work whatever the inputs hold.
 void check_plan(const BakeArgs& a) {
-  const bool several = a.inputs.size() > 1 || a.options.animation == "all";
+  const bool several = a.inputs.size() > 1 || a.options.animation == "all" || a.options.animation.find(',') != std::string::npos;
   if (several && (!a.options.report_path.empty() || !a.options.component_report_path.empty()))
     throw volskin::OptionError("report", "names one file, and several bakes each write their own: leave it out");
   if (several && a.options.output_dir.empty()) throw volskin::OptionError("output_dir", "an output folder is required");

@@ -24,6 +24,7 @@ add_library(volskin STATIC
   volskin/mesh/weld.cpp
 
   volskin/rig/animation.cpp
+  volskin/rig/clip_list.cpp
   volskin/rig/character_topology.cpp
   volskin/rig/skeleton.cpp
   volskin/rig/cor_centers.cpp

@@ -21,7 +21,7 @@ tmp="$(mktemp -d)"
 trap 'rm -rf "$tmp"' EXIT
 printf "%-14s %-4s %14s %14s %6s %10s %10s %6s\n" character format est_bytes bytes ratio est_s s ratio
 for input in "${inputs[@]}"; do
-  for format in obj glb rig vat; do
+  for format in obj glb rig vat pc2 mdd; do
     out="$tmp/out"
     rm -rf "$out"
     est=$("$volskin" bake "$input" --format "$format" --dry-run -o "$out" 2>/dev/null | grep "dry run")

@@ -49,6 +49,18 @@ def check_frames(label, objects, files, tolerance, from_gltf=False):
         compare("%s frame %d" % (label, f), got, obj_positions(files[f - 1]).astype(np.float32), tolerance)
 
 
+def rig_target_count(path):
+    """The morph targets of the meshes the rig's nodes use (its GLB's JSON chunk)."""
+    import json
+    import struct
+    with open(path, "rb") as f:
+        data = f.read()
+    length = struct.unpack_from("<I", data, 12)[0]
+    doc = json.loads(data[20:20 + length])
+    used = {n["mesh"] for n in doc.get("nodes", []) if "mesh" in n}
+    return sum(len(doc["meshes"][m]["primitives"][0].get("targets", [])) for m in used)
+
+
 def main():
     a = vb.args("test_recipes.py -- cache|frames|rig INPUT OBJ_FOLDER", 3, 3)
     mode, path, folder = a
@@ -66,8 +78,11 @@ def main():
         import import_rig
         meshes = import_rig.import_rig(path)
         keys = sum(len(o.data.shape_keys.key_blocks) - 1 for o in meshes if o.data.shape_keys)
-        if keys < len(files):
-            sys.exit("test_recipes: the rig has %d shape keys for %d frames" % (keys, len(files)))
+        # One shape key per morph target of each mesh (a frame with nothing to
+        # correct has no target of its own, equal frames share one).
+        want = rig_target_count(path)
+        if keys != want or want == 0:
+            sys.exit("test_recipes: the rig has %d shape keys for %d morph targets" % (keys, want))
         print("test_recipes: rig: %d shape keys" % keys)
     else:
         sys.exit("test_recipes: unknown mode " + mode)

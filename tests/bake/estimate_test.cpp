@@ -34,7 +34,8 @@ uint64_t written_bytes(const std::string& dir) {
 
 TEST_CASE("the estimate before a bake: the bytes each format then writes, a measured time, nothing written by a dry run") {
   const Character ch = load_character(test::testdata("elbow.gltf"));
-  for (const OutputFormat f : {OutputFormat::Obj, OutputFormat::Glb, OutputFormat::Rig, OutputFormat::Vat}) {
+  for (const OutputFormat f : {OutputFormat::Obj, OutputFormat::Glb, OutputFormat::Rig, OutputFormat::Vat, OutputFormat::Pc2,
+                               OutputFormat::Mdd}) {
     CAPTURE(int(f));
     BakeOptions opt;
     opt.format = f;

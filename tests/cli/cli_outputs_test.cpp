@@ -214,3 +214,26 @@ TEST_CASE("SIGTERM during the rest-time set-up (here CoR's centres, ~17 s) ends 
     CHECK_FALSE(fs::exists(dir + "/out/volume.csv"));
   }
 }
+
+TEST_CASE("--animation takes a list of clips: each into its folder, one rig of those clips, an empty name refused") {
+  if (!test::shared_assets_available("a list of the Fox's clips")) return;
+  const std::string fox = q(test::asset("Fox/glTF-Binary/Fox.glb"));
+  const std::string dir = test::scratch_dir("cli_animation_list");
+  std::string out;
+  REQUIRE(test::run_cli("bake " + fox + " --animation Run,1 --format rig --fps 10 --oracle off -o " + q(dir), &out) == 0);
+  CHECK(fs::exists(fs::path(dir) / "Run" / "volume.csv"));
+  CHECK(fs::exists(fs::path(dir) / "Walk" / "volume.csv"));  // clip 1 by index
+  CHECK_FALSE(fs::exists(fs::path(dir) / "Survey"));
+  const std::string glb = volskin::read_file((fs::path(dir) / "Fox.glb").string());
+  REQUIRE(glb.size() > 20);
+  const uint32_t json_bytes = uint32_t(uint8_t(glb[12])) | uint32_t(uint8_t(glb[13])) << 8 |
+                              uint32_t(uint8_t(glb[14])) << 16 | uint32_t(uint8_t(glb[15])) << 24;
+  const json rig = json::parse(glb.substr(20, json_bytes));
+  CHECK(rig["asset"]["extras"]["volskin"]["clips"].size() == 2);  // the two corrected clips recorded
+  CHECK(out.find("rig of 2 clips") != std::string::npos);
+  const std::string bad = test::scratch_dir("cli_animation_list_bad");
+  CHECK(test::run_cli("bake " + fox + " --animation Run,,Walk --oracle off -o " + q(bad), &out) == 2);
+  CHECK(out.find("empty name") != std::string::npos);
+  CHECK(test::run_cli("bake " + fox + " --animation Run,Jump --oracle off -o " + q(bad), &out) != 0);
+  CHECK(out.find("Jump") != std::string::npos);
+}

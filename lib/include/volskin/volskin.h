@@ -8,6 +8,8 @@
 
 #include "volskin/bake.h"
 #include "volskin/character.h"
+#include "volskin/clip_list.h"
+#include "volskin/clips_rig.h"
 #include "volskin/correction.h"
 #include "volskin/diff.h"
 #include "volskin/errors.h"
@@ -15,6 +17,7 @@
 #include "volskin/frame_evaluator.h"
 #include "volskin/frame_sink.h"
 #include "volskin/gltf.h"
+#include "volskin/html_report.h"
 #include "volskin/info.h"
 #include "volskin/math.h"
 #include "volskin/pose.h"

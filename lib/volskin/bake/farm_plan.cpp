@@ -15,6 +15,7 @@
 #include "bake/work_limits.h"
 #include "core/file_util.h"
 #include "output/bake_folder.h"
+#include "volskin/clip_list.h"
 #include "volskin/errors.h"
 #include "volskin/farm.h"
 #include "volskin/gltf.h"
@@ -82,13 +83,13 @@ FarmPlan plan_farm(const std::vector<std::string>& inputs, const BakeOptions& o,
     const Character ch = load_character(inputs[i], {o.max_vertices, o.max_instancing});
     const std::string input = fs::absolute(inputs[i]).lexically_normal().string();
     const fs::path folder = out / folder_name(fs::path(inputs[i]).stem().string(), "input_" + std::to_string(i), used_inputs);
-    if (o.animation != "all" || ch.clips.empty()) {
+    if (!names_several_clips(ch, o.animation) || ch.clips.empty()) {
       const std::string animation = o.animation == "all" ? "" : o.animation;
       add_tasks(plan, input, animation, folder.string(), planned_frames(ch, find_clip(ch, animation), o), chunk);
       continue;
     }
     std::set<std::string> used_clips;
-    for (size_t c = 0; c < ch.clips.size(); ++c) {
+    for (size_t c : listed_clips(ch, o.animation)) {
       const std::string sub = folder_name(ch.clips[c].name, "animation_" + std::to_string(c), used_clips);
       add_tasks(plan, input, clip_spec(ch, c), (folder / sub).string(), planned_frames(ch, &ch.clips[c], o), chunk);
     }
