@@ -1283,7 +1283,7 @@ class Case:
                 self.fail("message-no-file", first_line(msg))
             # The refusal itself: notes and warnings printed before the first
             # frame (the bake's verdict, open parts) may come before it.
-            refusal = [l for l in msg.splitlines() if l.strip() and not l.startswith(("note: ", "warning: "))]
+            refusal = [l for l in msg.splitlines() if l.strip() and not l.startswith(("note: ", "warning: ", "estimate: "))]
             size = sum(len(l) + 1 for l in refusal)
             if size > self.opts.max_message:
                 self.fail("message-long", "%d bytes: %s" % (size, first_line(msg)))

@@ -21,13 +21,6 @@ namespace fs = std::filesystem;
 namespace volskin {
 namespace {
 
-std::string fmt(double v, const char* format = "%.4g") {
-  if (std::isnan(v)) return "-";
-  char buf[64];
-  std::snprintf(buf, sizeof buf, format, v);
-  return buf;
-}
-
 double max_abs(const std::vector<double>& v) {
   double m = NAN;
   for (double x : v)
@@ -83,14 +76,14 @@ std::string quality_section(const BakeData& d) {
     }
     out += std::string("<tr><td>") + names[m] + "</td><td>" +
            (worst == SIZE_MAX ? "-" : frame_link(d.rows[worst].frame)) + "</td><td class=\"num\">" +
-           (worst == SIZE_MAX ? "-" : fmt(value(d.rows[worst].quality, m))) + "</td></tr>\n";
+           (worst == SIZE_MAX ? "-" : html_number(value(d.rows[worst].quality, m))) + "</td></tr>\n";
   }
   out += "</table>\n<details><summary>Every frame</summary>\n<table class=\"frames\">\n<tr><th>frame</th>";
   for (const char* n : names) out += std::string("<th>") + n + "</th>";
   out += "</tr>\n";
   for (const FrameRow& r : d.rows) {
     out += "<tr id=\"frame-" + std::to_string(r.frame) + "\"><td>" + std::to_string(r.frame) + "</td>";
-    for (int m = 0; m < 11; ++m) out += "<td class=\"num\">" + fmt(value(r.quality, m)) + "</td>";
+    for (int m = 0; m < 11; ++m) out += "<td class=\"num\">" + html_number(value(r.quality, m)) + "</td>";
     out += "</tr>\n";
   }
   return out + "</table>\n</details>\n";
@@ -105,10 +98,10 @@ std::string header_section(const BakeReportInput& in, const BakeData& d) {
       {"frames", std::to_string(d.rows.size()) + " (" + std::to_string(d.rows.front().frame) + " to " +
                      std::to_string(d.rows.back().frame) + ")"},
       {"output", d.geometry.empty() ? "no frames (report only)" : d.geometry},
-      {"max |drift| plain LBS", d.plain_drift.empty() ? "-" : fmt(100 * max_abs(d.plain_drift), "%.4g %%")},
-      {"max |drift| base skinning", fmt(100 * max_abs(column(d.rows, [](auto& r) { return r.skinned_drift; })), "%.4g %%")},
-      {"max |drift| corrected", fmt(100 * max_abs(corrected), "%.4g %%")},
-      {"max |drift| exact", fmt(100 * max_abs(column(d.rows, [](auto& r) { return r.exact_drift; })), "%.4g %%")},
+      {"max |drift| plain LBS", d.plain_drift.empty() ? "-" : html_number(100 * max_abs(d.plain_drift), "%.4g %%")},
+      {"max |drift| base skinning", html_number(100 * max_abs(column(d.rows, [](auto& r) { return r.skinned_drift; })), "%.4g %%")},
+      {"max |drift| corrected", html_number(100 * max_abs(corrected), "%.4g %%")},
+      {"max |drift| exact", html_number(100 * max_abs(column(d.rows, [](auto& r) { return r.exact_drift; })), "%.4g %%")},
       {"volskin", kVersion}};
   return out + facts_table(facts);
 }
@@ -133,9 +126,9 @@ std::string run_section(const BakeReportInput& in) {
   }
   const BakeSummary& s = *in.summary;
   return out + "<h2 id=\"timings\">Timings</h2>\n" +
-         facts_table({{"bake", fmt(s.seconds, "%.3f s")},
-                      {"exact volumes", fmt(s.exact_seconds, "%.3f s")},
-                      {"of which the CGAL check", fmt(s.cgal_check_seconds, "%.3f s")}});
+         facts_table({{"bake", html_number(s.seconds, "%.3f s")},
+                      {"exact volumes", html_number(s.exact_seconds, "%.3f s")},
+                      {"of which the CGAL check", html_number(s.cgal_check_seconds, "%.3f s")}});
 }
 
 }  // namespace

@@ -14,13 +14,6 @@
 namespace volskin {
 namespace {
 
-std::string fmt(double v) {
-  if (std::isnan(v)) return "-";
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.4g", v);
-  return buf;
-}
-
 std::string plots(const DiffResult& r, const DiffOptions& o) {
   Plot dist{"distance", "Largest vertex distance per frame (B - A)", "distance (scene units)", 1, {}, {}};
   Plot vol{"volume", "Relative volume difference per frame ((V_B - V_A) / |V_A|)", "volume difference", 1, {}, {}};
@@ -48,9 +41,9 @@ std::string frames_table(const DiffResult& r) {
                     "<th>problem</th></tr>\n";
   for (const FrameDiff& f : r.frames)
     out += "<tr id=\"frame-" + std::to_string(f.frame) + "\"><td>" + std::to_string(f.frame) + "</td><td class=\"num\">" +
-           fmt(f.max_distance) + "</td><td class=\"num\">" + fmt(f.allowed_distance) + "</td><td class=\"num\">" +
-           fmt(f.rms_distance) + "</td><td class=\"num\">" + fmt(f.volume_difference) + "</td><td class=\"num\">" +
-           fmt(f.drift_difference) + "</td><td>" + html_escape(f.problem) + "</td></tr>\n";
+           html_number(f.max_distance) + "</td><td class=\"num\">" + html_number(f.allowed_distance) + "</td><td class=\"num\">" +
+           html_number(f.rms_distance) + "</td><td class=\"num\">" + html_number(f.volume_difference) + "</td><td class=\"num\">" +
+           html_number(f.drift_difference) + "</td><td>" + html_escape(f.problem) + "</td></tr>\n";
   return out + "</table>\n</details>\n";
 }
 
@@ -65,16 +58,16 @@ std::string header(const DiffResult& r, const DiffOptions& o, const std::string&
   std::vector<std::pair<std::string, std::string>> facts = {
       {"A", a + " (" + r.a_kind + ")"}, {"B", b + " (" + r.b_kind + ")"},
       {"frames compared", std::to_string(r.frames.size())},
-      {"tolerances", "position " + fmt(o.tolerance_position) +
-                         (o.tolerance_position_relative > 0 ? " or " + fmt(o.tolerance_position_relative) + " x extent" : "") +
-                         ", volume " + fmt(o.tolerance_volume) + " relative"},
-      {"extent of A's frames", fmt(r.max_extent)}, {"volskin", kVersion}};
+      {"tolerances", "position " + html_number(o.tolerance_position) +
+                         (o.tolerance_position_relative > 0 ? " or " + html_number(o.tolerance_position_relative) + " x extent" : "") +
+                         ", volume " + html_number(o.tolerance_volume) + " relative"},
+      {"extent of A's frames", html_number(r.max_extent)}, {"volskin", kVersion}};
   out += facts_table(facts);
   if (r.frames.empty()) return out;
   const FrameDiff& w = r.frames[r.worst_frame];
   return out + "<p id=\"worst\">Worst frame: <a href=\"#frame-" + std::to_string(w.frame) + "\">" +
-         std::to_string(w.frame) + "</a>: max distance " + fmt(w.max_distance) + " (allowed " +
-         fmt(w.allowed_distance) + "), volume difference " + fmt(w.volume_difference) +
+         std::to_string(w.frame) + "</a>: max distance " + html_number(w.max_distance) + " (allowed " +
+         html_number(w.allowed_distance) + "), volume difference " + html_number(w.volume_difference) +
          (w.problem.empty() ? "" : ", " + html_escape(w.problem)) + "</p>\n";
 }
 

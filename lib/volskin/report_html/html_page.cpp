@@ -2,6 +2,9 @@
 // and script, and three.js inlined (so that the page needs nothing else).
 #include "report_html/html_page.h"
 
+#include <cmath>
+#include <cstdio>
+
 #include <cstring>
 
 #include "core/float_format.h"
@@ -188,6 +191,13 @@ std::string html_page(const std::string& title, const std::string& before, const
   out += before;
   if (!viewer.frames.empty()) out += viewer_markup(viewer);
   return out + after + "</body>\n</html>\n";
+}
+
+std::string html_number(double v, const char* format) {
+  if (std::isnan(v)) return "-";
+  char buf[64];
+  std::snprintf(buf, sizeof buf, format, v);
+  return buf;
 }
 
 }  // namespace volskin

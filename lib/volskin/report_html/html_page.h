@@ -13,6 +13,9 @@ namespace volskin {
 /// `text` with & < > " escaped.
 std::string html_escape(const std::string& text);
 
+/// A number for a table cell: `format` (printf) of v, "-" for NaN.
+std::string html_number(double v, const char* format = "%.4g");
+
 /// Base64 of `count` floats (little-endian float32, as the browser's Float32Array).
 std::string base64_floats(const float* values, size_t count);
 /// Base64 of `count` uint32 (little-endian, as the browser's Uint32Array).
