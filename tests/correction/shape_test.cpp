@@ -166,30 +166,45 @@ TEST_CASE("CoR centres slid to their vertex's level along the bone fold CesiumMa
   CHECK(slid < 0.5 * le_hodgins);
 }
 
-TEST_CASE("contact: a vertex that crossed its joint's bisecting plane goes back on it and takes no share") {
-  const Character ch = load_character(test::testdata("arm.glb"));
-  const Topology topo = build_topology(ch);
-  CorrectionOptions copt;
+// The bundled arm's one part as the smooth solver sees it (joint weighting,
+// mu = 10), its contact planes, and its plain LBS frames in welded order.
+struct ArmContact {
+  Character ch = load_character(test::testdata("arm.glb"));
+  Topology topo = build_topology(ch);
   std::vector<std::string> notes;
-  const std::vector<double> gamma = vertex_gamma(ch, topo, copt, notes);
-  const SmoothSystem sys(topo, topo.components[topo.closed_components.at(0)], gamma, 10);
-  const ContactPlanes planes = make_contact_planes(ch, topo, sys);
+  std::vector<double> gamma = vertex_gamma(ch, topo, CorrectionOptions{}, notes);
+  SmoothSystem sys{topo, topo.components[topo.closed_components.at(0)], gamma, 10};
+  ContactPlanes planes = make_contact_planes(ch, topo, sys);
+  FrameEvaluator plain{ch, topo, nullptr};
+
+  // Plain LBS at `t` of the first clip, welded.
+  std::vector<double> welded_lbs(double t) {
+    FrameRow row;
+    plain.evaluate(&ch.clips.at(0), t, row);
+    std::vector<double> welded(size_t(topo.welded_count()) * 3);
+    for (uint32_t w = 0; w < topo.welded_count(); ++w)
+      for (int a = 0; a < 3; ++a) welded[w * 3 + uint32_t(a)] = plain.positions()[size_t(topo.representative[w]) * 3 + size_t(a)];
+    return welded;
+  }
+};
+
+TEST_CASE("contact: a vertex that crossed its joint's bisecting plane goes back on it and takes no share") {
+  ArmContact arm;
+  const Character& ch = arm.ch;
+  const SmoothSystem& sys = arm.sys;
+  const ContactPlanes& planes = arm.planes;
   REQUIRE(planes.joints.size() >= 1);  // the elbow (the wrist too)
-  FrameEvaluator plain(ch, topo, nullptr);
-  const Clip& clip = ch.clips.at(0);
-  FrameRow row;
-  plain.evaluate(&clip, clip.end, row);  // the elbow at 80 degrees: LBS's inside pushes through
-  std::vector<double> welded(size_t(topo.welded_count()) * 3);
-  for (uint32_t w = 0; w < topo.welded_count(); ++w)
-    for (int a = 0; a < 3; ++a) welded[w * 3 + uint32_t(a)] = plain.positions()[size_t(topo.representative[w]) * 3 + size_t(a)];
+  // The elbow at 80 degrees (the clip's end): LBS's inside pushes through.
+  std::vector<double> welded = arm.welded_lbs(ch.clips.at(0).end);
   const std::vector<double> before = welded;
+  const Pose& pose = arm.plain.pose();
   std::vector<double> scale(sys.free().size()), scratch(planes.joints.size() * 6);
-  const size_t moved = contact_shares(planes, sys, plain.pose(), true, welded.data(), scale.data(), scratch.data());
+  const size_t moved = contact_shares(planes, sys, pose, true, welded.data(), scale.data(), scratch.data());
   MESSAGE("arm at 80 deg: " << moved << " of " << sys.free().size() << " free vertices crossed their joint's plane");
   CHECK(moved > 0);
   // Projected again, nothing is across any more and nothing moves further.
   std::vector<double> again = welded, scale_again(scale.size());
-  CHECK(contact_shares(planes, sys, plain.pose(), true, again.data(), scale_again.data(), scratch.data()) == 0);
+  CHECK(contact_shares(planes, sys, pose, true, again.data(), scale_again.data(), scratch.data()) == 0);
   CHECK(again == welded);
   size_t zero = 0, changed = 0;
   for (size_t i = 0; i < sys.free().size(); ++i) {
@@ -212,24 +227,13 @@ TEST_CASE("contact: a vertex that crossed its joint's bisecting plane goes back 
 }
 
 TEST_CASE("contact shares: a limb that does not bend keeps every share, one nearing the plane gives them up") {
-  const Character ch = load_character(test::testdata("arm.glb"));
-  const Topology topo = build_topology(ch);
-  CorrectionOptions copt;
-  std::vector<std::string> notes;
-  const std::vector<double> gamma = vertex_gamma(ch, topo, copt, notes);
-  const SmoothSystem sys(topo, topo.components[topo.closed_components.at(0)], gamma, 10);
-  const ContactPlanes planes = make_contact_planes(ch, topo, sys);
-  FrameEvaluator plain(ch, topo, nullptr);
-  const Clip& clip = ch.clips.at(0);
-  std::vector<double> scale(sys.free().size()), scratch(planes.joints.size() * 6);
-  std::vector<double> welded(size_t(topo.welded_count()) * 3);
+  ArmContact arm;
+  const Clip& clip = arm.ch.clips.at(0);
+  std::vector<double> scale(arm.sys.free().size()), scratch(arm.planes.joints.size() * 6);
   auto shares_at = [&](double t) {
-    FrameRow row;
-    plain.evaluate(&clip, t, row);
-    for (uint32_t w = 0; w < topo.welded_count(); ++w)
-      for (int a = 0; a < 3; ++a) welded[w * 3 + uint32_t(a)] = plain.positions()[size_t(topo.representative[w]) * 3 + size_t(a)];
+    std::vector<double> welded = arm.welded_lbs(t);
     const std::vector<double> before = welded;
-    CHECK(contact_shares(planes, sys, plain.pose(), false, welded.data(), scale.data(), scratch.data()) == 0);
+    CHECK(contact_shares(arm.planes, arm.sys, arm.plain.pose(), false, welded.data(), scale.data(), scratch.data()) == 0);
     CHECK(welded == before);  // Spare moves nothing
     return scale;
   };
