@@ -168,6 +168,14 @@ TEST_CASE("smooth correction widens to the whole part instead of folding the twi
   for (size_t k = 0; k + 1 < s.rows.size(); ++k) inversions += s.rows[k].quality.new_inversions;
   CHECK(inversions == 0);
   for (const FrameRow& r : s.rows) CHECK(std::abs(r.corrected_drift) < 1e-13);
+  // Gradually: the band keeps what it can take, so no frame jumps when the
+  // twist crosses the band's limit (all-or-nothing widening jumped 5.7 % of the
+  // diagonal there). The last frame, a 180-degree twist, collapses the waist to
+  // its axis and is left out.
+  double pop = 0;
+  for (size_t k = 1; k + 1 < s.rows.size(); ++k) pop = std::max(pop, s.rows[k].quality.pop);
+  MESSAGE("twist: largest pop before the last frame " << pop);
+  CHECK(pop < 0.01);
 }
 
 TEST_CASE("painted weights: vertices painted 0 do not move, COLOR_0.r reads the same paint") {

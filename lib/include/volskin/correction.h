@@ -79,8 +79,10 @@ struct CorrectionOptions {
 void validate(const CorrectionOptions& options);
 
 /// Why a component was not corrected in a frame.
-/// Widened: corrected, but over the whole part with uniform weighting, because
-/// the local correction would have turned triangles inside out (Smooth).
+/// Widened: corrected, but partly over the whole part with uniform weighting,
+/// because the local correction would have folded triangles (Smooth): the
+/// joint band keeps the largest share it takes without folding, the rest is
+/// spread over the part.
 enum class CorrectionSkip { None, AtTarget, TooLarge, SignFlip, NoFreedom, Widened };
 
 /// Everything that depends only on the rest mesh, computed once: gamma per

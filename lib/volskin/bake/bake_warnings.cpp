@@ -16,7 +16,7 @@ const char* skip_reason(CorrectionSkip s) {
     case CorrectionSkip::SignFlip: return "are turned inside out by the skinning (volume changes sign); left uncorrected";
     case CorrectionSkip::NoFreedom: return "have no vertex free to move (zero volume gradient); left uncorrected";
     case CorrectionSkip::Widened:
-      return "would have folded at the joint: corrected over the whole part with uniform weighting instead";
+      return "would have folded at the joint: the joint kept what it could take, the whole part (uniform weighting) the rest";
     default: return nullptr;
   }
 }

@@ -19,6 +19,9 @@ namespace {
 constexpr double kRidge = 1e-3;
 constexpr double kCreaseExponent = 2;  // 4 and 8 fold less but pop more (README, Shape)
 constexpr int kBendSmoothing = 4;  // Jacobi steps spreading the bend over the free vertices
+constexpr double kTurnCosine = 0.5;  // a step may turn a triangle by up to 60 degrees
+constexpr double kDegenerate = 1e-4;  // a base normal below 1 % of the step's length: collapsed
+constexpr int kShareBisections = 10;  // the band's share of a deficit it cannot take whole, to 1/1024
 
 // The root of c0 - target6 + c1 s + c2 s^2 + c3 s^3 nearest s0, by Newton steps.
 double cubic_step(const double* c, double target6, double s0) {
@@ -112,10 +115,13 @@ void save_base(const CorrectorPart& part, const double* welded, double* saved) {
   for (size_t t = 0; t * 3 < part.active_tris.size(); ++t) face_normal(welded, part.active_tris.data() + t * 3, normals + t * 3);
 }
 
-// True when the step turned over (normal against the base frame's) more than
-// a few of the active triangles -- more than max(2, 1 %): the local bulge
-// folds. (A sliver or two turning is left: widening for them would make the
-// correction jump between frames.)
+// True when the step turned more than a few of the active triangles -- more
+// than max(2, 1 %) -- by over 60 degrees from the base frame's normal, or
+// moved one whose base normal is degenerate (a collapsed LBS twist: its turn
+// cannot be judged): the local bulge folds. (A sliver or two turning is left:
+// a share of the band for them would make the correction flicker.) 60 rather
+// than 90 degrees: a triangle the step turns by 80 already faces away from
+// where the skinning's rotations say it should (the shape table's inversions).
 bool turned_over(const CorrectorPart& part, const double* welded, const double* saved) {
   const std::vector<uint32_t>& free = part.smooth->free();
   const double* normals = saved + free.size() * 3;
@@ -125,7 +131,9 @@ bool turned_over(const CorrectorPart& part, const double* welded, const double* 
     double n[3];
     face_normal(welded, part.active_tris.data() + t * 3, n);
     const double* b = normals + t * 3;
-    count += n[0] * b[0] + n[1] * b[1] + n[2] * b[2] < 0;
+    const double d = n[0] * b[0] + n[1] * b[1] + n[2] * b[2];
+    const double nn = n[0] * n[0] + n[1] * n[1] + n[2] * n[2], bb = b[0] * b[0] + b[1] * b[1] + b[2] * b[2];
+    count += d < kTurnCosine * std::sqrt(nn * bb) || bb < kDegenerate * nn;
   }
   return count > allowed;
 }
@@ -263,6 +271,32 @@ bool step_along(const CorrectorPart& part, const SmoothFrame& f, const double* n
   return false;
 }
 
+// The largest share of the deficit (target - current) the band's direction
+// (f.rho, scaled to the whole deficit; kept in f.scratch) takes without
+// folding, found by bisection, and the step to it (none when even a small
+// share folds). Continuous in the pose where the fold count changes, so the
+// correction does not jump between the band and the whole part.
+void band_share(const CorrectorPart& part, SmoothFrame& f, const double* n, double fixed6, double current,
+                double target, const double* origin, double* dir, double* welded, const double* saved) {
+  const size_t nf = part.smooth->free().size();
+  const double* whole = f.scratch;
+  auto try_share = [&](double share) {
+    for (size_t i = 0; i < nf; ++i) f.rho[i] = share * whole[i];
+    return step_along(part, f, n, fixed6, current + share * (target - current), origin, dir, welded, saved);
+  };
+  double lo = 0, hi = 1;
+  for (int it = 0; it < kShareBisections; ++it) {
+    const double mid = (lo + hi) / 2;
+    if (try_share(mid)) {
+      lo = mid;
+      restore_base(part, welded, saved);
+    } else {
+      hi = mid;
+    }
+  }
+  if (lo > 0 && !try_share(lo)) restore_base(part, welded, saved);
+}
+
 }  // namespace
 
 CorrectionSkip VolumeCorrector::Impl::solve_smooth(const CorrectorPart& part, double target, const Pose& pose,
@@ -326,8 +360,10 @@ CorrectionSkip VolumeCorrector::Impl::solve_smooth(const CorrectorPart& part, do
     for (size_t i = 0; i < nf; ++i) f.rho[i] = alpha * regional[i] + (1 - alpha) * single[i];
     if (step_along(part, f, n, fixed6, target, origin, dir, welded, ws.saved.data())) return CorrectionSkip::None;
   }
-  // Too much volume for the joint band to take without folding: spread it
-  // over the whole part (uniform weighting along the normals).
+  // Too much volume for the joint band to take without folding: the band
+  // takes what it can, the whole part the rest (uniform weighting along the
+  // normals), so the shape changes gradually when a frame crosses the limit.
+  band_share(part, f, n, fixed6, volume6 / 6, target, origin, dir, welded, ws.saved.data());
   const CorrectionSkip wide = solve_normal(*part.wide, target, pose, welded, ws, uniform);
   return wide == CorrectionSkip::None ? CorrectionSkip::Widened : wide;
 }
