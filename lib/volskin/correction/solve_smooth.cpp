@@ -239,11 +239,14 @@ bool exact_step(const CorrectorPart& part, double fixed6, double target, const d
                 double* welded) {
   double s = 1, residual = 0;
   for (int pass = 0; pass < 4; ++pass) {
+    if (pass > 0) {  // the check first: the volume alone is an eighth of the cubic's work
+      residual = std::abs(volume6_active(part, welded, origin) + fixed6 - 6 * target);
+      if (residual <= 6e-15 * std::abs(target) || pass == 3) break;
+    }
     double c[4];
     volume6_polynomial(part, welded, origin, dir, c);
     c[0] += fixed6;
     residual = std::abs(c[0] - 6 * target);
-    if ((pass > 0 && residual <= 6e-15 * std::abs(target)) || pass == 3) break;
     s = cubic_step(c, 6 * target, pass == 0 ? s : 0.0);
     for (uint32_t w : part.smooth->free())
       for (int a = 0; a < 3; ++a) welded[w * 3 + uint32_t(a)] += s * dir[w * 3 + uint32_t(a)];
