@@ -300,6 +300,31 @@ void band_share(const CorrectorPart& part, SmoothFrame& f, const double* n, doub
   if (lo > 0 && !try_share(lo)) restore_base(part, welded, saved);
 }
 
+// The regions' direction (`regional`) folds and the part's one (f.scratch)
+// does not: the largest blend alpha regional + (1 - alpha) single that does
+// not fold, by bisection, and the step along it. Continuous in the pose, where
+// fixed blends (0.75, 0.5, ...) jumped between frames.
+void largest_blend(const CorrectorPart& part, SmoothFrame& f, const double* n, double fixed6, double target,
+                   const double* origin, double* dir, double* welded, const double* saved, const double* regional) {
+  const size_t nf = part.smooth->free().size();
+  const double* single = f.scratch;
+  auto try_blend = [&](double alpha) {
+    for (size_t i = 0; i < nf; ++i) f.rho[i] = alpha * regional[i] + (1 - alpha) * single[i];
+    return step_along(part, f, n, fixed6, target, origin, dir, welded, saved);
+  };
+  double lo = 0, hi = 1;
+  for (int it = 0; it < kShareBisections; ++it) {
+    const double mid = (lo + hi) / 2;
+    if (try_blend(mid)) {
+      lo = mid;
+      restore_base(part, welded, saved);
+    } else {
+      hi = mid;
+    }
+  }
+  if (!try_blend(lo)) try_blend(0);  // the single direction stood on its own
+}
+
 }  // namespace
 
 CorrectionSkip VolumeCorrector::Impl::solve_smooth(const CorrectorPart& part, double target, const Pose& pose,
@@ -358,10 +383,11 @@ CorrectionSkip VolumeCorrector::Impl::solve_smooth(const CorrectorPart& part, do
   if (std::all_of(f.rho, f.rho + nf, [](double r) { return r == 0; })) return CorrectionSkip::NoFreedom;
   double* single = f.scratch;
   std::copy(f.rho, f.rho + nf, single);
-  for (double alpha : {0.75, 0.5, 0.25, 0.0}) {
-    if (nr == 1 && alpha > 0) continue;
-    for (size_t i = 0; i < nf; ++i) f.rho[i] = alpha * regional[i] + (1 - alpha) * single[i];
-    if (step_along(part, f, n, fixed6, target, origin, dir, welded, ws.saved.data())) return CorrectionSkip::None;
+  if (step_along(part, f, n, fixed6, target, origin, dir, welded, ws.saved.data())) {
+    if (nr == 1) return CorrectionSkip::None;
+    restore_base(part, welded, ws.saved.data());
+    largest_blend(part, f, n, fixed6, target, origin, dir, welded, ws.saved.data(), regional);
+    return CorrectionSkip::None;
   }
   // Too much volume for the joint band to take without folding: the band
   // takes what it can, the whole part the rest (uniform weighting along the
