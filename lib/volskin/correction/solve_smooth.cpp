@@ -274,55 +274,51 @@ bool step_along(const CorrectorPart& part, const SmoothFrame& f, const double* n
   return false;
 }
 
+// The largest x in [0, 1] (to 1/1024, by bisection) for which step(x) stands
+// (step puts the free vertices back itself when it does not), the free
+// vertices left where step(x) put them; 0 and nothing moved when none of the
+// tries stood. Continuous in the pose where the fold count changes, so the
+// correction does not jump between frames.
+template <class Step>
+double largest_standing(const CorrectorPart& part, double* welded, const double* saved, Step&& step) {
+  double lo = 0, hi = 1;
+  for (int it = 0; it < kShareBisections; ++it) {
+    const double mid = (lo + hi) / 2;
+    if (step(mid)) {
+      lo = mid;
+      restore_base(part, welded, saved);
+    } else {
+      hi = mid;
+    }
+  }
+  return lo > 0 && step(lo) ? lo : 0;
+}
+
 // The largest share of the deficit (target - current) the band's direction
-// (f.rho, scaled to the whole deficit; kept in f.scratch) takes without
-// folding, found by bisection, and the step to it (none when even a small
-// share folds). Continuous in the pose where the fold count changes, so the
-// correction does not jump between the band and the whole part.
+// (kept in f.scratch, scaled to the whole deficit) takes without folding, and
+// the step to it (none when even a small share folds).
 void band_share(const CorrectorPart& part, SmoothFrame& f, const double* n, double fixed6, double current,
                 double target, const double* origin, double* dir, double* welded, const double* saved) {
   const size_t nf = part.smooth->free().size();
   const double* whole = f.scratch;
-  auto try_share = [&](double share) {
+  largest_standing(part, welded, saved, [&](double share) {
     for (size_t i = 0; i < nf; ++i) f.rho[i] = share * whole[i];
     return step_along(part, f, n, fixed6, current + share * (target - current), origin, dir, welded, saved);
-  };
-  double lo = 0, hi = 1;
-  for (int it = 0; it < kShareBisections; ++it) {
-    const double mid = (lo + hi) / 2;
-    if (try_share(mid)) {
-      lo = mid;
-      restore_base(part, welded, saved);
-    } else {
-      hi = mid;
-    }
-  }
-  if (lo > 0 && !try_share(lo)) restore_base(part, welded, saved);
+  });
 }
 
 // The regions' direction (`regional`) folds and the part's one (f.scratch)
 // does not: the largest blend alpha regional + (1 - alpha) single that does
-// not fold, by bisection, and the step along it. Continuous in the pose, where
-// fixed blends (0.75, 0.5, ...) jumped between frames.
+// not fold, and the step along it (fixed blends 0.75, 0.5, ... jumped).
 void largest_blend(const CorrectorPart& part, SmoothFrame& f, const double* n, double fixed6, double target,
                    const double* origin, double* dir, double* welded, const double* saved, const double* regional) {
   const size_t nf = part.smooth->free().size();
   const double* single = f.scratch;
-  auto try_blend = [&](double alpha) {
+  auto blend = [&](double alpha) {
     for (size_t i = 0; i < nf; ++i) f.rho[i] = alpha * regional[i] + (1 - alpha) * single[i];
     return step_along(part, f, n, fixed6, target, origin, dir, welded, saved);
   };
-  double lo = 0, hi = 1;
-  for (int it = 0; it < kShareBisections; ++it) {
-    const double mid = (lo + hi) / 2;
-    if (try_blend(mid)) {
-      lo = mid;
-      restore_base(part, welded, saved);
-    } else {
-      hi = mid;
-    }
-  }
-  if (!try_blend(lo)) try_blend(0);  // the single direction stood on its own
+  if (largest_standing(part, welded, saved, blend) == 0) blend(0);  // the single direction stood on its own
 }
 
 }  // namespace
