@@ -66,12 +66,8 @@ void parse_frames(const std::string& spec, volskin::BakeOptions& o) {
 
 void to_options(BakeArgs& a) {
   volskin::BakeOptions& o = a.options;
-  using volskin::OutputFormat, volskin::MorphStorage, volskin::CorrectionMethod, volskin::Weighting,
-      volskin::ReferenceVolume;
-  o.format = pick<OutputFormat>(a.format, {{"obj", OutputFormat::Obj}, {"glb", OutputFormat::Glb},
-                                           {"rig", OutputFormat::Rig}, {"none", OutputFormat::None},
-                                           {"vat", OutputFormat::Vat}, {"pc2", OutputFormat::Pc2},
-                                           {"mdd", OutputFormat::Mdd}});
+  using volskin::MorphStorage, volskin::CorrectionMethod, volskin::Weighting, volskin::ReferenceVolume;
+  o.format = volskin::output_format(a.format);
   o.axes.z_up = a.up == "z";
   o.vat.encoding = pick<volskin::VatEncoding>(
       a.vat_encoding, {{"offset", volskin::VatEncoding::Offset}, {"absolute", volskin::VatEncoding::Absolute}});
@@ -150,13 +146,8 @@ void add_options(CLI::App* bake, BakeArgs& a) {
   }, "SECONDS");
   bake->add_option("--start", o.start_time, "Bake only the frames at or after this time, seconds")->check(number);
   bake->add_option("--end", o.end_time, "Bake only the frames at or before this time, seconds")->check(number);
-  bake->add_option("--format", a.format,
-                   "Output: obj (frame_NNNN.obj, exact doubles), glb (frame_NNNN.glb, float32), rig (one .glb: the input "
-                   "rig with the correction as morph targets), vat (vertex animation textures for game engines: "
-                   "positions.exr, normals.exr, mesh.glb, vat.json), pc2 or mdd (a point cache mesh.pc2 / mesh.mdd of the whole "
-                   "character for Blender's Mesh Cache modifier, 3ds Max, Cinema 4D, Houdini, LightWave, and the rest "
-                   "pose it applies to, mesh.obj) or none (report only); default obj")
-      ->check(CLI::IsMember({"obj", "glb", "rig", "vat", "pc2", "mdd", "none"}));
+  bake->add_option("--format", a.format, "Output: " + volskin::output_formats_help() + "; default obj")
+      ->check(CLI::IsMember(volskin::output_format_names()));
   bake->add_option("--up", a.up,
                    "Up axis of the files: y (glTF's; default) or z ((x, y, z) -> (x, -z, y), as Blender's glTF importer "
                    "does); every format (the rig gets a root node); the report stays in the input's axes and units")

@@ -1,5 +1,6 @@
 # The library, one folder per layer (ARCHITECTURE.md): core -> mesh -> rig ->
-# gltf -> correction -> output -> bake. Public headers are in include/volskin;
+# gltf -> correction -> output -> formats (one folder per output format and
+# their registry) -> bake. Public headers are in include/volskin;
 # everything under volskin/ is private (included as "layer/file.h").
 
 # CGAL is slow to compile: it is confined to the oracle and the hole filling,
@@ -59,7 +60,6 @@ add_library(volskin STATIC
   volskin/output/exr_read.cpp
   volskin/output/exr_stream.cpp
   volskin/output/frame_reader.cpp
-  volskin/output/frame_sinks.cpp
   volskin/output/glb_builder.cpp
   volskin/output/glb_sequence.cpp
   volskin/output/gltf_appearance.cpp
@@ -81,6 +81,16 @@ add_library(volskin STATIC
   volskin/output/vat_reader.cpp
   volskin/output/vat_sink.cpp
   volskin/output/vat_writer.cpp
+
+  volskin/formats/registry.cpp
+  volskin/formats/obj/descriptor.cpp
+  volskin/formats/obj/obj_sink.cpp
+  volskin/formats/glb/descriptor.cpp
+  volskin/formats/glb/glb_sink.cpp
+  volskin/formats/rig/descriptor.cpp
+  volskin/formats/rig/rig_sink.cpp
+  volskin/formats/vat/descriptor.cpp
+  volskin/formats/pc2mdd/descriptor.cpp
 
   volskin/bake/bake.cpp
   volskin/bake/bake_estimate.cpp

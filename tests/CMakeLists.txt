@@ -24,6 +24,7 @@ add_executable(volskin_tests
   output/obj_writer_test.cpp
   output/vat_sink_test.cpp
   output/point_cache_test.cpp
+  formats/registry_test.cpp
   bake/bake_test.cpp
   bake/memory_bake_test.cpp
   bake/error_base_test.cpp

@@ -1,6 +1,7 @@
 // Where finished frames go. Every output format is a FrameSink: the bake
 // evaluates frames on worker threads and hands each to the sink, then calls
-// finish() once. A new format is one new sink (see ARCHITECTURE.md).
+// finish() once. A new format is one new sink and its descriptor in the
+// format registry (see ARCHITECTURE.md, "Where to add").
 #pragma once
 
 #include <cmath>
@@ -139,5 +140,18 @@ struct SinkSpec {
 
 /// The sink for `spec.format`.
 std::unique_ptr<FrameSink> make_frame_sink(const SinkSpec& spec);
+
+/// The formats' names ("obj", "glb", ..., "none"), in the order `--format` lists them.
+std::vector<std::string> output_format_names();
+
+/// The format named `name` ("obj", ...). Throws OptionError("format") for a name that is none.
+OutputFormat output_format(const std::string& name);
+
+/// The name of `f` ("obj", ...).
+std::string output_format_name(OutputFormat f);
+
+/// Each format with what it writes, for a help text: "obj (frame_NNNN.obj,
+/// exact doubles), glb (...), ... or none (report only)".
+std::string output_formats_help();
 
 }  // namespace volskin

@@ -19,6 +19,7 @@
 #include "core/file_util.h"
 #include "core/float_format.h"
 #include "bake/output_guard.h"
+#include "formats/registry.h"
 #include "output/axes_sink.h"
 #include "output/bake_folder.h"
 #include "rig/skinner.h"
@@ -297,8 +298,8 @@ void validate(const BakeOptions& opt) {
     throw OptionError("output_dir", "an output folder is required");
   if (!(opt.axes.scale > 0) || !std::isfinite(opt.axes.scale))
     throw OptionError("axes.scale", "must be a finite number greater than 0 (100: centimetres)");
-  if (opt.format == OutputFormat::Vat && opt.vat.max_width == 0)
-    throw OptionError("vat.max_width", "must be at least 1");
+  const FormatDescriptor& format = format_of(opt.format);
+  if (format.check_options) format.check_options(opt);
   if (opt.max_frames < 1 || opt.max_frames > 1000000000) throw OptionError("max_frames", "must be in [1, 1e9]");
   if (opt.max_vertex_frames < 1) throw OptionError("max_vertex_frames", "must be at least 1");
   if (opt.max_output_bytes < 1) throw OptionError("max_output_bytes", "must be at least 1");
@@ -312,17 +313,16 @@ void validate(const BakeOptions& opt) {
   const bool selection = opt.first_frame || opt.last_frame != SIZE_MAX || !std::isnan(opt.start_time) ||
                          !std::isnan(opt.end_time);
   if (!opt.frames.empty()) check_frame_list(opt, selection);
-  if (selection && opt.format == OutputFormat::Vat)
-    throw OptionError("frames", "a vertex animation texture holds the whole clip: bake --format vat without a frame selection");
+  if (selection && format.frames == FrameRule::WholeClip) throw OptionError("frames", format.frames_refusal);
 }
 
 BakeSummary bake(const Character& ch, const BakeOptions& opt, const ProgressFn& progress) {
   const auto start = std::chrono::steady_clock::now();
   validate(opt);
   if (!opt.frames.empty()) return bake_frame_list(ch, opt, progress);
-  if ((opt.format == OutputFormat::Glb || opt.format == OutputFormat::Rig || opt.format == OutputFormat::Vat) &&
-      !ch.document)
-    throw InternalError("bake: glb, rig and vat output need the character's input document (load_character)");
+  if (format_of(opt.format).needs_document && !ch.document)
+    throw InternalError("bake: " + format_names([](const FormatDescriptor& d) { return d.needs_document; }, "and") +
+                        " output need the character's input document (load_character)");
   check_cancel(opt);
 
   BakeSummary summary;

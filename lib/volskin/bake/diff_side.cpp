@@ -10,10 +10,10 @@
 #include "output/rig_marker.h"
 #include "core/frame_list.h"
 #include "core/strings.h"
+#include "formats/registry.h"
 #include "gltf/reader.h"
 #include "output/bake_folder.h"
 #include "output/frame_reader.h"
-#include "output/vat_reader.h"
 #include "volskin/errors.h"
 
 namespace fs = std::filesystem;
@@ -53,22 +53,6 @@ public:
 
 private:
   std::unique_ptr<RigReplay> rig_;
-};
-
-// A vertex animation texture bake: frames as an engine reconstructs them.
-class VatFrames : public FrameSource {
-public:
-  explicit VatFrames(VatBake bake) : bake_(std::move(bake)) {}
-  std::vector<size_t> frames() const override {
-    std::vector<size_t> ks(bake_.layout.frames);
-    for (size_t k = 0; k < ks.size(); ++k) ks[k] = k;
-    return ks;
-  }
-  ObjMesh read(size_t k) const override { return read_vat_frame(bake_, k); }
-  std::string describe() const override { return "vertex animation texture frames"; }
-
-private:
-  VatBake bake_;
 };
 
 std::map<size_t, FrameRow> index_rows(const std::vector<FrameRow>& rows) {
@@ -129,6 +113,23 @@ std::vector<std::string> rig_files(const std::string& dir) {
   return glbs;
 }
 
+std::unique_ptr<FrameSource> open_frame_files(const std::string& dir, const Side&) {
+  std::map<size_t, std::string> frames = list_frame_files(dir, {".obj", ".glb"});
+  if (frames.empty()) return nullptr;
+  return std::make_unique<FrameFiles>(std::move(frames));
+}
+
+std::unique_ptr<FrameSource> open_rig_folder(const std::string& dir, const Side& side) {
+  const std::vector<std::string> rigs = rig_files(dir);
+  if (rigs.size() > 1)
+    throw InputError(dir, "", "holds " + std::to_string(rigs.size()) + " .glb/.gltf files (" +
+                                  fs::path(rigs[0]).filename().string() + ", " +
+                                  fs::path(rigs[1]).filename().string() + "...): which is the rig?");
+  if (rigs.empty()) return nullptr;
+  require_regular_file(rigs[0]);
+  return open_gltf(rigs[0], side);
+}
+
 namespace {
 
 // A clip folder of a rig of several clips (--format rig --animation all)
@@ -156,22 +157,13 @@ Side open_folder(const std::string& path) {
   const fs::path csv = fs::path(path) / kReportFileName;
   std::error_code ec;
   if (fs::exists(fs::symlink_status(csv, ec))) read_side_report(csv.string(), side);
-  std::map<size_t, std::string> frames = list_frame_files(path, {".obj", ".glb"});
-  if (is_vat_folder(path)) {
-    if (!frames.empty()) throw InputError(path, "", "holds both vat.json and frame files: two bakes in one folder");
-    side.geometry = std::make_unique<VatFrames>(open_vat_bake(path));
-  } else if (!frames.empty()) {
-    side.geometry = std::make_unique<FrameFiles>(std::move(frames));
-  } else if (std::unique_ptr<FrameSource> cache = open_point_cache(path, side.report)) {
-    side.geometry = std::move(cache);
-  } else if (const std::vector<std::string> rigs = rig_files(path); rigs.size() == 1) {
-    require_regular_file(rigs[0]);
-    side.geometry = open_gltf(rigs[0], side);
-  } else if (rigs.size() > 1) {
-    throw InputError(path, "", "holds " + std::to_string(rigs.size()) + " .glb/.gltf files (" +
-                                   fs::path(rigs[0]).filename().string() + ", " +
-                                   fs::path(rigs[1]).filename().string() + "...): which is the rig?");
-  }
+  // Each format's reader, in the registry's order of trying (formats sharing one, once).
+  std::vector<const FormatDescriptor*> order;
+  for (const FormatDescriptor* d : formats())
+    if (d->open_folder) order.push_back(d);
+  std::stable_sort(order.begin(), order.end(), [](auto* a, auto* b) { return a->open_order < b->open_order; });
+  for (size_t i = 0; i < order.size() && !side.geometry; ++i)
+    if (i == 0 || order[i]->open_folder != order[i - 1]->open_folder) side.geometry = order[i]->open_folder(path, side);
   if (!side.geometry && side.has_report) side.geometry = clips_rig_of(path, side);
   if (!side.geometry && !side.has_report)
     throw InputError(path, "", "no frame_NNNN.obj/.glb files, rig .glb, vat.json, point cache or volume.csv: not a volskin bake folder");

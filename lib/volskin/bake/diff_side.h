@@ -13,8 +13,8 @@
 namespace volskin {
 
 /// Frames with geometry: read from files, or computed (a rig replayed). A new
-/// kind of bake output the diff should read is one more FrameSource, made in
-/// open_side().
+/// kind of bake output the diff should read is one more FrameSource, made by
+/// its format's FormatDescriptor::open_folder (formats/registry.h).
 class FrameSource {
 public:
   virtual ~FrameSource() = default;
@@ -37,6 +37,14 @@ struct Side {
 /// The rig candidates of a bake folder: its .glb/.gltf files other than
 /// frame files and hidden ones, sorted (one: the rig).
 std::vector<std::string> rig_files(const std::string& dir);
+
+/// The frame files (frame_NNNN.obj/.glb) of the bake folder `dir`, null
+/// when it has none (obj's and glb's FormatDescriptor::open_folder).
+std::unique_ptr<FrameSource> open_frame_files(const std::string& dir, const Side& side);
+
+/// The rig of the bake folder `dir`, replayed; null when it has no rig
+/// candidate, InputError when it has several (rig's open_folder).
+std::unique_ptr<FrameSource> open_rig_folder(const std::string& dir, const Side& side);
 
 /// Opens a bake folder (frame_NNNN.obj/.glb files or a rig .glb, and/or
 /// volume.csv), a report (.csv), a frame file (.obj, static .glb/.gltf) or a

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "core/file_util.h"
+#include "formats/registry.h"
 #include "volskin/errors.h"
 #include "volskin/farm.h"
 
@@ -19,19 +20,6 @@ namespace {
 std::string line_of(const FarmTask& t) { return "line " + std::to_string(t.index + 2); }
 
 }  // namespace
-
-std::string format_name(OutputFormat f) {
-  switch (f) {
-    case OutputFormat::Obj: return "obj";
-    case OutputFormat::Glb: return "glb";
-    case OutputFormat::Rig: return "rig";
-    case OutputFormat::Vat: return "vat";
-    case OutputFormat::Pc2: return "pc2";
-    case OutputFormat::Mdd: return "mdd";
-    case OutputFormat::None: return "none";
-  }
-  return "";
-}
 
 std::string farm_folder_problem(const fs::path& root, const std::string& folder) {
   if (folder.empty()) return "'folder' is empty";
@@ -93,8 +81,9 @@ void check_task_options(const FarmPlan& plan, const FarmTask& t, const BakeOptio
   if (!o.report_path.empty() || !o.component_report_path.empty())
     throw InputError(plan.manifest, "line 1", "bake_args: --report and --report-components are not a plan's options "
                                               "(each bake folder holds its volume.csv)");
-  if (format_name(o.format) != plan.format)
-    throw InputError(plan.manifest, "line 1", "bake_args give the format " + format_name(o.format) +
+  const std::string format = format_of(o.format).name;
+  if (format != plan.format)
+    throw InputError(plan.manifest, "line 1", "bake_args give the format " + format +
                                               ", the header's \"format\" is " + plan.format);
   if (t.last >= o.max_frames)
     throw InputError(plan.manifest, line_of(t), "'last' " + std::to_string(t.last) + " is past --max-frames (" +

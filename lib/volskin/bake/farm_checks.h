@@ -13,7 +13,4 @@ namespace volskin {
 /// the links that exist) strictly under `root`. Else the problem.
 std::string farm_folder_problem(const std::filesystem::path& root, const std::string& folder);
 
-/// The name of the format `f` as plans write it ("obj", ...).
-std::string format_name(OutputFormat f);
-
 }  // namespace volskin

@@ -8,10 +8,10 @@
 
 #include "bake/chunk_frames.h"
 #include "bake/farm_rig.h"
-#include "bake/farm_vat.h"
 #include "bake/frame_selection.h"
 #include "core/file_util.h"
 #include "core/frame_list.h"
+#include "formats/registry.h"
 #include "output/bake_folder.h"
 #include "volskin/errors.h"
 #include "volskin/farm.h"
@@ -192,10 +192,10 @@ void merge_chunks(const std::string& folder, const std::vector<size_t>& expected
 
 namespace {
 
-// A rig folder's rig, from the deltas its tasks wrote, or a vat folder's
-// textures, from their frames (the frames one range).
-void finish_folder(const FarmPlan& plan, const FarmTask& t, const std::vector<size_t>& frames,
-                   const TaskOptionsFn& options) {
+// A folder's files assembled from the parts its tasks wrote (a rig from
+// the deltas, a vat's textures from their frames; the frames one range).
+void finish_folder(const FarmPlan& plan, const FormatDescriptor& format, const FarmTask& t,
+                   const std::vector<size_t>& frames, const TaskOptionsFn& options) {
   if (!options) throw InternalError("merge_farm: a " + plan.format + " plan needs the tasks' options");
   if (frame_runs(frames).size() != 1)
     throw InputError(plan.manifest, "", t.folder + ": a " + plan.format + "'s frames must be one range, the plan lists " +
@@ -203,22 +203,21 @@ void finish_folder(const FarmPlan& plan, const FarmTask& t, const std::vector<si
   BakeOptions o = options(plan, t);
   o.animation = t.animation;
   const Character ch = load_character(t.input, {o.max_vertices, o.max_instancing});
-  if (plan.format == "rig") assemble_rig(t.folder, ch, o, frames.front(), frames.back());
-  else assemble_vat(t.folder, ch, o);
+  format.assemble(t.folder, ch, o, frames.front(), frames.back());
 }
 
 // The rig of an input's several clips, from the deltas in their folders
 // (each merged above); nothing when no folder holds deltas any more (the rig
 // was written by an earlier merge).
-void finish_clips_rig(const FarmPlan& plan, const std::vector<const FarmTask*>& tasks,
+void finish_clips_rig(const FarmPlan& plan, const FormatDescriptor& format, const std::vector<const FarmTask*>& tasks,
                       const std::map<std::string, std::vector<size_t>>& expected, const TaskOptionsFn& options) {
-  if (!options) throw InternalError("merge_farm: a rig plan needs the tasks' options");
-  if (std::none_of(tasks.begin(), tasks.end(), [](const FarmTask* t) { return has_rig_deltas(t->folder); })) return;
+  if (!options) throw InternalError("merge_farm: a " + plan.format + " plan needs the tasks' options");
+  if (std::none_of(tasks.begin(), tasks.end(), [&](const FarmTask* t) { return format.has_parts(t->folder); })) return;
   std::vector<RigClipFolder> clips;
   for (const FarmTask* t : tasks) {
     const std::vector<size_t>& frames = expected.at(t->folder);
     if (frame_runs(frames).size() != 1)
-      throw InputError(plan.manifest, "", t->folder + ": a rig's frames must be one range, the plan lists " +
+      throw InputError(plan.manifest, "", t->folder + ": a " + plan.format + "'s frames must be one range, the plan lists " +
                                               frame_list(frames));
     BakeOptions o = options(plan, *t);
     o.animation = t->animation;
@@ -226,7 +225,7 @@ void finish_clips_rig(const FarmPlan& plan, const std::vector<const FarmTask*>& 
   }
   const BakeOptions& o = clips.front().options;
   const Character ch = load_character(tasks.front()->input, {o.max_vertices, o.max_instancing});
-  assemble_clips_rig(clips, ch);
+  format.assemble_clips(clips, ch);
 }
 
 }  // namespace
@@ -258,9 +257,11 @@ std::vector<std::string> merge_farm(const std::string& path, const TaskOptionsFn
     if (!expected.count(t.folder)) folders.push_back(&t);
     for (size_t k = t.first; k <= t.last; ++k) expected[t.folder].push_back(k);
   }
+  const FormatDescriptor* format = find_format(plan.format);
+  if (!format) throw InternalError("merge_farm: no format " + plan.format);  // read_manifest refused it
   // A rig plan's input with several clip folders gets one rig of them all, once they are merged.
   std::map<std::string, std::vector<const FarmTask*>> clips_of;
-  if (plan.format == "rig")
+  if (format->assemble_clips)
     for (const FarmTask* t : folders) clips_of[t->input].push_back(t);
   std::vector<std::string> merged;
   for (const FarmTask* t : folders) {
@@ -269,8 +270,8 @@ std::vector<std::string> merge_farm(const std::string& path, const TaskOptionsFn
     std::sort(frames.begin(), frames.end());
     std::error_code ec;
     const bool has_chunks = fs::is_directory(fs::path(folder) / kChunksFolderName, ec);
-    const bool rig = plan.format == "rig", vat = plan.format == "vat";
-    const bool unfinished = (rig && has_rig_deltas(folder)) || (vat && has_vat_frames(folder));
+    const bool parts = format->assemble != nullptr;  // the tasks wrote parts, which the merge assembles
+    const bool unfinished = format->has_parts && format->has_parts(folder);
     if (!has_chunks && fs::exists(fs::path(folder) / kReportFileName, ec) && !unfinished) {  // merged before
       fs::remove(fs::path(folder) / kMergeMarkerName, ec);  // that of a merge cut short at its very end
       continue;
@@ -279,13 +280,14 @@ std::vector<std::string> merge_farm(const std::string& path, const TaskOptionsFn
     OutputDirLock lock(folder);
     lock.track();  // what the merge moves in and writes is volskin's
     remove_temporaries(folder);  // a merge cut short left them
-    if (vat && has_chunks) gather_vat_errors(folder);
-    if (has_chunks || !(rig || vat)) merge_chunks(folder, frames);
-    if (vat || (rig && clips_of[t->input].size() == 1)) finish_folder(plan, *t, frames, options);
+    if (format->gather_parts && has_chunks) format->gather_parts(folder);
+    if (has_chunks || !parts) merge_chunks(folder, frames);
+    if (parts && !(format->assemble_clips && clips_of[t->input].size() > 1))
+      finish_folder(plan, *format, *t, frames, options);
     merged.push_back(folder);
   }
   for (const auto& [input, tasks] : clips_of)
-    if (tasks.size() > 1) finish_clips_rig(plan, tasks, expected, options);
+    if (tasks.size() > 1) finish_clips_rig(plan, *format, tasks, expected, options);
   return merged;
 }
 

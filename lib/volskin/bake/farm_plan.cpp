@@ -9,11 +9,11 @@
 #include <memory>
 
 #include "bake/farm_checks.h"
-#include "bake/farm_rig.h"
 #include "bake/farm_vat.h"
 #include "bake/frame_selection.h"
 #include "bake/work_limits.h"
 #include "core/file_util.h"
+#include "formats/registry.h"
 #include "output/bake_folder.h"
 #include "volskin/clip_list.h"
 #include "volskin/errors.h"
@@ -32,6 +32,8 @@ std::string FarmTask::chunk() const {
 
 namespace {
 
+bool farmable(const FormatDescriptor& d) { return d.farm_refusal == nullptr; }
+
 void check_plan_options(const BakeOptions& o, size_t chunk) {
   validate(o);
   if (chunk == 0) throw OptionError("chunk", "must be at least 1 frame");
@@ -39,9 +41,7 @@ void check_plan_options(const BakeOptions& o, size_t chunk) {
     throw OptionError("report", "a plan writes each volume.csv into its bake folder: leave --report and "
                                 "--report-components out");
   if (o.output_dir.empty()) throw OptionError("output_dir", "an output folder is required");
-  if (o.format == OutputFormat::Pc2 || o.format == OutputFormat::Mdd)
-    throw OptionError("format", "a point cache is one file of every frame, not yet assembled from a plan's tasks: "
-                                "bake --format pc2/mdd without plan");
+  if (const char* refusal = format_of(o.format).farm_refusal) throw OptionError("format", refusal);
 }
 
 // The frames of the clip `o` plans: its list, or the range it selects.
@@ -77,7 +77,7 @@ FarmPlan plan_farm(const std::vector<std::string>& inputs, const BakeOptions& o,
                    const std::vector<std::string>& bake_args) {
   check_plan_options(o, chunk);
   const fs::path out = fs::absolute(o.output_dir).lexically_normal();
-  FarmPlan plan{(out / kManifestFileName).string(), bake_args, format_name(o.format), {}};
+  FarmPlan plan{(out / kManifestFileName).string(), bake_args, format_of(o.format).name, {}};
   std::set<std::string> used_inputs;
   for (size_t i = 0; i < inputs.size(); ++i) {
     const Character ch = load_character(inputs[i], {o.max_vertices, o.max_instancing});
@@ -199,9 +199,8 @@ FarmPlan read_manifest(const std::string& given) {
     if (!l.j.contains("volskin_plan") || l.j["volskin_plan"] != 1) l.fail("not a volskin plan (no \"volskin_plan\":1)");
     declared = l.count("tasks");
     plan.format = l.text("format");
-    if (plan.format != "obj" && plan.format != "glb" && plan.format != "rig" && plan.format != "vat" &&
-        plan.format != "none")
-      l.fail("'format' is " + plan.format + ", not obj, glb, rig, vat or none");
+    const FormatDescriptor* format = find_format(plan.format);
+    if (!format || !farmable(*format)) l.fail("'format' is " + plan.format + ", not " + format_names(farmable, "or"));
     for (const json& a : l.field("bake_args", json::value_t::array)) {
       if (!a.is_string()) l.fail("'bake_args' holds a value that is not a string");
       plan.bake_args.push_back(a.get<std::string>());
@@ -242,10 +241,11 @@ BakeSummary bake_task(const Character& ch, const BakeOptions& options, const Far
   o.animation = t.animation;
   o.force = false;
   check_task(ch, o, t);
-  if (o.format == OutputFormat::Rig) o.make_sink = make_rig_delta_sink;  // the rig is made at the merge
-  if (o.format == OutputFormat::Vat) {  // the textures are made at the merge, from every frame
-    o.make_sink = make_vat_frame_sink;
-    o.format = OutputFormat::None;  // a VAT bake takes no frame selection; the task's sink bakes one
+  const FormatDescriptor& format = format_of(o.format);
+  if (format.make_part_sink) {  // the parts the merge assembles (the rig, the textures from every frame)
+    o.make_sink = format.make_part_sink;
+    // A whole-clip format takes no frame selection; the task's sink bakes one.
+    if (format.frames == FrameRule::WholeClip) o.format = OutputFormat::None;
   }
   const fs::path chunk = t.chunk(), parent = chunk.parent_path();
   const std::string suffix = chunk.filename().string() + "-" + std::to_string(::getpid());

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "formats/registry.h"
 #include "volskin/errors.h"
 
 namespace volskin {
@@ -65,13 +66,10 @@ void check_frame_list(const BakeOptions& opt, bool range_selected) {
   if (range_selected) throw OptionError("frames", "give the frames as a list or as a range, not both");
   for (size_t i = 1; i < opt.frames.size(); ++i)
     if (opt.frames[i] <= opt.frames[i - 1]) throw OptionError("frames", "the frame list must be increasing");
-  if (opt.format == OutputFormat::Vat)
-    throw OptionError("frames", "a vertex animation texture holds the whole clip: bake --format vat without a frame selection");
+  const FormatDescriptor& format = format_of(opt.format);
+  if (format.frames == FrameRule::WholeClip) throw OptionError("frames", format.frames_refusal);
   if (opt.frames.back() - opt.frames.front() + 1 == opt.frames.size()) return;  // one run: a range
-  if (opt.format == OutputFormat::Rig)
-    throw OptionError("frames", "a rig holds the frames of one range: bake --format rig with FIRST:LAST, not a list");
-  if (opt.format == OutputFormat::Pc2 || opt.format == OutputFormat::Mdd)
-    throw OptionError("frames", "a point cache holds the frames of one range: bake --format pc2/mdd with FIRST:LAST, not a list");
+  if (format.frames == FrameRule::OneRange) throw OptionError("frames", format.frames_refusal);
   if (!opt.report_path.empty() || !opt.component_report_path.empty() || opt.output_dir.empty())
     throw OptionError("frames", "a list of frames writes its volume.csv into the output folder: give -o and no --report or --report-components");
 }

@@ -3,8 +3,8 @@
 #include <filesystem>
 
 #include "gltf/document.h"
+#include "formats/registry.h"
 #include "output/bake_folder.h"
-#include "output/point_cache_sink.h"
 #include "volskin/errors.h"
 
 namespace fs = std::filesystem;
@@ -34,23 +34,8 @@ void add_uri(const fs::path& folder, const std::string& uri, std::vector<std::st
 // Would the bake of `opt` write a file named `name` into its output folder?
 bool written_name(const std::string& name, const Character& ch, const BakeOptions& opt) {
   if (name == kReportFileName || name == kBakeRecordFileName) return true;
-  size_t k = 0;
-  switch (opt.format) {
-    case OutputFormat::Obj:
-      return parse_frame_file_name(name, k, {".obj"}) || name == "materials.mtl" || name.rfind("texture_", 0) == 0;
-    case OutputFormat::Glb: return parse_frame_file_name(name, k, {".glb"});
-    case OutputFormat::Rig: return name == fs::path(ch.source).stem().string() + ".glb";
-    case OutputFormat::Vat:
-      for (const char* f : {kVatPositionsFileName, kVatNormalsFileName, kVatMeshFileName, kVatDescriptionFileName})
-        if (name == f) return true;
-      return false;
-    case OutputFormat::Pc2:
-    case OutputFormat::Mdd:
-      return name == kPointCacheMeshFileName || name == kPc2FileName || name == kMddFileName ||
-             name == "materials.mtl" || name.rfind("texture_", 0) == 0;
-    case OutputFormat::None: return false;
-  }
-  return false;
+  const FormatDescriptor& format = format_of(opt.format);
+  return format.writes_file && format.writes_file(name, ch);
 }
 
 }  // namespace

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <vector>
 
+#include "formats/registry.h"
+
 namespace volskin {
 
 void to_output_axes(const OutputAxes& axes, double* p, size_t count) {
@@ -99,7 +101,7 @@ private:
 }  // namespace
 
 std::unique_ptr<FrameSink> make_sink_in_axes(const SinkSpec& spec, const SinkMaker& make) {
-  if (spec.axes.identity() || spec.format == OutputFormat::Rig || !spec.character ||
+  if (spec.axes.identity() || format_of(spec.format).own_axes || !spec.character ||
       (spec.format == OutputFormat::None && !make))
     return make ? make(spec) : make_frame_sink(spec);
   return std::make_unique<AxesSink>(spec, make);

@@ -26,6 +26,10 @@ std::string frame_file_name(size_t k, const char* ext) {
   return buf;
 }
 
+void remove_frame_files(const std::string& dir, const char* ext, size_t first, size_t end) {
+  for (size_t k = first; k < end; ++k) std::remove((fs::path(dir) / frame_file_name(k, ext)).string().c_str());
+}
+
 bool parse_frame_file_name(const std::string& name, size_t& k, std::initializer_list<const char*> extensions) {
   if (name.rfind("frame_", 0) != 0) return false;
   const size_t dot = name.find('.', 6);

@@ -23,6 +23,10 @@ constexpr const char* kVatDescriptionFileName = "vat.json";
 /// "frame_0007.obj" for (7, "obj"): at least four digits.
 std::string frame_file_name(size_t k, const char* ext);
 
+/// Removes the frame files first <= k < end of extension `ext` from `dir`,
+/// those that exist (a sink's discard_from).
+void remove_frame_files(const std::string& dir, const char* ext, size_t first, size_t end);
+
 /// Parses a frame file name of any extension in `extensions` (e.g. ".obj"),
 /// setting `k`. False for anything else.
 bool parse_frame_file_name(const std::string& name, size_t& k, std::initializer_list<const char*> extensions);
