@@ -19,8 +19,8 @@
 #include <string>
 #include <vector>
 
-#include "output/exr_read.h"
-#include "output/exr_stream.h"
+#include "formats/vat/exr_read.h"
+#include "formats/vat/exr_stream.h"
 
 using namespace volskin;
 

@@ -17,7 +17,7 @@
 #include "core/file_util.h"
 #include "mesh/normals.h"
 #include "output/glb_sequence.h"
-#include "output/obj_writer.h"
+#include "formats/obj/obj_writer.h"
 #include "volskin/frame_evaluator.h"
 #include "volskin/gltf.h"
 

@@ -57,40 +57,44 @@ add_library(volskin STATIC
 
   volskin/output/axes_sink.cpp
   volskin/output/bake_folder.cpp
-  volskin/output/exr_read.cpp
-  volskin/output/exr_stream.cpp
   volskin/output/frame_reader.cpp
   volskin/output/glb_builder.cpp
   volskin/output/glb_sequence.cpp
   volskin/output/gltf_appearance.cpp
   volskin/output/obj_materials.cpp
   volskin/output/obj_reader.cpp
-  volskin/output/obj_writer.cpp
-  volskin/output/point_cache_format.cpp
-  volskin/output/point_cache_mesh.cpp
-  volskin/output/point_cache_sink.cpp
   volskin/output/report.cpp
-  volskin/output/rig_axes.cpp
-  volskin/output/rig_edit.cpp
-  volskin/output/rig_marker.cpp
-  volskin/output/rig_weights.cpp
-  volskin/output/rig_skin_weights.cpp
-  volskin/output/rig_targets.cpp
-  volskin/output/rig_writer.cpp
-  volskin/output/vat_layout.cpp
-  volskin/output/vat_reader.cpp
-  volskin/output/vat_sink.cpp
-  volskin/output/vat_writer.cpp
 
   volskin/formats/registry.cpp
-  volskin/formats/obj/descriptor.cpp
-  volskin/formats/obj/obj_sink.cpp
   volskin/formats/glb/descriptor.cpp
   volskin/formats/glb/glb_sink.cpp
-  volskin/formats/rig/descriptor.cpp
-  volskin/formats/rig/rig_sink.cpp
-  volskin/formats/vat/descriptor.cpp
+  volskin/formats/obj/descriptor.cpp
+  volskin/formats/obj/obj_sink.cpp
+  volskin/formats/obj/obj_writer.cpp
   volskin/formats/pc2mdd/descriptor.cpp
+  volskin/formats/pc2mdd/diff_point_cache.cpp
+  volskin/formats/pc2mdd/point_cache_format.cpp
+  volskin/formats/pc2mdd/point_cache_mesh.cpp
+  volskin/formats/pc2mdd/point_cache_sink.cpp
+  volskin/formats/rig/descriptor.cpp
+  volskin/formats/rig/farm_rig.cpp
+  volskin/formats/rig/rig_axes.cpp
+  volskin/formats/rig/rig_edit.cpp
+  volskin/formats/rig/rig_marker.cpp
+  volskin/formats/rig/rig_replay.cpp
+  volskin/formats/rig/rig_sink.cpp
+  volskin/formats/rig/rig_skin_weights.cpp
+  volskin/formats/rig/rig_targets.cpp
+  volskin/formats/rig/rig_weights.cpp
+  volskin/formats/rig/rig_writer.cpp
+  volskin/formats/vat/descriptor.cpp
+  volskin/formats/vat/exr_read.cpp
+  volskin/formats/vat/exr_stream.cpp
+  volskin/formats/vat/farm_vat.cpp
+  volskin/formats/vat/vat_layout.cpp
+  volskin/formats/vat/vat_reader.cpp
+  volskin/formats/vat/vat_sink.cpp
+  volskin/formats/vat/vat_writer.cpp
 
   volskin/bake/bake.cpp
   volskin/bake/bake_estimate.cpp
@@ -98,7 +102,6 @@ add_library(volskin STATIC
   volskin/bake/work_limits.cpp
   volskin/bake/bake_warnings.cpp
   volskin/bake/diff.cpp
-  volskin/bake/diff_point_cache.cpp
   volskin/bake/diff_side.cpp
   volskin/bake/frame_checks.cpp
   volskin/bake/frame_evaluator.cpp
@@ -107,13 +110,10 @@ add_library(volskin STATIC
   volskin/bake/farm_frames.cpp
   volskin/bake/farm_merge.cpp
   volskin/bake/farm_plan.cpp
-  volskin/bake/farm_rig.cpp
-  volskin/bake/farm_vat.cpp
   volskin/bake/output_guard.cpp
   volskin/bake/frame_selection.cpp
   volskin/bake/frame_pool.cpp
   volskin/bake/info.cpp
-  volskin/bake/rig_replay.cpp
   volskin/bake/clips_rig.cpp
   volskin/bake/misplaced_volume.cpp
   volskin/bake/quality.cpp
@@ -161,7 +161,7 @@ target_compile_features(volskin PUBLIC cxx_std_20)
 target_link_libraries(volskin PRIVATE TinyGLTF::TinyGLTF CGAL::CGAL $<BUILD_INTERFACE:Eigen3::Eigen> Threads::Threads)
 # OpenEXR 3.1 (Debian 12 libopenexr-dev) ships a CMake package config;
 # OpenEXR::OpenEXR brings Imath, Iex, IlmThread and zlib. Its headers stay
-# inside lib/volskin/output/*.cpp.
+# inside lib/volskin/formats/vat/*.cpp.
 find_package(OpenEXR 3 CONFIG REQUIRED)
 target_link_libraries(volskin PRIVATE OpenEXR::OpenEXR)
 target_compile_options(volskin PRIVATE -Wall -Wextra)
@@ -171,7 +171,7 @@ if(VOLSKIN_QUICK_BUILD)
   target_compile_options(volskin PRIVATE -O2)
   target_compile_options(volskin_cgal PRIVATE -O2)
   # Helpers of the same name as another file's in an anonymous namespace: on their own.
-  set_source_files_properties(volskin/output/rig_writer.cpp volskin/gltf/build_meshes.cpp
+  set_source_files_properties(volskin/formats/rig/rig_writer.cpp volskin/gltf/build_meshes.cpp
                               volskin/gltf/build_skeleton.cpp volskin/bake/frame_checks.cpp volskin/bake/info.cpp
                               volskin/mesh/self_intersections.cpp PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
 endif()

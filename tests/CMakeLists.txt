@@ -17,13 +17,13 @@ add_executable(volskin_tests
   correction/shape_test.cpp
   output/gltf_out_support.cpp
   output/glb_sequence_test.cpp
-  output/rig_writer_test.cpp
+  formats/rig_writer_test.cpp
   output/validator_test.cpp
-  output/exr_stream_test.cpp
-  output/vat_layout_test.cpp
-  output/obj_writer_test.cpp
-  output/vat_sink_test.cpp
-  output/point_cache_test.cpp
+  formats/exr_stream_test.cpp
+  formats/vat_layout_test.cpp
+  formats/obj_writer_test.cpp
+  formats/vat_sink_test.cpp
+  formats/point_cache_test.cpp
   formats/registry_test.cpp
   bake/bake_test.cpp
   bake/memory_bake_test.cpp

@@ -7,9 +7,9 @@
 
 #include <filesystem>
 
-#include "bake/rig_replay.h"
+#include "formats/rig/rig_replay.h"
 #include "gltf/reader.h"
-#include "output/rig_marker.h"
+#include "formats/rig/rig_marker.h"
 #include "test_support.h"
 #include "volskin/diff.h"
 #include "volskin/report.h"

@@ -8,7 +8,7 @@
 #include <type_traits>
 
 #include "core/file_util.h"
-#include "output/vat_layout.h"
+#include "formats/vat/vat_layout.h"
 #include "test_support.h"
 #include "volskin/bake.h"
 #include "volskin/errors.h"

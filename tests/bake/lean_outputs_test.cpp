@@ -14,7 +14,7 @@
 #include "gltf/accessor.h"
 #include "gltf/reader.h"
 #include "output/bake_folder.h"
-#include "output/rig_marker.h"
+#include "formats/rig/rig_marker.h"
 #include "../cli/farm_cli_support.h"
 #include "test_support.h"
 #include "volskin/diff.h"

@@ -8,7 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "core/file_util.h"
-#include "output/exr_read.h"
+#include "formats/vat/exr_read.h"
 #include "test_support.h"
 #include "volskin/diff.h"
 #include "volskin/report.h"

@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "gltf/document.h"
-#include "output/rig_writer.h"
+#include "formats/rig/rig_writer.h"
 #include "volskin/character.h"
 #include "volskin/pose.h"
 #include "volskin/topology.h"

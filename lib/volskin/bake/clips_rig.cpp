@@ -6,7 +6,7 @@
 #include <filesystem>
 
 #include "core/file_util.h"
-#include "output/rig_writer.h"
+#include "formats/rig/rig_writer.h"
 #include "volskin/errors.h"
 #include "volskin/frame_sink.h"
 

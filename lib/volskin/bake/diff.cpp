@@ -10,7 +10,7 @@
 #include "core/float_format.h"
 #include "core/strings.h"
 #include "output/frame_reader.h"
-#include "output/vat_reader.h"
+#include "formats/vat/vat_reader.h"
 #include "volskin/errors.h"
 #include "volskin/report.h"
 

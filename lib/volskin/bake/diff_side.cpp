@@ -5,9 +5,8 @@
 #include <algorithm>
 #include <filesystem>
 
-#include "bake/diff_point_cache.h"
-#include "bake/rig_replay.h"
-#include "output/rig_marker.h"
+#include "formats/rig/rig_replay.h"
+#include "formats/rig/rig_marker.h"
 #include "core/frame_list.h"
 #include "core/strings.h"
 #include "formats/registry.h"

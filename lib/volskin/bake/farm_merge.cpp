@@ -7,7 +7,7 @@
 #include <stdexcept>
 
 #include "bake/chunk_frames.h"
-#include "bake/farm_rig.h"
+#include "formats/rig/farm_rig.h"
 #include "bake/frame_selection.h"
 #include "core/file_util.h"
 #include "core/frame_list.h"

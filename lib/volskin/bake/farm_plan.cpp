@@ -9,7 +9,7 @@
 #include <memory>
 
 #include "bake/farm_checks.h"
-#include "bake/farm_vat.h"
+#include "formats/vat/farm_vat.h"
 #include "bake/frame_selection.h"
 #include "bake/work_limits.h"
 #include "core/file_util.h"

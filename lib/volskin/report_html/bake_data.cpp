@@ -12,7 +12,7 @@
 #include "core/file_util.h"
 #include "mesh/volume.h"
 #include "output/bake_folder.h"
-#include "output/vat_reader.h"
+#include "formats/vat/vat_reader.h"
 #include "volskin/errors.h"
 #include "volskin/frame_evaluator.h"
 #include "volskin/pose.h"

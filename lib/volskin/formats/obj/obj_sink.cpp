@@ -10,7 +10,7 @@
 #include "core/float_format.h"
 #include "output/bake_folder.h"
 #include "output/obj_materials.h"
-#include "output/obj_writer.h"
+#include "formats/obj/obj_writer.h"
 #include "volskin/character.h"
 
 namespace volskin {

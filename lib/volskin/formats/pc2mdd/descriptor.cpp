@@ -1,8 +1,8 @@
 // --format pc2 and --format mdd: one point cache of the whole character and
 // the mesh it applies to, of one range of frames; not yet baked on a farm.
-#include "bake/diff_point_cache.h"
+#include "formats/pc2mdd/diff_point_cache.h"
 #include "formats/registry.h"
-#include "output/point_cache_sink.h"
+#include "formats/pc2mdd/point_cache_sink.h"
 
 namespace volskin {
 namespace {

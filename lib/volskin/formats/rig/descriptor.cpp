@@ -1,10 +1,10 @@
 // --format rig: one .glb, the input rig with the correction as morph
 // targets, of one range of frames. A farm's tasks write each frame's
-// bind-space deltas (bake/farm_rig), from which the merge makes the rig.
+// bind-space deltas (farm_rig), from which the merge makes the rig.
 #include <filesystem>
 
 #include "bake/diff_side.h"
-#include "bake/farm_rig.h"
+#include "formats/rig/farm_rig.h"
 #include "formats/registry.h"
 #include "formats/rig/rig_sink.h"
 #include "volskin/character.h"

@@ -8,7 +8,7 @@
 
 #include "core/file_util.h"
 #include "gltf/document.h"
-#include "output/rig_writer.h"
+#include "formats/rig/rig_writer.h"
 #include "volskin/character.h"
 #include "volskin/errors.h"
 

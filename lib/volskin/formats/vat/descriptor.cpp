@@ -1,12 +1,12 @@
 // --format vat: vertex animation textures of the whole clip. A farm's tasks
-// write each frame quantized as the textures store it (bake/farm_vat), from
+// write each frame quantized as the textures store it (farm_vat), from
 // which the merge writes the textures, mesh.glb and vat.json.
 #include "bake/diff_side.h"
-#include "bake/farm_vat.h"
+#include "formats/vat/farm_vat.h"
 #include "formats/registry.h"
 #include "output/bake_folder.h"
-#include "output/vat_reader.h"
-#include "output/vat_sink.h"
+#include "formats/vat/vat_reader.h"
+#include "formats/vat/vat_sink.h"
 #include "volskin/bake.h"
 #include "volskin/errors.h"
 
