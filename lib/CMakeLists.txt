@@ -17,6 +17,7 @@ add_library(volskin STATIC
 
   volskin/mesh/components.cpp
   volskin/mesh/exact_sum.cpp
+  volskin/mesh/fast_exact_kernels.cpp
   volskin/mesh/fast_exact_volume.cpp
   volskin/mesh/normals.cpp
   volskin/mesh/topology.cpp

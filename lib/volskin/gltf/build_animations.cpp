@@ -31,11 +31,10 @@ void CharacterBuilder::read_animations() {
   }
 }
 
-bool CharacterBuilder::read_channel(size_t a, size_t c, Channel& out) {
-  const auto& src = model.animations[a];
-  const std::string af = idx("animations", a);
-  const auto& chn = src.channels[c];
-  const std::string cf = af + "." + idx("channels", c);
+// The channel's target: its node, path and value width. False for a target
+// that is not ours (an extension's, an unsupported path: warned).
+bool CharacterBuilder::read_channel_target(const tinygltf::AnimationChannel& chn, const std::string& cf,
+                                           Channel& out) {
   if (chn.target_node < 0) return false;  // targets defined by extensions: not ours
   if (size_t(chn.target_node) >= ch.nodes.size())
     fail(cf + ".target.node", "node " + std::to_string(chn.target_node) + " does not exist (" +
@@ -63,11 +62,28 @@ bool CharacterBuilder::read_channel(size_t a, size_t c, Channel& out) {
   if (node.has_matrix && out.path != ChannelPath::Weights)
     fail(cf + ".target.node", "node " + std::to_string(out.node) +
                                   " is given by a matrix and cannot be animated (glTF 2.0 §3.5.3)");
+  return true;
+}
+
+bool CharacterBuilder::read_channel(size_t a, size_t c, Channel& out) {
+  const auto& src = model.animations[a];
+  const std::string af = idx("animations", a);
+  const auto& chn = src.channels[c];
+  const std::string cf = af + "." + idx("channels", c);
+  if (!read_channel_target(chn, cf, out)) return false;
   if (chn.sampler < 0 || size_t(chn.sampler) >= src.samplers.size())
     fail(cf + ".sampler", "sampler " + std::to_string(chn.sampler) + " does not exist (" +
                               std::to_string(src.samplers.size()) + " samplers)");
   const auto& smp = src.samplers[size_t(chn.sampler)];
   const std::string sf = af + "." + idx("samplers", size_t(chn.sampler));
+  read_channel_keys(smp, sf, chn.target_path, out);
+  return true;
+}
+
+// The sampler's interpolation, key times (strictly increasing) and values (as
+// many as the times and the target's width need), into `out`.
+void CharacterBuilder::read_channel_keys(const tinygltf::AnimationSampler& smp, const std::string& sf,
+                                         const std::string& target_path, Channel& out) {
   if (smp.interpolation.empty() || smp.interpolation == "LINEAR") out.interpolation = Interpolation::Linear;
   else if (smp.interpolation == "STEP") out.interpolation = Interpolation::Step;
   else if (smp.interpolation == "CUBICSPLINE") out.interpolation = Interpolation::CubicSpline;
@@ -99,14 +115,13 @@ bool CharacterBuilder::read_channel(size_t a, size_t c, Channel& out) {
   if (!type_ok)
     fail(sf + ".output", std::string("must be ") +
                              (out.path == ChannelPath::Weights ? "SCALAR" : out.width == 4 ? "VEC4" : "VEC3") +
-                             " for a " + chn.target_path + " channel");
+                             " for a " + target_path + " channel");
   if (val_shape.count != expected / size_t(val_shape.components))
     fail(sf + ".output", "has " + std::to_string(val_shape.count) + " elements; " + std::to_string(in.count) +
                              " keys need " + std::to_string(expected / size_t(val_shape.components)));
   const AccessorData val = read_accessor(model, smp.output, file, sf + ".output");
   out.times = in.values;
   out.values = val.values;
-  return true;
 }
 
 }  // namespace volskin

@@ -65,6 +65,9 @@ struct CharacterBuilder {
   // build_animations.cpp
   void read_animations();
   bool read_channel(size_t a, size_t c, Channel& out);
+  bool read_channel_target(const tinygltf::AnimationChannel& chn, const std::string& cf, Channel& out);
+  void read_channel_keys(const tinygltf::AnimationSampler& smp, const std::string& sf, const std::string& target_path,
+                         Channel& out);
 };
 
 /// True when all numbers are finite.
