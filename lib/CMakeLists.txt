@@ -25,10 +25,12 @@ add_library(volskin STATIC
   volskin/mesh/weld.cpp
 
   volskin/rig/animation.cpp
+  volskin/rig/blended_skinning.cpp
   volskin/rig/clip_list.cpp
   volskin/rig/character_topology.cpp
   volskin/rig/skeleton.cpp
   volskin/rig/cor_centers.cpp
+  volskin/rig/polar_decomposition.cpp
   volskin/rig/skinner.cpp
   volskin/rig/skinning.cpp
 
