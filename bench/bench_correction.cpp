@@ -173,10 +173,12 @@ void evaluator_cost(const char* label, const Character& ch, int rounds) {
   start_setup = Clock::now();
   const Skinner cor(ch, cor_opt);
   const double setup_cor = seconds_since(start_setup);
-  EvaluatorOptions with_cor;
+  const EvaluatorOptions measured{.oracle = false};  // skin, correct, measure: no exact volume
+  EvaluatorOptions with_cor = measured;
   with_cor.skinner = &cor;
-  FrameEvaluator e_plain(ch, topo, nullptr), e_axis(ch, topo, &axis), e_normal(ch, topo, &normal),
-      e_smooth(ch, topo, &smooth), e_default(ch, topo, &smooth, with_cor);
+  FrameEvaluator e_plain(ch, topo, nullptr, measured), e_axis(ch, topo, &axis, measured),
+      e_normal(ch, topo, &normal, measured), e_smooth(ch, topo, &smooth, measured),
+      e_default(ch, topo, &smooth, with_cor);
   const Clip& clip = ch.clips[0];
   const auto times = frame_times(clip.start, clip.end, 30);
   double t[5] = {0, 0, 0, 0, 0};

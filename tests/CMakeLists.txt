@@ -28,6 +28,7 @@ add_executable(volskin_tests
   bake/bake_test.cpp
   bake/memory_bake_test.cpp
   bake/error_base_test.cpp
+  bake/evaluator_defaults_test.cpp
   bake/exact_check_test.cpp
   bake/diff_test.cpp
   bake/diff_input_test.cpp

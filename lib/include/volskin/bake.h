@@ -118,6 +118,16 @@ struct BakeOptions {
 /// ("fps", "output_dir", "correction.p/q", "vat.max_width", ...).
 void validate(const BakeOptions& options);
 
+struct EvaluatorOptions;  // frame_evaluator.h
+
+/// The frame evaluator's options bake() evaluates its frames with, from
+/// `options`: exact_check (oracle, cgal), reference, skinning (its threads
+/// from options.threads where 0), correction and close_holes. The one mapping
+/// from bake options to evaluator options, and the evaluator's defaults:
+/// evaluator_options(BakeOptions{}) equals EvaluatorOptions{}, so that
+/// FrameEvaluator(ch) gives a default bake()'s frames. Throws nothing.
+EvaluatorOptions evaluator_options(const BakeOptions& options);
+
 struct BakeSummary {
   std::string clip_name;           // clip_label (pose.h): "animation_i" when unnamed; empty when the file has no animation (bind pose)
   size_t frames = 0;               // frames baked

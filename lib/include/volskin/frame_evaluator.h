@@ -11,18 +11,22 @@
 #include "volskin/correction.h"
 #include "volskin/pose.h"
 #include "volskin/report.h"
+#include "volskin/skinning.h"
 #include "volskin/topology.h"
 
 namespace volskin {
 
 class ExactVolume;
 class FastExactVolume;
-class Skinner;
 class TargetVolumes;
 struct TriangleRange;
 
+/// A frame evaluator's options. The defaults are bake()'s: EvaluatorOptions{}
+/// is evaluator_options(BakeOptions{}) (bake.h, the one mapping from bake
+/// options; tested), so that FrameEvaluator(ch) evaluates a frame exactly as a
+/// default bake() does.
 struct EvaluatorOptions {
-  bool oracle = false;  // exact volume of the positions as written (the fast exact path)
+  bool oracle = true;   // exact volume of the positions as written (the fast exact path; BakeOptions::exact_check)
   bool cgal = false;    // with oracle: computed by CGAL instead (the oracle of the fast path; slow)
   ReferenceVolume reference = ReferenceVolume::Scaled;
   std::vector<double> first_frame_volumes;  // FirstFrame: one per closed component
@@ -30,16 +34,37 @@ struct EvaluatorOptions {
   // glb), applied before they are measured; empty: doubles as computed.
   std::function<void(double* positions)> quantize;
   bool bind_deltas = false;     // also map the correction back to bind space (the rig's morph deltas)
-  // The base skinning (rig/skinner.h), null: LBS. Must outlive the evaluator.
+  // The base skinning (skinning.h), shared by several evaluators (bake()'s
+  // workers); must outlive the evaluator. Null: the evaluator builds its own
+  // from `skinning` (nothing to build for LBS).
   const Skinner* skinner = nullptr;
   bool keep_lbs = false;        // keep the plain LBS positions of every frame (lbs_positions())
   bool keep_base = false;       // keep the base skinning's positions before the correction (base_positions())
+  SkinningOptions skinning;     // the base skinning where `skinner` is null (BakeOptions::skinning)
+  // The rest-time set-up of FrameEvaluator(ch, options) (the other constructor
+  // is given the topology and the corrector as built): the correction (method
+  // None: none) and the topology's close_holes, as BakeOptions has them.
+  CorrectionOptions correction;
+  bool close_holes = true;
 };
 
 class FrameEvaluator {
 public:
-  /// `corrector` may be null (no correction). `ch`, `topo` and `corrector`
-  /// must outlive the evaluator.
+  /// Builds what bake() builds once per character before its frames: the
+  /// topology (options.close_holes), the corrector (options.correction; none
+  /// with method None) and the base skinning (options.skinning, unless
+  /// options.skinner is given). With default options every frame is the one a
+  /// default bake() gives: the same positions, volumes and drifts. `ch` must
+  /// outlive the evaluator. Throws OptionError for a bad correction, skinning
+  /// or first_frame_volumes option (reference FirstFrame needs one volume per
+  /// closed part: the skinned volumes of the clip's first frame, as
+  /// components() gives them from an evaluator with reference Bind), InputError
+  /// as build_topology and VolumeCorrector do.
+  explicit FrameEvaluator(const Character& ch, const EvaluatorOptions& options = {});
+  /// With the topology and corrector built by the caller (shared by several
+  /// evaluators): `corrector` may be null (no correction); options.correction
+  /// and options.close_holes are not used. `ch`, `topo` and `corrector` must
+  /// outlive the evaluator.
   FrameEvaluator(const Character& ch, const Topology& topo, const VolumeCorrector* corrector,
                  const EvaluatorOptions& options = {});
   ~FrameEvaluator();
@@ -64,12 +89,18 @@ public:
   /// near-singular, so that a damped inverse was used for their delta.
   size_t damped_deltas() const { return damped_; }
   const Pose& pose() const { return pose_; }
+  /// The topology and corrector the evaluator uses (its own, or the caller's).
+  const Topology& topology() const { return topo_; }
+  const VolumeCorrector* corrector() const { return corrector_; }
   /// Seconds spent in exact volumes, over all frames this evaluator evaluated.
   double exact_seconds() const { return exact_seconds_; }
   /// Per closed component (topo.closed_components order).
   const std::vector<ComponentRow>& components() const { return components_; }
 
 private:
+  struct Owned;  // what FrameEvaluator(ch, options) built: topology, corrector
+  FrameEvaluator(const Character& ch, std::unique_ptr<Owned> owned, const EvaluatorOptions& options);
+  static std::unique_ptr<Owned> build(const Character& ch, const EvaluatorOptions& options);
   void skin();
   void set_targets_and_correct();
   void apply_correction(double& max_sq, double& sum_sq);
@@ -99,6 +130,8 @@ private:
   std::vector<uint32_t> delta_vertices_;  // vertices whose delta is non-zero this frame
   size_t damped_ = 0;
   double lbs_volume_ = NAN;  // a base other than LBS: the closed parts' volume under plain LBS
+  std::unique_ptr<Skinner> own_skinner_;  // options.skinner null and a base other than LBS
+  std::unique_ptr<Owned> owned_;
 };
 
 }  // namespace volskin

@@ -43,6 +43,7 @@ struct FrameResults {
 std::vector<double> probe_first_frame(const Character& ch, const Topology& topo, const Clip* clip, double t0,
                                       const Skinner& skinner) {
   EvaluatorOptions eo;
+  eo.oracle = false;
   eo.skinner = &skinner;
   FrameEvaluator probe(ch, topo, nullptr, eo);
   FrameRow row;
@@ -253,15 +254,6 @@ SinkSpec sink_spec(const Character& ch, const BakeOptions& opt, const Topology& 
   return spec;
 }
 
-EvaluatorOptions evaluator_options(const BakeOptions& opt, const Skinner& skinner) {
-  EvaluatorOptions eo;
-  eo.oracle = opt.exact_check != ExactCheck::Off;
-  eo.cgal = opt.exact_check == ExactCheck::Cgal;
-  eo.reference = opt.reference;
-  eo.skinner = &skinner;
-  return eo;
-}
-
 // The exact check's time, and with ExactCheck::Fast CGAL's check of the first,
 // last and worst frames (named by grid index, as the files).
 void exact_check(const FrameSetup& s, FrameResults& out, BakeSummary& summary) {
@@ -289,8 +281,6 @@ void validate(const BakeOptions& opt) {
   if (!(opt.fps > 0) || !std::isfinite(opt.fps) || opt.fps > 10000)
     throw OptionError("fps", "must be a positive number of frames per second (at most 10000)");
   validate(opt.correction);
-  if (opt.correction.normal_smoothing < 0 || opt.correction.normal_smoothing > 1000)
-    throw OptionError("correction.normal_smoothing", "must be between 0 and 1000 iterations");
   if (opt.in_memory)
     check_in_memory(opt);
   else if (opt.output_dir.empty() && (opt.format != OutputFormat::None || opt.report_path.empty()))
@@ -350,10 +340,9 @@ BakeSummary bake(const Character& ch, const BakeOptions& opt, const ProgressFn& 
     add_correction_warnings(topo, rigid, corrector->warnings(), summary.warnings);
   }
   summary.verdict = bake_verdict(topo, rigid.size(), correcting);
-  SkinningOptions so = opt.skinning;
-  if (!so.threads) so.threads = opt.threads;
-  const Skinner skinner(ch, so);
-  EvaluatorOptions eo = evaluator_options(opt, skinner);
+  EvaluatorOptions eo = evaluator_options(opt);
+  const Skinner skinner(ch, eo.skinning);
+  eo.skinner = &skinner;
   // The grid's first frame, whatever the selection: chunks of a bake agree.
   if (opt.reference == ReferenceVolume::FirstFrame) eo.first_frame_volumes = probe_first_frame(ch, topo, clip, grid.front(), skinner);
 

@@ -10,6 +10,7 @@
 #include "mesh/normals.h"
 #include "rig/skinner.h"
 #include "rig/skinning.h"
+#include "volskin/bake.h"
 #include "volskin/errors.h"
 
 namespace volskin {
@@ -23,15 +24,58 @@ struct FrameEvaluator::SkinScratch {
   Skinner::Workspace ws;
 };
 
+struct FrameEvaluator::Owned {
+  Topology topo;
+  std::unique_ptr<VolumeCorrector> corrector;
+};
+
 namespace {
 
 bool plain_lbs(const Skinner* skinner) { return !skinner || skinner->options().method == SkinningMethod::Lbs; }
 
 }  // namespace
 
+EvaluatorOptions evaluator_options(const BakeOptions& opt) {
+  EvaluatorOptions eo;
+  eo.oracle = opt.exact_check != ExactCheck::Off;
+  eo.cgal = opt.exact_check == ExactCheck::Cgal;
+  eo.reference = opt.reference;
+  eo.skinning = opt.skinning;
+  if (!eo.skinning.threads) eo.skinning.threads = opt.threads;
+  eo.correction = opt.correction;
+  eo.close_holes = opt.close_holes;
+  return eo;
+}
+
+std::unique_ptr<FrameEvaluator::Owned> FrameEvaluator::build(const Character& ch, const EvaluatorOptions& options) {
+  validate(options.correction);
+  auto owned = std::make_unique<Owned>(Owned{build_topology(ch, {.close_holes = options.close_holes}), nullptr});
+  if (options.correction.method != CorrectionMethod::None)
+    owned->corrector = std::make_unique<VolumeCorrector>(ch, owned->topo, options.correction);
+  return owned;
+}
+
+FrameEvaluator::FrameEvaluator(const Character& ch, const EvaluatorOptions& options)
+    : FrameEvaluator(ch, build(ch, options), options) {}
+
+// `owned` outlives the delegation: its topology and corrector stay where they are when it moves.
+FrameEvaluator::FrameEvaluator(const Character& ch, std::unique_ptr<Owned> owned, const EvaluatorOptions& options)
+    : FrameEvaluator(ch, owned->topo, owned->corrector.get(), options) {
+  owned_ = std::move(owned);
+}
+
 FrameEvaluator::FrameEvaluator(const Character& ch, const Topology& topo, const VolumeCorrector* corrector,
                                const EvaluatorOptions& options)
     : ch_(ch), topo_(topo), corrector_(corrector), options_(options), pose_(make_pose(ch)) {
+  if (options.reference == ReferenceVolume::FirstFrame &&
+      options.first_frame_volumes.size() != topo.closed_components.size())
+    throw OptionError("first_frame_volumes", "the first-frame reference needs one volume per closed part (" +
+                                                 std::to_string(topo.closed_components.size()) + "), not " +
+                                                 std::to_string(options.first_frame_volumes.size()));
+  if (!options.skinner && options.skinning.method != SkinningMethod::Lbs) {
+    own_skinner_ = std::make_unique<Skinner>(ch, options.skinning);
+    options_.skinner = own_skinner_.get();
+  }
   positions_.resize(size_t(ch.vertex_count()) * 3);
   normals_.resize(positions_.size());
   welded_.resize(size_t(topo.welded_count()) * 3);
@@ -54,9 +98,9 @@ FrameEvaluator::FrameEvaluator(const Character& ch, const Topology& topo, const 
       exact_ranges_.push_back({topo.components[ci].first_triangle, topo.components[ci].triangle_count});
   }
   deltas_.assign(options.bind_deltas ? positions_.size() : 0, 0.0);
-  if (!plain_lbs(options.skinner))
-    skin_scratch_ = std::make_unique<SkinScratch>(SkinScratch{options.skinner->make_workspace()});
-  if (options.keep_lbs || !plain_lbs(options.skinner)) lbs_.resize(positions_.size());
+  if (!plain_lbs(options_.skinner))
+    skin_scratch_ = std::make_unique<SkinScratch>(SkinScratch{options_.skinner->make_workspace()});
+  if (options.keep_lbs || !plain_lbs(options_.skinner)) lbs_.resize(positions_.size());
   if (options.keep_base) base_.resize(positions_.size());
 }
 

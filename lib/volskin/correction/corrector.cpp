@@ -86,6 +86,8 @@ void validate(const CorrectionOptions& co) {
     throw OptionError("correction.smooth_iterations", "must be between 0 and 1000 iterations");
   if (!(co.max_change > 0)) throw OptionError("correction.max_change", "must be a positive fraction");
   if (!(co.mu >= 0) || !std::isfinite(co.mu)) throw OptionError("correction.mu", "must be a number >= 0");
+  if (co.normal_smoothing < 0 || co.normal_smoothing > 1000)
+    throw OptionError("correction.normal_smoothing", "must be between 0 and 1000 iterations");
 }
 
 VolumeCorrector::VolumeCorrector(const Character& ch, const Topology& topo, const CorrectionOptions& options) {

@@ -71,9 +71,11 @@ struct PlainLbs {
       : ch(*in.character), topo(build_topology(ch, {.close_holes = in.close_holes})),
         clip(find_clip(ch, in.animation)) {
     EvaluatorOptions o;
+    o.oracle = false;  // skinned volumes only
     o.reference = in.reference;
     if (o.reference == ReferenceVolume::FirstFrame) {  // the bake's first frame's own volumes
       EvaluatorOptions b;
+      b.oracle = false;
       b.reference = ReferenceVolume::Bind;
       FrameEvaluator bind(ch, topo, nullptr, b);
       FrameRow r;
