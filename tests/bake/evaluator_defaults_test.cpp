@@ -146,5 +146,6 @@ TEST_CASE("bad calls of the evaluator and the base skinnings throw volskin::Erro
   CHECK_THROWS_WITH_AS(skin_cor(ch, pose, {1, 2, 3}, out.data()), doctest::Contains("skinning.centers"), OptionError);
   CHECK_THROWS_WITH_AS(Skinner(ch, {}, std::vector<double>(out.size())), doctest::Contains("skinning.method"),
                        OptionError);
+  CHECK_THROWS_WITH_AS(clip_label(ch, 99), doctest::Contains("animations[99]"), InputError);
   CHECK_THROWS_AS(find_clip(ch, "no such clip"), Error);
 }

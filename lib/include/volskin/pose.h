@@ -30,7 +30,8 @@ Pose make_pose(const Character& ch);
 const Clip* find_clip(const Character& ch, const std::string& spec);
 
 /// How messages name clip i: its name, or for an unnamed clip "animation_i",
-/// as `bake --animation all` names its folder.
+/// as `bake --animation all` names its folder. Throws InputError when the
+/// character has no clip i.
 std::string clip_label(const Character& ch, size_t i);
 
 /// Frame times for a clip: k = 0..K, K = round((end - start) * fps),

@@ -46,7 +46,7 @@ public:
   const ExrInfo& info() const;
   /// Rows first .. first + count - 1 (row 0 = the first scanline) into
   /// `rgba`: count * width * 4 floats, as ExrImage::rgba. Throws InputError
-  /// for a damaged pixel block; std::out_of_range outside the image.
+  /// for a damaged pixel block; InternalError outside the image.
   void read_rows(int first, int count, float* rgba);
 
 private:

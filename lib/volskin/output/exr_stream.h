@@ -36,12 +36,12 @@ public:
   /// when the value already is a half. Throws OutputError (nothing written)
   /// when a value is not finite or, for Half, rounds to infinity (|v| >=
   /// 65520), naming the path, row, column and channel; OutputError on I/O
-  /// failure; std::logic_error past `height` rows or after finish().
+  /// failure; InternalError past `height` rows or after finish().
   void write_rows(const float* rgba, int rows);
 
   /// Checks all `height` rows were written, completes the file and renames
   /// it to `path`. Throws OutputError (and removes the temporary file) on I/O
-  /// failure or when rows are missing; std::logic_error when called twice.
+  /// failure or when rows are missing; InternalError when called twice.
   void finish();
 
   int width() const;

@@ -74,7 +74,7 @@ struct VatLayout {
 /// of two <= max_width when that is smaller, and H = the next power of two of
 /// frames * R. Throws OptionError ("vat.max_width") when max_width is 0,
 /// InputError (no file named) when there are no vertices or the texture would
-/// be over 2^30 rows (OpenEXR's limit); std::invalid_argument when frames is 0.
+/// be over 2^30 rows (OpenEXR's limit); InternalError when frames is 0.
 VatLayout make_vat_layout(uint32_t vertices, uint32_t frames, const VatLayoutOptions& options = {});
 
 /// The texture height that every current GPU and engine accepts.

@@ -25,11 +25,11 @@ public:
   /// Encodes and writes the next frame's band (frames come in order 0..K).
   /// `positions`, `normals`: 3 * N doubles, glTF order (`normals` unused,
   /// may be null, without normals.exr). Throws OutputError (VatEncoder's
-  /// refusals, I/O); std::logic_error past the last frame.
+  /// refusals, I/O); InternalError past the last frame.
   void write_frame(const double* positions, const double* normals);
 
   /// After frame K: writes the padding rows (texels 0) and renames the
-  /// files into place. Throws OutputError, std::logic_error when frames are
+  /// files into place. Throws OutputError, InternalError when frames are
   /// missing. Without finish(), the destructor removes the temporary files.
   void finish();
 

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "core/strings.h"
 #include "volskin/errors.h"
 #include "volskin/pose.h"
 
@@ -102,7 +103,10 @@ const Clip* find_clip(const Character& ch, const std::string& spec) {
 }
 
 std::string clip_label(const Character& ch, size_t i) {
-  return ch.clips.at(i).name.empty() ? "animation_" + std::to_string(i) : ch.clips[i].name;
+  if (i >= ch.clips.size())
+    throw InputError(ch.source, field_index("animations", i),
+                     "does not exist (" + std::to_string(ch.clips.size()) + " animations)");
+  return ch.clips[i].name.empty() ? "animation_" + std::to_string(i) : ch.clips[i].name;
 }
 
 std::vector<double> frame_times(double start, double end, double fps) {
