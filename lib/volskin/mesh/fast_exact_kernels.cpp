@@ -115,9 +115,8 @@ struct V {
   static void flush(T a, int k, int64_t* lanes) {
     // |count| < 2^51: adding 1.5 * 2^52 puts it in the low mantissa bits.
     const __m256d magic = _mm256_set1_pd(0x1.8p52);
-    const __m256d n = _mm256_add_pd(_mm256_mul_pd(_mm256_sub_pd(a, _mm256_set1_pd(kSigma[k])),
-                                                  _mm256_set1_pd(kUnitInv[k])),
-                                    magic);
+    const __m256d n =
+        _mm256_add_pd(_mm256_mul_pd(_mm256_sub_pd(a, _mm256_set1_pd(kSigma[k])), _mm256_set1_pd(kUnitInv[k])), magic);
     const __m256i v = _mm256_sub_epi64(_mm256_castpd_si256(n), _mm256_castpd_si256(magic));
     __m256i* p = reinterpret_cast<__m256i*>(lanes);
     _mm256_storeu_si256(p, _mm256_add_epi64(_mm256_loadu_si256(p), v));
@@ -218,8 +217,8 @@ struct V {
       if (d != 0) s->add_scaled(d, e);
   }
   static void flush(T a, int k, int64_t* lanes) {
-    const __m512i v = _mm512_cvtpd_epi64(
-        _mm512_mul_pd(_mm512_sub_pd(a, _mm512_set1_pd(kSigma[k])), _mm512_set1_pd(kUnitInv[k])));
+    const __m512i v =
+        _mm512_cvtpd_epi64(_mm512_mul_pd(_mm512_sub_pd(a, _mm512_set1_pd(kSigma[k])), _mm512_set1_pd(kUnitInv[k])));
     _mm512_storeu_si512(lanes, _mm512_add_epi64(_mm512_loadu_si512(lanes), v));
   }
   // scan_doubles over the first multiple of 16 values; returns how many. On
@@ -258,8 +257,8 @@ using T = V::T;
 
 VolumeIsa resolve(VolumeIsa want) {
 #if VOLSKIN_X86_KERNELS
-  const bool has512 = __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512dq") &&
-                      __builtin_cpu_supports("avx512vl");
+  const bool has512 =
+      __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512dq") && __builtin_cpu_supports("avx512vl");
   const bool has2 = __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma");
   if ((want == VolumeIsa::Auto || want == VolumeIsa::Avx512) && has512) return VolumeIsa::Avx512;
   if (want != VolumeIsa::Scalar && has2) return VolumeIsa::Avx2;

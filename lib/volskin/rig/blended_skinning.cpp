@@ -146,8 +146,10 @@ void skin_vertices(const Character& ch, const Pose& pose, const Skinner::Workspa
       const size_t main = info & ~(kSingleInfluence | kNoInfluence);
       if (info & kSingleInfluence) {
         // One joint: every method is M_j p (the same arithmetic as LBS).
-        if (info & kNoInfluence) o[0] = o[1] = o[2] = 0;
-        else apply_affine(pose.joint_matrices.data() + size_t(joints[main]) * 12, p, o);
+        if (info & kNoInfluence)
+          o[0] = o[1] = o[2] = 0;
+        else
+          apply_affine(pose.joint_matrices.data() + size_t(joints[main]) * 12, p, o);
         continue;
       }
       bool rigid = true;

@@ -46,9 +46,11 @@ bool polar_newton(const double* a, double* r, double* s) {
       double t[9];
       for (int col = 0; col < 3; ++col)
         for (int row = 0; row < 3; ++row)
-          t[col * 3 + row] = x[row * 3] * a[col * 3] + x[row * 3 + 1] * a[col * 3 + 1] + x[row * 3 + 2] * a[col * 3 + 2];
+          t[col * 3 + row] =
+              x[row * 3] * a[col * 3] + x[row * 3 + 1] * a[col * 3 + 1] + x[row * 3 + 2] * a[col * 3 + 2];
       for (int row = 0; row < 3; ++row)
-        for (int col = row; col < 3; ++col) s[col * 3 + row] = s[row * 3 + col] = 0.5 * (t[col * 3 + row] + t[row * 3 + col]);
+        for (int col = row; col < 3; ++col)
+          s[col * 3 + row] = s[row * 3 + col] = 0.5 * (t[col * 3 + row] + t[row * 3 + col]);
       return true;
     }
   }
@@ -72,7 +74,8 @@ void jacobi_orthogonalise(double b[3][3], double v[3][3]) {
       if (!(std::abs(gamma) > eps * std::sqrt(alpha * beta))) continue;
       rotated = true;
       const double zeta = (beta - alpha) / (2 * gamma);
-      const double t = std::copysign(1.0, zeta) / (std::abs(zeta) + (std::abs(zeta) < 1e150 ? std::sqrt(1 + zeta * zeta) : std::abs(zeta)));
+      const double t = std::copysign(1.0, zeta) /
+                       (std::abs(zeta) + (std::abs(zeta) < 1e150 ? std::sqrt(1 + zeta * zeta) : std::abs(zeta)));
       const double cs = 1 / std::sqrt(1 + t * t), sn = cs * t;
       for (int k = 0; k < 3; ++k) {
         const double x = bp[k], y = bq[k];
