@@ -9,6 +9,7 @@ add_executable(volskin_tests
   mesh/volume_test.cpp
   rig/animation_test.cpp
   rig/skinner_test.cpp
+  rig/skinning_api_test.cpp
   gltf/errors_test.cpp
   gltf/loader_test.cpp
   gltf/hardening_test.cpp
@@ -28,6 +29,7 @@ add_executable(volskin_tests
   bake/bake_test.cpp
   bake/memory_bake_test.cpp
   bake/error_base_test.cpp
+  bake/evaluator_defaults_test.cpp
   bake/exact_check_test.cpp
   bake/diff_test.cpp
   bake/diff_input_test.cpp
