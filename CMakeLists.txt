@@ -21,7 +21,7 @@ else()
 endif()
 option(VOLSKIN_BUILD_CLI "Build the volskin command-line program (needs CLI11)" ON)
 option(VOLSKIN_BUILD_TESTS "Build the doctest suite (needs the CLI)" ${volskin_top_level})
-option(VOLSKIN_BUILD_BENCH "Build the benchmarks (scripts/bench.sh)" ${volskin_top_level})
+option(VOLSKIN_BUILD_BENCH "Build the benchmarks (scripts/tools/bench.sh)" ${volskin_top_level})
 option(VOLSKIN_INSTALL "Generate install rules for the library, its headers and its CMake package" ON)
 # scripts/demo.sh's quick first build: the library and the CLI compiled as a
 # few large translation units (CMake unity builds: tinygltf, nlohmann::json,

@@ -1,4 +1,4 @@
-# Benchmarks: built with the project, run by scripts/bench.sh. Never part of ctest.
+# Benchmarks: built with the project, run by scripts/tools/bench.sh. Never part of ctest.
 function(volskin_bench_program name source)
   add_executable(${name} ${source})
   target_link_libraries(${name} PRIVATE volskin ${ARGN})

@@ -5,7 +5,7 @@
 // of the first clip); the kernels are interleaved round by round so machine
 // noise hits them alike; per frame: min and median thread CPU time, and min wall.
 // Prints one line per character and kernel, "bench_frame NAME KERNEL cpu_min_ms
-// cpu_median_ms wall_min_ms", for scripts/bench_table.py.
+// cpu_median_ms wall_min_ms", for scripts/tools/bench_table.py.
 // Usage: volskin_bench_frame [--rounds N] CHARACTER...
 #include <algorithm>
 #include <chrono>

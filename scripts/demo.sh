@@ -40,7 +40,7 @@ for p in python3 /usr/bin/python3; do
   if [ -z "$python" ] && command -v "$p" >/dev/null && "$p" -c "import numpy, matplotlib" 2>/dev/null; then python=$p; fi
 done
 if [ -n "$python" ]; then
-  "$python" "$root/scripts/render_compare.py" drift --out "$plot" --title "elbow: volume drift per frame" \
+  "$python" "$root/scripts/tools/render_compare.py" drift --out "$plot" --title "elbow: volume drift per frame" \
     "plain LBS=$plain" "volskin=$corrected" >/dev/null
   echo "Plot: $plot"
 else

@@ -65,30 +65,30 @@ target_compile_definitions(volskin_tests PRIVATE
 add_dependencies(volskin_tests volskin_cli)
 doctest_discover_tests(volskin_tests)
 
-# The committed testdata/ must be exactly what scripts/make_testdata.py writes, and the
+# The committed testdata/ must be exactly what scripts/dev/make_testdata.py writes, and the
 # check must be able to fail (flipped byte, removed file, added file). No spaces in the
 # names: with cmake_minimum_required 3.18 (CMP0110 OLD) ctest splits them into words.
 find_package(Python3 COMPONENTS Interpreter REQUIRED)
 add_test(NAME testdata_is_what_make_testdata_generates
-         COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/scripts/make_testdata.py --check)
+         COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/scripts/dev/make_testdata.py --check)
 add_test(NAME make_testdata_check_names_changed_missing_extra_files
-         COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/scripts/testdata_gen/test_check.py)
+         COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/scripts/dev/testdata_gen/test_check.py)
 
-# Picture script (scripts/render_compare.py): skipped where matplotlib is missing.
-add_test(NAME render_compare COMMAND "${PROJECT_SOURCE_DIR}/scripts/test_render_compare.sh")
+# Picture script (scripts/tools/render_compare.py): skipped where matplotlib is missing.
+add_test(NAME render_compare COMMAND "${PROJECT_SOURCE_DIR}/scripts/ci/test_render_compare.sh")
 set_tests_properties(render_compare PROPERTIES SKIP_REGULAR_EXPRESSION "SKIPPED:")
 
-# The HTML report in headless Chromium (scripts/test_html_report.py): pages load
+# The HTML report in headless Chromium (scripts/ci/test_html_report.py): pages load
 # from file:// without console errors, plots hold the CSV, the viewer draws.
 # Skipped (reason printed) where chromium or python3-websocket is missing.
 add_test(NAME html_report_in_chromium
-         COMMAND "${PROJECT_SOURCE_DIR}/scripts/test_html_report.sh" "$<TARGET_FILE:volskin_cli>"
+         COMMAND "${PROJECT_SOURCE_DIR}/scripts/ci/test_html_report.sh" "$<TARGET_FILE:volskin_cli>"
                  "${PROJECT_SOURCE_DIR}/testdata" "${CMAKE_CURRENT_BINARY_DIR}/scratch/html_report")
 set_tests_properties(html_report_in_chromium PROPERTIES SKIP_REGULAR_EXPRESSION "SKIPPED:" LABELS external TIMEOUT 300)
-# glb frames' shared images load in Blender (scripts/test_blender_glb_images.sh); skipped
+# glb frames' shared images load in Blender (scripts/ci/test_blender_glb_images.sh); skipped
 # where Blender or the shared characters are missing.
 add_test(NAME blender_loads_glb_frames_with_shared_images
-         COMMAND bash "${PROJECT_SOURCE_DIR}/scripts/test_blender_glb_images.sh" "$<TARGET_FILE:volskin_cli>")
+         COMMAND bash "${PROJECT_SOURCE_DIR}/scripts/ci/test_blender_glb_images.sh" "$<TARGET_FILE:volskin_cli>")
 set_tests_properties(blender_loads_glb_frames_with_shared_images PROPERTIES LABELS external
                      SKIP_REGULAR_EXPRESSION "SKIPPED:" TIMEOUT 300)
 
@@ -97,16 +97,16 @@ set_tests_properties(blender_loads_glb_frames_with_shared_images PROPERTIES LABE
 add_test(NAME test_names_are_ctest_safe
          COMMAND sh -c "! '$<TARGET_FILE:volskin_tests>' --list-test-cases --no-version | grep -n ';'")
 
-# A farm bake on a real single-node Slurm cluster (scripts/test_slurm.sh): the
+# A farm bake on a real single-node Slurm cluster (scripts/ci/test_slurm.sh): the
 # merged chunks must be the one-machine bake byte for byte. Skipped (exit 77,
 # reason printed) where slurm-wlm and munge cannot be installed or started.
-add_test(NAME slurm_farm_bake COMMAND bash "${PROJECT_SOURCE_DIR}/scripts/test_slurm.sh" "$<TARGET_FILE:volskin_cli>")
+add_test(NAME slurm_farm_bake COMMAND bash "${PROJECT_SOURCE_DIR}/scripts/ci/test_slurm.sh" "$<TARGET_FILE:volskin_cli>")
 set_tests_properties(slurm_farm_bake PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600)
 
-# The Blender recipes (scripts/blender/) on Debian's Blender 3.4, headless:
+# The Blender recipes (scripts/tools/blender/) on Debian's Blender 3.4, headless:
 # point caches applied with the Mesh Cache modifier equal the OBJ bake at
 # float32. Skipped (exit 77, reason printed) where blender is missing.
-add_test(NAME blender_recipes COMMAND bash "${PROJECT_SOURCE_DIR}/scripts/blender/test_recipes.sh" "$<TARGET_FILE:volskin_cli>")
+add_test(NAME blender_recipes COMMAND bash "${PROJECT_SOURCE_DIR}/scripts/ci/test_recipes.sh" "$<TARGET_FILE:volskin_cli>")
 set_tests_properties(blender_recipes PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600 LABELS external)
 
 # The installed package: cmake --install into a fresh prefix, then examples/

@@ -35,7 +35,7 @@ BakeSummary bake_shape(const Character& ch, const std::string& dir, VolumeConstr
 }
 
 // The mean misplaced over the frames where plain LBS loses at least half the
-// clip's worst loss (as scripts/quality_table.py reports it).
+// clip's worst loss (as scripts/tools/quality_table.py reports it).
 double mean_misplaced(const BakeSummary& s) {
   double worst = 0, sum = 0;
   size_t n = 0;

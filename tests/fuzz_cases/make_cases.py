@@ -1,10 +1,10 @@
 #!/usr/bin/env python3
 """Writes the minimal reproducers of the mutation fuzzer's findings (tests/fuzz_cases/*.gltf, *.glb)
 and their manifest cases.json, from the project's own test data (testdata/features/*.gltf) with
-scripts/fuzz_mutate.py's glTF editor. Deterministic; Python 3 standard library only.
+scripts/dev/fuzz_mutate.py's glTF editor. Deterministic; Python 3 standard library only.
 
     python3 tests/fuzz_cases/make_cases.py            # rewrite the files
-    scripts/fuzz_mutate.py --replay tests/fuzz_cases   # run them with the fuzzer's checks
+    scripts/dev/fuzz_mutate.py --replay tests/fuzz_cases   # run them with the fuzzer's checks
 
 Each manifest entry: name, input (a file here, or one made at replay time by "setup"), args (with
 {input} and {out} substituted), the issue's finding it reproduces and what was observed when it was

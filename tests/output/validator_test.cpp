@@ -25,12 +25,12 @@ namespace {
 
 bool validator_missing(const std::string& dir) {
   if (std::system("node --version > /dev/null 2>&1") != 0) {
-    std::cout << "SKIPPED: glTF-Validator check: node is not installed (scripts/install_validator.sh)\n";
+    std::cout << "SKIPPED: glTF-Validator check: node is not installed (scripts/dev/install_validator.sh)\n";
     return true;
   }
   if (!fs::exists(dir + "/node_modules/gltf-validator/package.json")) {
     std::cout << "SKIPPED: glTF-Validator check: gltf-validator is not installed in " << dir
-              << "/node_modules (scripts/install_validator.sh)\n";
+              << "/node_modules (scripts/dev/install_validator.sh)\n";
     return true;
   }
   return false;
@@ -39,7 +39,7 @@ bool validator_missing(const std::string& dir) {
 // Runs the validator on `files`: every one must have zero errors.
 void check_valid(const std::string& dir, const std::vector<std::string>& files) {
   std::string cmd = "VOLSKIN_VALIDATOR_DIR=\"" + dir + "\" node \"" + std::string(VOLSKIN_SCRIPTS) +
-                    "/validate_gltf.mjs\"";
+                    "/ci/validate_gltf.mjs\"";
   for (const auto& f : files) cmd += " \"" + f + "\"";
   cmd += " 2>&1";
   FILE* pipe = popen(cmd.c_str(), "r");

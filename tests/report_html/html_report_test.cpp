@@ -1,4 +1,4 @@
-// The HTML report without a browser (scripts/test_html_report.py drives one):
+// The HTML report without a browser (scripts/ci/test_html_report.py drives one):
 // what the page holds, its errors, where it is written. The page's parts:
 // escaping, base64 as the browser decodes it, plots that hold the report.
 #include <doctest/doctest.h>
