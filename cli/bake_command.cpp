@@ -189,7 +189,7 @@ void add_options(CLI::App* bake, BakeArgs& a) {
   bake->add_option("--threads", o.threads, "Worker threads (default: one per core)");
   bake->add_option("--skinning", a.skinning,
                    "Base skinning under the correction: lbs (glTF's linear blend; default), dqs (dual quaternions) or "
-                   "cor (optimized centres of rotation; folds the backs of knees on real characters: README, Shape)")
+                   "cor (optimized centres of rotation; folds the backs of knees on real characters: docs/SHAPE.md)")
       ->check(CLI::IsMember({"lbs", "dqs", "cor"}));
   bake->add_option("--cor-sigma", o.skinning.cor_sigma,
                    "cor: width of the weight-similarity kernel of the centres of rotation (default 0.1)");
@@ -245,7 +245,7 @@ void add_options(CLI::App* bake, BakeArgs& a) {
                  "written) so their volume is kept (default on; --no-close-holes leaves open parts uncorrected)");
   bake->add_flag("--quality", o.quality,
                  "Shape measures per frame as extra volume.csv columns: share, idle, roughness, tangential, "
-                 "new_inversions, pop, max_displacement_ratio, misplaced, self_intersections, new_inversions_base (README: definitions); costs about a second evaluation "
+                 "new_inversions, pop, max_displacement_ratio, misplaced, self_intersections, new_inversions_base (docs/SHAPE.md: definitions); costs about a second evaluation "
                  "per frame");
   bake->add_flag("--strict", o.strict, "Fail when a component is open instead of leaving it uncorrected");
   bake->add_flag("--force", o.force, "Write into a non-empty output folder, replacing earlier frames");

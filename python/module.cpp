@@ -1,6 +1,6 @@
 // `import volskin`: load a character, bake it frame by frame or into the CLI's
 // files, diff bakes. The library does the work (with the GIL released); this
-// file only converts. README, "Python".
+// file only converts. docs/PYTHON_BLENDER.md, "Python".
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
@@ -273,7 +273,7 @@ py::dict diff(const std::string& a, const std::string& b, double tp, double tpr,
 }  // namespace
 
 PYBIND11_MODULE(volskin, m) {
-  m.doc() = "volskin: constant-volume skinning of glTF characters (README, Python)";
+  m.doc() = "volskin: constant-volume skinning of glTF characters (docs/PYTHON_BLENDER.md)";
   m.attr("__version__") = VOLSKIN_VERSION_STRING;
   register_errors(m);
   bind_character(m);

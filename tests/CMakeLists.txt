@@ -74,6 +74,13 @@ add_test(NAME testdata_is_what_make_testdata_generates
 add_test(NAME make_testdata_check_names_changed_missing_extra_files
          COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/scripts/dev/testdata_gen/test_check.py)
 
+# Every relative link and image of README.md, the other top-level pages and docs/ resolves,
+# anchors included (scripts/dev/check_links.py).
+add_test(NAME docs_links_resolve
+         COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/scripts/dev/check_links.py ${PROJECT_SOURCE_DIR})
+add_test(NAME docs_links_check_finds_broken_links
+         COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/scripts/dev/check_links.py --self-test)
+
 # Picture script (scripts/tools/render_compare.py): skipped where matplotlib is missing.
 add_test(NAME render_compare COMMAND "${PROJECT_SOURCE_DIR}/scripts/ci/test_render_compare.sh")
 set_tests_properties(render_compare PROPERTIES SKIP_REGULAR_EXPRESSION "SKIPPED:")

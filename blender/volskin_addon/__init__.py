@@ -4,7 +4,7 @@ The mesh and its armature's action are exported with Blender's own glTF
 exporter to a temporary folder, volskin corrects every frame so that each
 closed part keeps its rest volume, and the result comes back as a copy of the
 mesh with one shape key per frame, keyed to the frame (the original is left
-untouched). README, "Blender add-on".
+untouched). docs/PYTHON_BLENDER.md, "Blender add-on".
 """
 bl_info = {
     "name": "volskin: constant-volume skinning",

@@ -82,7 +82,7 @@ TEST_CASE("CLI diff: two VAT bakes agree, and VAT vs OBJ agrees within the toler
   CHECK(test::run_cli("diff \"" + a + "\" \"" + b + "\"", &out) == 0);
   CHECK(out.find("31 frames compared") != std::string::npos);
 
-  // The README: a VAT bake is within sqrt(3) * error.max_decoded_error of the
+  // docs/FORMATS.md: a VAT bake is within sqrt(3) * error.max_decoded_error of the
   // double bake per vertex, and its volume differs by the two reports' drifts.
   const json d = json::parse(volskin::read_file(a + "/vat.json"));
   const double position = std::sqrt(3.0) * d["error"]["max_decoded_error"].get<double>();

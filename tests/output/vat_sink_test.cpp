@@ -1,8 +1,8 @@
 // --format vat end to end, at library level: bake, then rebuild every frame
-// from mesh.glb + positions.exr + vat.json exactly as the README tells an
+// from mesh.glb + positions.exr + vat.json exactly as docs/FORMATS.md tells an
 // engine to (the texel from TEXCOORD_1 and the frame's row offset, never from
 // the vertex index) and compare it with an OBJ bake of the same options,
-// within the README's bound; the CSV measures the rebuilt frames exactly;
+// within docs/FORMATS.md's bound; the CSV measures the rebuilt frames exactly;
 // frames written in any order give the same bytes; the height warning,
 // power-of-two padding, refusals and --force.
 #include <doctest/doctest.h>
@@ -35,7 +35,7 @@ using json = nlohmann::json;
 
 namespace {
 
-// A VAT folder read the way the README's shaders read it.
+// A VAT folder read the way docs/FORMATS.md's shaders read it.
 struct Rebuilt {
   json desc;
   std::vector<float> rest, uv;                 // mesh.glb POSITION, TEXCOORD_1
@@ -135,7 +135,7 @@ Figures check_against_obj(const Character& ch, const std::string& name, const Va
       p[c] = double(r.positions[k][c]);
       const double exact = obj_frames[k].positions[c];
       const double d = offset ? exact - double(r.rest[c]) : exact;
-      // README: the texel's rounding, plus the shader's float32 addition.
+      // docs/FORMATS.md: the texel's rounding, plus the shader's float32 addition.
       const double add = offset ? std::ldexp(std::fabs(p[c]), -24) * (1 + std::ldexp(1.0, -22)) : 0;
       const double bound = vat_texel_error_bound(d, vat.precision) + add;
       const double err = std::fabs(p[c] - exact);
