@@ -33,7 +33,7 @@ const char* compression_name(Imf::Compression c) {
 
 ExrInfo info_of(const Imf::Header& h) {
   ExrInfo info;
-  const Imath::Box2i dw = h.dataWindow();
+  const Imath::Box2i& dw = h.dataWindow();
   info.width = dw.max.x - dw.min.x + 1;
   info.height = dw.max.y - dw.min.y + 1;
   bool first = true;

@@ -163,7 +163,7 @@ void RigWriter::add_morph_targets(MorphStorage storage, const std::vector<Instan
       } else {
         dense.assign(size_t(r.vertex_count) * 3, 0.0f);
         for (size_t k = first; k < hi; ++k)
-          std::copy_n(f.delta.begin() + long(k * 3), 3, dense.begin() + long((f.vertex[k] - r.first_vertex) * 3));
+          std::copy_n(f.delta.begin() + long(k * 3), 3, dense.begin() + long(f.vertex[k] - r.first_vertex) * 3);
         accessor = e.floats(e.dense, dense.data(), r.vertex_count, 3, true);
       }
       prim.targets.push_back({{"POSITION", accessor}});
