@@ -1,7 +1,8 @@
 #!/usr/bin/env python3
 """Writes the minimal reproducers of the mutation fuzzer's findings (tests/fuzz_cases/*.gltf, *.glb)
 and their manifest cases.json, from the project's own test data (testdata/features/*.gltf) with
-scripts/dev/fuzz_mutate.py's glTF editor. Deterministic; Python 3 standard library only.
+the mutation fuzzer's glTF editor
+(scripts/dev/fuzz/gltf_doc.py). Deterministic; Python 3 standard library only.
 
     python3 tests/fuzz_cases/make_cases.py            # rewrite the files
     scripts/dev/fuzz_mutate.py --replay tests/fuzz_cases   # run them with the fuzzer's checks
@@ -19,8 +20,8 @@ import sys
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.dirname(os.path.dirname(HERE))
-sys.path.insert(0, os.path.join(ROOT, "scripts"))
-import fuzz_mutate as fm  # noqa: E402
+sys.path.insert(0, os.path.join(ROOT, "scripts", "dev"))
+from fuzz import gltf_doc as fm  # noqa: E402
 
 FEATURES = os.path.join(ROOT, "testdata", "features")
 CASES = []
