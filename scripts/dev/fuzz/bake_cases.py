@@ -19,7 +19,11 @@ FORMATS = ["obj", "glb", "rig", "none"]
 
 
 class BakeCases:
+    """The bake case kinds of case.Case (each one is the method KIND_case)."""
+
     def mutation_case(self):
+        """A mutated seed baked in the format the index cycles through, sometimes `info` too; the
+        input folder must be unchanged after."""
         doc = Doc(self.pick_seed())
         mutate(doc, self.rng)
         self.notes = [self.seed_note(doc)] + doc.notes
@@ -36,6 +40,8 @@ class BakeCases:
             self.fail("input-modified", "files in the input folder changed")
 
     def signal_case(self):
+        """SIGTERM, SIGINT or SIGKILL after a drawn delay: exit 130 (a handled signal), no partial
+        frame after a gap, no report."""
         r = self.rng
         doc = Doc(self.pick_animated(small=r.random() < 0.8))
         if r.random() < 0.3:
@@ -65,6 +71,8 @@ class BakeCases:
         self.check_run(run, out, signalled=True)
 
     def concurrent_case(self):
+        """Two bakes into one folder at once: without --force one must find it locked or not empty;
+        the frames and the report left must not mix the two."""
         r = self.rng
         doc = Doc(self.pick_seed(small=r.random() < 0.7))
         inp = self.write_doc(doc)
@@ -153,6 +161,8 @@ class BakeCases:
                       % (sizes[-1], limit))
 
     def resource_case(self):
+        """An input that asks for a lot (a special file, a huge one, counts near the loader's limits,
+        thousands of instances, a million frames): a refusal or a bake within the limits."""
         r = self.rng
         what = r.choice(["dev_zero", "fifo", "directory", "big_file", "huge_count", "huge_count", "sparse_max",
                          "instances", "frames_1e6", "empty", "dev_zero_bin"])

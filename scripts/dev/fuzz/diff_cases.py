@@ -27,7 +27,10 @@ CSV_EDITS = ("csv_header", "csv_nan", "csv_drop_row", "csv_garbage", "csv_empty"
 
 
 class DiffCases:
+    """The diff case kind of case.Case (needs opts.diff_base, the reference bakes)."""
+
     def diff_case(self):
+        """Two copies of a reference bake, one edited; diff's exit code must be the edit's."""
         r = self.rng
         fmt = r.choice(["obj", "obj", "glb"])
         src = self.opts.diff_base[fmt]

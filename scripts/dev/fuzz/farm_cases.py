@@ -14,7 +14,8 @@ from .gltf_doc import Doc
 
 
 class FarmCases:
-    # -- the farm's files: manifests, chunk files, VAT folders
+    """The farm case kind of case.Case: a plan's manifest, chunk files, VAT folders."""
+
     def farm_case(self):
         """A plan of a small seed, then one of: its manifest tampered with (folders that escape, header
         options plan refuses, frames past the clip, a changed input, random bytes) before its tasks and
