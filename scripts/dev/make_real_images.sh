@@ -5,9 +5,9 @@
 # with plain LBS, Blender's DQS, the default and one alternative. Needs
 # build/bin/volskin, ../shared/assets (the Khronos characters), Debian's
 # blender (for the DQS panels) and python3-matplotlib.
-#   scripts/make_real_images.sh [PYTHON]     (default /usr/bin/python3)
+#   scripts/dev/make_real_images.sh [PYTHON]     (default /usr/bin/python3)
 set -euo pipefail
-root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+root="$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)"
 py="${1:-/usr/bin/python3}"
 volskin="$root/build/bin/volskin"
 assets="$root/../shared/assets"
@@ -25,10 +25,10 @@ dqs() {  # NAME INPUT FRAME [ARGS...]: Blender's DQS of one frame
   local name="$1" input="$2" frame="$3"
   shift 3
   rm -rf "${b:?}/$name"
-  blender -b --factory-startup --python "$root/scripts/blender_dqs_frames.py" -- "$input" "$b/$name" \
+  blender -b --factory-startup --python "$root/scripts/tools/blender_dqs_frames.py" -- "$input" "$b/$name" \
     --frames "$frame" "$@" >/dev/null 2>&1
 }
-render() { "$py" "$root/scripts/render_compare.py" frames "$@"; }
+render() { "$py" "$root/scripts/tools/render_compare.py" frames "$@"; }
 
 C="$assets/CesiumMan/glTF-Binary/CesiumMan.glb"
 F="$assets/Fox/glTF-Binary/Fox.glb"
