@@ -52,6 +52,7 @@ add_library(volskin STATIC
   volskin/correction/gamma.cpp
   volskin/correction/joint_regions.cpp
   volskin/correction/smooth_system.cpp
+  volskin/correction/small_solves.cpp
   volskin/correction/solve_axis.cpp
   volskin/correction/solve_normal.cpp
   volskin/correction/solve_smooth.cpp

@@ -11,6 +11,7 @@
 #include "correction/bend.h"
 #include "correction/contact.h"
 #include "correction/corrector_impl.h"
+#include "correction/small_solves.h"
 #include "correction/surface_terms.h"
 
 namespace volskin {
@@ -22,56 +23,6 @@ constexpr int kBendSmoothing = 4;  // Jacobi steps spreading the bend over the f
 constexpr double kTurnCosine = 0.5;  // a step may turn a triangle by up to 60 degrees
 constexpr double kDegenerate = 1e-4;  // a base normal below 1 % of the step's length: collapsed
 constexpr int kShareBisections = 10;  // the band's share of a deficit it cannot take whole, to 1/1024
-
-// The root of c0 - target6 + c1 s + c2 s^2 + c3 s^3 nearest s0, by Newton steps.
-double cubic_step(const double* c, double target6, double s0) {
-  double s = s0;
-  for (int it = 0; it < 50; ++it) {
-    const double f = ((c[3] * s + c[2]) * s + c[1]) * s + c[0] - target6;
-    const double df = (3 * c[3] * s + 2 * c[2]) * s + c[1];
-    if (!(std::abs(df) > 0)) break;
-    const double step = f / df;
-    s -= step;
-    if (!(std::abs(step) > 1e-16 * std::abs(s))) break;
-  }
-  return std::isfinite(s) ? s : s0;
-}
-
-// Solves the n x n system a x = b (a, b overwritten) by Gaussian elimination
-// with complete pivoting, which reveals the rank: once no pivot is left above
-// 1e-12 of the largest entry, the remaining unknowns are 0 (a region whose
-// direction adds nothing new gets no multiplier). `order`: 2 n scratch.
-void solve_dense(double* a, double* b, size_t n, double* x, uint32_t* order) {
-  uint32_t* row = order;
-  uint32_t* col = order + n;
-  double largest = 0;
-  for (size_t i = 0; i < n; ++i) {
-    row[i] = col[i] = uint32_t(i);
-    for (size_t j = 0; j < n; ++j) largest = std::max(largest, std::abs(a[i * n + j]));
-  }
-  auto at = [&](size_t i, size_t j) -> double& { return a[size_t(row[i]) * n + col[j]]; };
-  size_t rank = 0;
-  for (size_t k = 0; k < n; ++k, ++rank) {
-    size_t p = k, q = k;
-    for (size_t i = k; i < n; ++i)
-      for (size_t j = k; j < n; ++j)
-        if (std::abs(at(i, j)) > std::abs(at(p, q))) p = i, q = j;
-    if (!(std::abs(at(p, q)) > 1e-12 * largest)) break;
-    std::swap(row[k], row[p]);
-    std::swap(col[k], col[q]);
-    for (size_t i = k + 1; i < n; ++i) {
-      const double f = at(i, k) / at(k, k);
-      for (size_t j = k; j < n; ++j) at(i, j) -= f * at(k, j);
-      b[row[i]] -= f * b[row[k]];
-    }
-  }
-  for (size_t j = 0; j < n; ++j) x[j] = 0;
-  for (size_t k = rank; k-- > 0;) {
-    double v = b[row[k]];
-    for (size_t j = k + 1; j < rank; ++j) v -= at(k, j) * x[col[j]];
-    x[col[k]] = v / at(k, k);
-  }
-}
 
 // Jacobi iterations n_i <- normalise(n_i + sum of its neighbours' n), over the
 // free vertices (the fixed ones keep theirs): the frame's normals turn sharply
@@ -321,6 +272,31 @@ void largest_blend(const CorrectorPart& part, SmoothFrame& f, const double* n, d
   if (largest_standing(part, welded, saved, blend) == 0) blend(0);  // the single direction stood on its own
 }
 
+// The frame's volume gradient along the normals (f.gn) and each free vertex's
+// share of the direction (f.beta): the bend factor (or 1), times (its 1-ring
+// area now / at rest)^2 where the creases are spared, times its contact share.
+void gradient_and_shares(const CorrectorPart& part, const CorrectionOptions& options, const Pose& pose,
+                         const double* welded, const double* n, const double* g, SmoothFrame& f) {
+  const std::vector<uint32_t>& free = part.smooth->free();
+  const size_t nf = free.size();
+  for (size_t i = 0; i < nf; ++i) {
+    const double* gv = g + size_t(free[i]) * 3;
+    const double* nv = n + size_t(free[i]) * 3;
+    f.gn[i] = nv[0] * gv[0] + nv[1] * gv[1] + nv[2] * gv[2];
+  }
+  if (options.follow_bend) bend_factors(part.bend, *part.smooth, pose, kBendSmoothing, f.beta, f.pair_beta, f.beta_tmp);
+  else std::fill(f.beta, f.beta + nf, 1.0);
+  if (options.spare_creases) {
+    free_areas(part, welded, f.area);
+    for (size_t i = 0; i < nf; ++i) {
+      const double squeeze = part.free_rest_area[i] > 0 ? std::min(1.0, f.area[i] / part.free_rest_area[i]) : 1.0;
+      f.beta[i] *= std::pow(squeeze, kCreaseExponent);
+    }
+  }
+  if (options.contact != ContactMode::Off)
+    for (size_t i = 0; i < nf; ++i) f.beta[i] *= f.contact[i];
+}
+
 }  // namespace
 
 CorrectionSkip VolumeCorrector::Impl::solve_smooth(const CorrectorPart& part, double target, const Pose& pose,
@@ -343,22 +319,7 @@ CorrectionSkip VolumeCorrector::Impl::solve_smooth(const CorrectorPart& part, do
   const CorrectionSkip skip = admissible(volume6 / 6, target);
   if (skip != CorrectionSkip::None) return skip;
 
-  for (size_t i = 0; i < nf; ++i) {
-    const double* gv = g + size_t(free[i]) * 3;
-    const double* nv = n + size_t(free[i]) * 3;
-    f.gn[i] = nv[0] * gv[0] + nv[1] * gv[1] + nv[2] * gv[2];
-  }
-  if (options.follow_bend) bend_factors(part.bend, *part.smooth, pose, kBendSmoothing, f.beta, f.pair_beta, f.beta_tmp);
-  else std::fill(f.beta, f.beta + nf, 1.0);
-  if (options.spare_creases) {
-    free_areas(part, welded, f.area);
-    for (size_t i = 0; i < nf; ++i) {
-      const double squeeze = part.free_rest_area[i] > 0 ? std::min(1.0, f.area[i] / part.free_rest_area[i]) : 1.0;
-      f.beta[i] *= std::pow(squeeze, kCreaseExponent);
-    }
-  }
-  if (options.contact != ContactMode::Off)
-    for (size_t i = 0; i < nf; ++i) f.beta[i] *= f.contact[i];
+  gradient_and_shares(part, options, pose, welded, n, g, f);
   const double total6 = 6 * target - volume6;
   save_base(part, welded, ws.saved.data());
   double* dir = g;  // the gradient is no longer needed: the step's direction goes there
