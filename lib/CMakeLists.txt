@@ -101,6 +101,7 @@ add_library(volskin STATIC
   volskin/formats/vat/vat_writer.cpp
 
   volskin/bake/bake.cpp
+  volskin/bake/bake_model.cpp
   volskin/bake/bake_estimate.cpp
   volskin/bake/memory_bake.cpp
   volskin/bake/work_limits.cpp

@@ -10,6 +10,7 @@
 #include <thread>
 
 #include "bake/bake_estimate.h"
+#include "bake/bake_model.h"
 #include "bake/bake_warnings.h"
 #include "bake/frame_pool.h"
 #include "bake/frame_selection.h"
@@ -40,19 +41,6 @@ struct FrameResults {
   std::atomic<size_t> damped{0};
   unsigned threads = 1;
 };
-
-std::vector<double> probe_first_frame(const Character& ch, const Topology& topo, const Clip* clip, double t0,
-                                      const Skinner& skinner) {
-  EvaluatorOptions eo;
-  eo.oracle = false;
-  eo.skinner = &skinner;
-  FrameEvaluator probe(ch, topo, nullptr, eo);
-  FrameRow row;
-  probe.evaluate(clip, t0, row);
-  std::vector<double> volumes;
-  for (const ComponentRow& r : probe.components()) volumes.push_back(r.skinned);
-  return volumes;
-}
 
 // What every frame shares.
 struct FrameSetup {
@@ -193,17 +181,6 @@ double cgal_check(const FrameSetup& s, FrameResults& out, std::vector<size_t>& c
 }
 
 // How much of the character the correction can reach: its closed parts.
-void count_parts(const Character& ch, const Topology& topo, BakeSummary& s) {
-  s.parts = topo.components.size();
-  s.closed_parts = topo.closed_components.size();
-  size_t closed = 0;
-  for (uint32_t v = 0; v < ch.vertex_count(); ++v) {
-    const uint32_t c = topo.welded_component[topo.weld[v]];
-    closed += c != UINT32_MAX && topo.components[c].closed;
-  }
-  s.closed_vertex_share = ch.vertex_count() ? double(closed) / ch.vertex_count() : 0;
-}
-
 void summarise(const std::vector<FrameRow>& rows, BakeSummary& s) {
   for (const FrameRow& r : rows) {
     s.measured_frames += !std::isnan(r.skinned_drift);
@@ -276,6 +253,20 @@ void write_reports(const FrameSetup& s, FrameResults& out, BakeSummary& summary)
   summary.rows = std::move(out.rows);
 }
 
+// The bake's sink (checked against the output limit before anything is
+// written), its rest-time warnings in the summary, and what it asks of the
+// frames in `eo`.
+std::unique_ptr<FrameSink> open_sink(const Character& ch, const BakeOptions& opt, const SinkSpec& spec,
+                                     EvaluatorOptions& eo, BakeSummary& summary) {
+  std::unique_ptr<FrameSink> sink = make_sink_in_axes(spec, opt.make_sink);
+  check_output_limit(ch, *sink, opt, spec.times.size());
+  for (const std::string& w : sink->warnings()) summary.warnings.push_back(w);
+  FrameSink* s = sink.get();
+  if (sink->needs().quantized_positions) eo.quantize = [s](double* p) { s->quantize(p); };
+  eo.bind_deltas = sink->needs().bind_deltas;
+  return sink;
+}
+
 }  // namespace
 
 void validate(const BakeOptions& opt) {
@@ -327,38 +318,20 @@ BakeSummary bake(const Character& ch, const BakeOptions& opt, const ProgressFn& 
   if (!clip) summary.warnings.push_back("the file has no animation: baking the rest pose (one frame)");
 
   check_work_limits(ch, opt, summary.frames);
-  const Topology topo = build_topology(ch, {.close_holes = opt.close_holes});
-  const bool correcting = opt.correction.method != CorrectionMethod::None;
-  count_parts(ch, topo, summary);
-  add_topology_warnings(ch, topo, {correcting, opt.strict, opt.close_holes}, summary.warnings);
-  // Rigid parts keep their volume only where the target scales with the joint.
-  const bool scaled = opt.reference == ReferenceVolume::Scaled || opt.reference == ReferenceVolume::Morphed;
-  const std::vector<uint32_t> rigid = scaled ? rigid_parts(ch, topo) : std::vector<uint32_t>{};
-  std::unique_ptr<VolumeCorrector> corrector;
-  if (correcting) {
-    corrector = std::make_unique<VolumeCorrector>(ch, topo, opt.correction);
-    add_correction_warnings(topo, rigid, corrector->warnings(), summary.warnings);
-  }
-  summary.verdict = bake_verdict(topo, rigid.size(), correcting);
-  EvaluatorOptions eo = evaluator_options(opt);
-  const Skinner skinner(ch, eo.skinning);
-  eo.skinner = &skinner;
-  // The grid's first frame, whatever the selection: chunks of a bake agree.
-  if (opt.reference == ReferenceVolume::FirstFrame) eo.first_frame_volumes = probe_first_frame(ch, topo, clip, grid.front(), skinner);
+  BakeModel model(ch, opt, clip, grid.front(), summary);
+  const Topology& topo = model.topo;
+  const VolumeCorrector* corrector = model.corrector.get();
+  EvaluatorOptions& eo = model.eo;
 
   // The sink only keeps the folder's name until it writes: made first, so that
   // its size estimate is checked before the folder is touched.
   const SinkSpec spec = sink_spec(ch, opt, topo, clip, grid, range);
-  const std::unique_ptr<FrameSink> sink = make_sink_in_axes(spec, opt.make_sink);
+  const std::unique_ptr<FrameSink> sink = open_sink(ch, opt, spec, eo, summary);
   const std::vector<double>& times = spec.times;
-  check_output_limit(ch, *sink, opt, times.size());
   const size_t setup_warnings = sink->warnings().size();
-  for (const std::string& w : sink->warnings()) summary.warnings.push_back(w);
-  if (sink->needs().quantized_positions) eo.quantize = [&sink](double* p) { sink->quantize(p); };
-  eo.bind_deltas = sink->needs().bind_deltas;
   summary.early_warnings = summary.warnings.size();
   const double so_far = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  summary.estimate = estimate_bake_cost({ch, topo, corrector.get(), eo, clip, times, *sink, opt, so_far});
+  summary.estimate = estimate_bake_cost({ch, topo, corrector, eo, clip, times, *sink, opt, so_far});
   check_cancel(opt);
   // Held until the report is written: a second bake into the folder is refused.
   const std::vector<std::string> inputs = input_files(ch);
@@ -375,7 +348,7 @@ BakeSummary bake(const Character& ch, const BakeOptions& opt, const ProgressFn& 
   FrameResults out;
   std::unique_ptr<QualityMeter> quality;
   if (opt.quality) quality = std::make_unique<QualityMeter>(ch, topo);
-  const FrameSetup setup{ch,     topo,  corrector.get(), eo, clip, times, range.first, *sink, opt, quality.get(),
+  const FrameSetup setup{ch,     topo,  corrector, eo, clip, times, range.first, *sink, opt, quality.get(),
                          spec.time_before};
   run_and_clean_up(setup, progress, out);
   exact_check(setup, out, summary);

@@ -1,0 +1,54 @@
+#include "bake/bake_model.h"
+
+#include "bake/bake_warnings.h"
+
+namespace volskin {
+namespace {
+
+void count_parts(const Character& ch, const Topology& topo, BakeSummary& s) {
+  s.parts = topo.components.size();
+  s.closed_parts = topo.closed_components.size();
+  size_t closed = 0;
+  for (uint32_t v = 0; v < ch.vertex_count(); ++v) {
+    const uint32_t c = topo.welded_component[topo.weld[v]];
+    closed += c != UINT32_MAX && topo.components[c].closed;
+  }
+  s.closed_vertex_share = ch.vertex_count() ? double(closed) / ch.vertex_count() : 0;
+}
+
+std::vector<double> probe_first_frame(const Character& ch, const Topology& topo, const Clip* clip, double t0,
+                                      const Skinner& skinner) {
+  EvaluatorOptions eo;
+  eo.oracle = false;
+  eo.skinner = &skinner;
+  FrameEvaluator probe(ch, topo, nullptr, eo);
+  FrameRow row;
+  probe.evaluate(clip, t0, row);
+  std::vector<double> volumes;
+  for (const ComponentRow& r : probe.components()) volumes.push_back(r.skinned);
+  return volumes;
+}
+
+}  // namespace
+
+BakeModel::BakeModel(const Character& ch, const BakeOptions& opt, const Clip* clip, double t0, BakeSummary& summary)
+    : topo(build_topology(ch, {.close_holes = opt.close_holes})) {
+  const bool correcting = opt.correction.method != CorrectionMethod::None;
+  count_parts(ch, topo, summary);
+  add_topology_warnings(ch, topo, {correcting, opt.strict, opt.close_holes}, summary.warnings);
+  // Rigid parts keep their volume only where the target scales with the joint.
+  const bool scaled = opt.reference == ReferenceVolume::Scaled || opt.reference == ReferenceVolume::Morphed;
+  const std::vector<uint32_t> rigid = scaled ? rigid_parts(ch, topo) : std::vector<uint32_t>{};
+  if (correcting) {
+    corrector = std::make_unique<VolumeCorrector>(ch, topo, opt.correction);
+    add_correction_warnings(topo, rigid, corrector->warnings(), summary.warnings);
+  }
+  summary.verdict = bake_verdict(topo, rigid.size(), correcting);
+  eo = evaluator_options(opt);
+  skinner = std::make_unique<Skinner>(ch, eo.skinning);
+  eo.skinner = skinner.get();
+  // The grid's first frame, whatever the selection: chunks of a bake agree.
+  if (opt.reference == ReferenceVolume::FirstFrame) eo.first_frame_volumes = probe_first_frame(ch, topo, clip, t0, *skinner);
+}
+
+}  // namespace volskin
