@@ -13,6 +13,7 @@
 #include "correction/corrector_impl.h"
 #include "correction/small_solves.h"
 #include "correction/surface_terms.h"
+#include "mesh/volume.h"
 
 namespace volskin {
 namespace {
@@ -191,7 +192,8 @@ bool exact_step(const CorrectorPart& part, double fixed6, double target, const d
   double s = 1, residual = 0;
   for (int pass = 0; pass < 4; ++pass) {
     if (pass > 0) {  // the check first: the volume alone is an eighth of the cubic's work
-      residual = std::abs(volume6_active(part, welded, origin) + fixed6 - 6 * target);
+      residual = std::abs(volume6_about(part.active_tris.data(), part.active_tris.size() / 3, welded, origin) + fixed6 -
+                          6 * target);
       if (residual <= 6e-15 * std::abs(target) || pass == 3) break;
     }
     double c[4];

@@ -69,19 +69,6 @@ void volume6_polynomial(const CorrectorPart& part, const double* welded, const d
   }
 }
 
-double volume6_active(const CorrectorPart& part, const double* welded, const double* origin) {
-  const uint32_t* tris = part.active_tris.data();
-  const size_t count = part.active_tris.size() / 3;
-  double v = 0;
-  for (size_t t = 0; t < count; ++t) {
-    double p[3][3];
-    for (int e = 0; e < 3; ++e)
-      for (int a = 0; a < 3; ++a) p[e][a] = welded[size_t(tris[t * 3 + size_t(e)]) * 3 + size_t(a)] - origin[a];
-    v += det(p[0], p[1], p[2]);
-  }
-  return v;
-}
-
 void free_areas(const CorrectorPart& part, const double* pos, double* area) {
   std::fill(area, area + part.smooth->free().size(), 0.0);
   for (size_t t = 0; t * 3 < part.active_tris.size(); ++t) {

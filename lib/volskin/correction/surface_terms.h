@@ -25,8 +25,4 @@ double gradient_and_volume6(const CorrectorPart& part, const double* welded, con
 void volume6_polynomial(const CorrectorPart& part, const double* welded, const double* origin, const double* d,
                         double* c);
 
-/// c[0] of volume6_polynomial alone, to the same bits: 6 x the active
-/// triangles' volume about `origin`, summed in triangle order.
-double volume6_active(const CorrectorPart& part, const double* welded, const double* origin);
-
 }  // namespace volskin
