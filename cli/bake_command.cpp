@@ -19,12 +19,14 @@
 #include "bake_output.h"
 #include "commands.h"
 #include "volskin/bake.h"
+#include "volskin/baker.h"
 #include "volskin/clip_list.h"
 #include "volskin/clips_rig.h"
 #include "volskin/errors.h"
 #include "volskin/farm.h"
 #include "volskin/gltf.h"
 #include "volskin/html_report.h"
+#include "volskin/option_names.h"
 #include "volskin/pose.h"
 
 namespace fs = std::filesystem;
@@ -33,9 +35,12 @@ namespace cli {
 namespace {
 
 
+// The value of an option's name (option_names.h); CLI11 has checked the name.
 template <class E>
-E pick(const std::string& name, const std::map<std::string, E>& names) {
-  return names.at(name);  // CLI11 has checked the name
+E pick(const std::string& name) {
+  const E* value = volskin::find_option_value<E>(name);
+  if (!value) throw volskin::InternalError("no option value named '" + name + "'");
+  return *value;
 }
 
 size_t frame_number(const std::string& text, const std::string& spec) {
@@ -66,42 +71,22 @@ void parse_frames(const std::string& spec, volskin::BakeOptions& o) {
 
 void to_options(BakeArgs& a) {
   volskin::BakeOptions& o = a.options;
-  using volskin::MorphStorage, volskin::CorrectionMethod, volskin::Weighting, volskin::ReferenceVolume;
   o.format = volskin::output_format(a.format);
   o.axes.z_up = a.up == "z";
-  o.vat.encoding = pick<volskin::VatEncoding>(
-      a.vat_encoding, {{"offset", volskin::VatEncoding::Offset}, {"absolute", volskin::VatEncoding::Absolute}});
-  o.vat.precision = pick<volskin::ExrPrecision>(
-      a.vat_precision, {{"half", volskin::ExrPrecision::Half}, {"float", volskin::ExrPrecision::Float}});
+  o.vat.encoding = pick<volskin::VatEncoding>(a.vat_encoding);
+  o.vat.precision = pick<volskin::ExrPrecision>(a.vat_precision);
   o.vat.normals = a.vat_normals == "on";
-  o.rig_storage = pick<MorphStorage>(a.rig_storage, {{"sparse", MorphStorage::Sparse},
-                                                     {"dense", MorphStorage::Dense},
-                                                     {"smallest", MorphStorage::Smallest}});
-  o.exact_check = pick<volskin::ExactCheck>(a.oracle, {{"fast", volskin::ExactCheck::Fast},
-                                                       {"on", volskin::ExactCheck::Fast},
-                                                       {"cgal", volskin::ExactCheck::Cgal},
-                                                       {"off", volskin::ExactCheck::Off}});
-  o.correction.method = pick<CorrectionMethod>(
-      a.correction, {{"axis", CorrectionMethod::Axis}, {"normal", CorrectionMethod::Normal},
-                     {"smooth", CorrectionMethod::Smooth}, {"none", CorrectionMethod::None}});
-  o.correction.constraint = pick<volskin::VolumeConstraint>(
-      a.constraint, {{"part", volskin::VolumeConstraint::Part}, {"region", volskin::VolumeConstraint::Region}});
-  o.skinning.method = pick<volskin::SkinningMethod>(a.skinning, {{"lbs", volskin::SkinningMethod::Lbs},
-                                                                 {"dqs", volskin::SkinningMethod::Dqs},
-                                                                 {"cor", volskin::SkinningMethod::Cor}});
-  o.correction.weighting = pick<Weighting>(a.weighting, {{"joint", Weighting::Joint},
-                                                         {"uniform", Weighting::Uniform},
-                                                         {"attribute", Weighting::Attribute},
-                                                         {"joint*attribute", Weighting::JointTimesAttribute}});
-  o.reference = pick<ReferenceVolume>(a.reference, {{"scaled", ReferenceVolume::Scaled},
-                                                    {"morphed", ReferenceVolume::Morphed},
-                                                    {"bind", ReferenceVolume::Bind},
-                                                    {"first-frame", ReferenceVolume::FirstFrame}});
+  o.rig_storage = pick<volskin::MorphStorage>(a.rig_storage);
+  o.exact_check = pick<volskin::ExactCheck>(a.oracle);
+  o.correction.method = pick<volskin::CorrectionMethod>(a.correction);
+  o.correction.constraint = pick<volskin::VolumeConstraint>(a.constraint);
+  o.skinning.method = pick<volskin::SkinningMethod>(a.skinning);
+  o.correction.weighting = pick<volskin::Weighting>(a.weighting);
+  o.reference = pick<volskin::ReferenceVolume>(a.reference);
   o.correction.follow_bend = a.bend == "on";
   o.skinning.cor_slide = a.cor_slide == "on";
   o.correction.spare_creases = a.creases == "spare";
-  o.correction.contact = a.contact == "plane" ? volskin::ContactMode::Plane
-                         : a.contact == "spare" ? volskin::ContactMode::Spare : volskin::ContactMode::Off;
+  o.correction.contact = pick<volskin::ContactMode>(a.contact);
   o.rig_baked_clip_only = a.rig_clips == "baked";
   parse_frames(a.frames, o);
 }
@@ -308,10 +293,10 @@ int check_job(const BakeArgs& a, const volskin::BakeOptions& o, const std::strin
   return r.within_tolerance ? 0 : 1;
 }
 
-void bake_job(const volskin::Character& ch, const BakeArgs& a, volskin::BakeOptions o, const std::string& label) {
+void bake_job(const volskin::Baker& baker, const BakeArgs& a, volskin::BakeOptions o, const std::string& label) {
   const Verbosity& v = a.verbosity;
   if (o.dry_run) {
-    print_dry_run(o, volskin::estimate_bake(ch, o), v, label);
+    print_dry_run(o, baker.run(o, o), v, label);
     return;
   }
   Progress progress(v.progress() && ::isatty(STDERR_FILENO), label);
@@ -322,20 +307,20 @@ void bake_job(const volskin::Character& ch, const BakeArgs& a, volskin::BakeOpti
   };
   // g_bake_writing stays set: a signal after the report is written must not
   // turn a finished bake into exit 130 (the next input's load then defers it).
-  const volskin::BakeSummary s = volskin::bake(ch, o, [&](size_t done, size_t total) { progress(done, total); });
+  const volskin::BakeSummary s = baker.run(o, o, [&](size_t done, size_t total) { progress(done, total); });
   print_end(o, s, v, label);
-  if (a.html_given) write_html(ch, a, o, s, label);
+  if (a.html_given) write_html(baker.character(), a, o, s, label);
 }
 
 // --format rig with several clips: one rig, each clip baked into its folder
 // first, the rig written once all are, then the checks.
-int bake_clips_rig(const volskin::Character& ch, const BakeArgs& a, const std::vector<Job>& jobs,
+int bake_clips_rig(const volskin::Baker& baker, const BakeArgs& a, const std::vector<Job>& jobs,
                    const std::vector<std::string>& goldens, volskin::BakeOptions base) {
-  volskin::ClipsRig rig(ch, base);
+  volskin::ClipsRig rig(baker.character(), base);
   std::vector<volskin::BakeOptions> done;
   for (const Job& j : jobs) {
     done.push_back(rig.options_for(base, j.clip, j.subdir));
-    bake_job(ch, a, done.back(), j.label);
+    bake_job(baker, a, done.back(), j.label);
   }
   const std::string path = rig.finish();
   if (a.verbosity.warnings())
@@ -361,14 +346,21 @@ int bake_input(const BakeArgs& a, size_t i, const std::string& subdir, const std
   volskin::BakeOptions base = a.options;
   base.cancel = &cancel;
   if (!base.output_dir.empty()) base.output_dir = under(base.output_dir, subdir, "");
-  if (base.format == volskin::OutputFormat::Rig && jobs.size() > 1 && !base.dry_run) return bake_clips_rig(ch, a, jobs, goldens, base);
+  std::vector<volskin::BakeOptions> options;
+  for (const Job& j : jobs) {
+    options.push_back(base);
+    options.back().animation = j.clip;
+    if (!base.output_dir.empty()) options.back().output_dir = under(base.output_dir, j.subdir, "");
+    volskin::check_bake(ch, options.back());  // refused before the set-up, every clip
+  }
+  // Set up once (topology, corrector, base skinning), then each clip a run.
+  const volskin::Baker baker(ch, base);
+  if (base.format == volskin::OutputFormat::Rig && jobs.size() > 1 && !base.dry_run)
+    return bake_clips_rig(baker, a, jobs, goldens, base);
   int worst = 0;
   for (size_t j = 0; j < jobs.size(); ++j) {
-    volskin::BakeOptions o = base;
-    o.animation = jobs[j].clip;
-    if (!o.output_dir.empty()) o.output_dir = under(o.output_dir, jobs[j].subdir, "");
-    bake_job(ch, a, o, jobs[j].label);
-    worst = std::max(worst, check_job(a, o, goldens[j], jobs[j].label));
+    bake_job(baker, a, options[j], jobs[j].label);
+    worst = std::max(worst, check_job(a, options[j], goldens[j], jobs[j].label));
   }
   return worst;
 }

@@ -102,6 +102,9 @@ add_library(volskin STATIC
 
   volskin/bake/bake.cpp
   volskin/bake/bake_model.cpp
+  volskin/bake/baker.cpp
+  volskin/bake/option_names.cpp
+  volskin/bake/options_json.cpp
   volskin/bake/bake_estimate.cpp
   volskin/bake/memory_bake.cpp
   volskin/bake/work_limits.cpp

@@ -3,7 +3,6 @@
 #include <utility>
 
 #include "bake/work_limits.h"
-#include "rig/skinner.h"
 #include "volskin/errors.h"
 #include "volskin/gltf.h"
 #include "volskin/pose.h"
@@ -20,18 +19,7 @@ std::shared_ptr<LoadedCharacter> load(const std::string& path) {
 }
 
 Baker::Baker(std::shared_ptr<const LoadedCharacter> ch, const BakeOptions& options)
-    : ch_(std::move(ch)), options_(options) {
-  if (options_.close_holes) {
-    topo_ = &ch_->topo;
-  } else {
-    own_topo_ = std::make_unique<Topology>(build_topology(ch_->ch, {.close_holes = false}));
-    topo_ = own_topo_.get();
-  }
-  if (options_.correction.method != CorrectionMethod::None)
-    corrector_ = std::make_unique<VolumeCorrector>(ch_->ch, *topo_, options_.correction);
-  SkinningOptions so = options_.skinning;
-  if (!so.threads) so.threads = options_.threads;
-  skinner_ = std::make_unique<Skinner>(ch_->ch, so);
+    : ch_(std::move(ch)), options_(options), baker_(std::make_unique<volskin::Baker>(ch_->ch, options)) {
   find_clip(ch_->ch, options_.animation);  // an unknown clip is an error now, not at the first frame
 }
 
@@ -47,23 +35,7 @@ std::vector<double> Baker::times(const Clip* clip, double fps) const {
   return sample_times(ch_->ch, clip, o);
 }
 
-// As bake()'s evaluator_options() and probe_first_frame().
-std::unique_ptr<FrameEvaluator> Baker::make_evaluator(const Clip* clip) const {
-  EvaluatorOptions eo;
-  eo.oracle = options_.exact_check != ExactCheck::Off;
-  eo.cgal = options_.exact_check == ExactCheck::Cgal;
-  eo.reference = options_.reference;
-  eo.skinner = skinner_.get();
-  if (options_.reference == ReferenceVolume::FirstFrame) {
-    EvaluatorOptions probe_options;
-    probe_options.skinner = skinner_.get();
-    FrameEvaluator probe(ch_->ch, *topo_, nullptr, probe_options);
-    FrameRow row;
-    probe.evaluate(clip, clip ? clip->start : 0.0, row);
-    for (const ComponentRow& r : probe.components()) eo.first_frame_volumes.push_back(r.skinned);
-  }
-  return std::make_unique<FrameEvaluator>(ch_->ch, *topo_, corrector_.get(), eo);
-}
+std::unique_ptr<FrameEvaluator> Baker::make_evaluator(const Clip* clip) const { return baker_->make_evaluator(clip); }
 
 void Baker::evaluate(FrameEvaluator& eval, const Clip* clip, size_t index, double time, bool normals,
                      FrameResult& out) {
@@ -87,7 +59,7 @@ void Baker::frame(const Clip* clip, double time, bool normals, FrameResult& out)
 
 BakeSummary Baker::bake(BakeOptions call, std::atomic<bool>& cancel, const ProgressFn& progress) const {
   call.cancel = &cancel;
-  return volskin::bake(ch_->ch, call, progress);
+  return baker_->run(call, call, progress);
 }
 
 }  // namespace volskin_py

@@ -1,7 +1,6 @@
-// The Python module's Baker, in C++: today's library API (load, build_topology,
-// VolumeCorrector, the base Skinner, FrameEvaluator, bake) set up as bake()
-// sets it up, so that a frame here is the CLI's frame bit for bit. A C++
-// Baker in the library can later replace these insides; the Python API stays.
+// The Python module's Baker, in C++: the library's Baker (baker.h), set up
+// once, its frames one at a time (make_evaluator) or baked (run), so that a
+// frame here is the CLI's frame bit for bit.
 #pragma once
 
 #include <atomic>
@@ -12,15 +11,13 @@
 #include <vector>
 
 #include "volskin/bake.h"
+#include "volskin/baker.h"
 #include "volskin/character.h"
 #include "volskin/correction.h"
 #include "volskin/frame_evaluator.h"
 #include "volskin/report.h"
 #include "volskin/topology.h"
 
-namespace volskin {
-class Skinner;
-}
 
 namespace volskin_py {
 
@@ -42,15 +39,15 @@ struct FrameResult {
 
 class Baker {
 public:
-  /// The rest-time work (topology, corrector, CoR centres) with bake()'s
-  /// defaults for everything `options` leaves alone.
+  /// The rest-time work (topology, corrector, CoR centres: volskin::Baker)
+  /// with bake()'s defaults for everything `options` leaves alone.
   Baker(std::shared_ptr<const LoadedCharacter> ch, const volskin::BakeOptions& options);
   ~Baker();
 
   const volskin::BakeOptions& options() const { return options_; }
   const LoadedCharacter& character() const { return *ch_; }
   std::shared_ptr<const LoadedCharacter> character_ptr() const { return ch_; }
-  const volskin::Topology& topology() const { return *topo_; }
+  const volskin::Topology& topology() const { return baker_->topology(); }
   const volskin::Clip* clip(const std::string& spec) const;
   /// The clip's frame grid at `fps` (the CLI's: frame_times, max_frames checked).
   std::vector<double> times(const volskin::Clip* clip, double fps) const;
@@ -72,10 +69,7 @@ public:
 private:
   std::shared_ptr<const LoadedCharacter> ch_;
   volskin::BakeOptions options_;
-  std::unique_ptr<volskin::Topology> own_topo_;  // when close_holes differs from the character's
-  const volskin::Topology* topo_ = nullptr;
-  std::unique_ptr<volskin::VolumeCorrector> corrector_;
-  std::unique_ptr<volskin::Skinner> skinner_;
+  std::unique_ptr<volskin::Baker> baker_;
   std::mutex frame_mutex_;
   const volskin::Clip* frame_clip_ = nullptr;
   std::unique_ptr<volskin::FrameEvaluator> frame_eval_;

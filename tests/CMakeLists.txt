@@ -28,6 +28,8 @@ add_executable(volskin_tests
   formats/registry_test.cpp
   bake/bake_test.cpp
   bake/memory_bake_test.cpp
+  bake/baker_test.cpp
+  bake/options_json_test.cpp
   bake/error_base_test.cpp
   bake/evaluator_defaults_test.cpp
   bake/exact_check_test.cpp

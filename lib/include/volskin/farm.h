@@ -16,6 +16,8 @@
 
 namespace volskin {
 
+class Baker;  // baker.h
+
 /// The frames of a frame spec as farms write them: comma-separated items K,
 /// A-B (inclusive) or A-B:S (every S-th frame from A), e.g. "1-3,5,7-20:2".
 /// Returns them sorted, each once. Throws OptionError("frames") naming the item.
@@ -94,6 +96,11 @@ struct FarmPlan {
   std::vector<std::string> bake_args;
   std::string format;                  // the --format, for information
   std::vector<FarmTask> tasks;
+  // The bake options planned (options_to_json in the header, bake_options.h;
+  // the callbacks and cancel are not stored): a library reads them back.
+  // A manifest written before they were stored has none (has_options false).
+  BakeOptions options;
+  bool has_options = false;
 };
 
 /// The manifest file of a plan in its output folder.
@@ -138,9 +145,14 @@ bool task_done(const FarmTask& t);
 /// all. Throws as bake(); the temporary folder is removed after a failure.
 BakeSummary bake_task(const Character& ch, const BakeOptions& options, const FarmTask& t,
                       const ProgressFn& progress = {});
+/// bake_task on a Baker built for the task's input with `options`' model
+/// options (Baker::run): several tasks of one input share its set-up.
+BakeSummary bake_task(const Baker& baker, const BakeOptions& options, const FarmTask& t,
+                      const ProgressFn& progress = {});
 
 /// The bake options of a plan's task (its bake_args parsed, as the front end
-/// that wrote them parses them).
+/// that wrote them parses them). Where none is given, merge_farm takes the
+/// options the manifest stores (FarmPlan::options).
 using TaskOptionsFn = std::function<BakeOptions(const FarmPlan&, const FarmTask&)>;
 
 /// Merges every bake folder of the plan in `path` (read_manifest): for each,

@@ -7,6 +7,8 @@
 #include "volskin/version.h"
 
 #include "volskin/bake.h"
+#include "volskin/bake_options.h"
+#include "volskin/baker.h"
 #include "volskin/character.h"
 #include "volskin/clip_list.h"
 #include "volskin/clips_rig.h"
@@ -20,6 +22,7 @@
 #include "volskin/html_report.h"
 #include "volskin/info.h"
 #include "volskin/math.h"
+#include "volskin/option_names.h"
 #include "volskin/pose.h"
 #include "volskin/report.h"
 #include "volskin/skinning.h"

@@ -192,10 +192,6 @@ void summarise(const std::vector<FrameRow>& rows, BakeSummary& s) {
   }
 }
 
-void check_cancel(const BakeOptions& opt) {
-  if (opt.cancel && opt.cancel->load()) throw Interrupted("interrupted");
-}
-
 // The frames, and after a failure the frame files cut back to a prefix of
 // complete frames (threads finish out of order: frame 7 may fail after 8 was
 // written); after bad input found in a frame, none are kept.
@@ -269,59 +265,38 @@ std::unique_ptr<FrameSink> open_sink(const Character& ch, const BakeOptions& opt
 
 }  // namespace
 
-void validate(const BakeOptions& opt) {
-  if (!(opt.fps > 0) || !std::isfinite(opt.fps) || opt.fps > 10000)
-    throw OptionError("fps", "must be a positive number of frames per second (at most 10000)");
-  validate(opt.correction);
-  if (opt.in_memory)
-    check_in_memory(opt);
-  else if (opt.output_dir.empty() && (opt.format != OutputFormat::None || opt.report_path.empty()))
-    throw OptionError("output_dir", "an output folder is required");
-  if (!(opt.axes.scale > 0) || !std::isfinite(opt.axes.scale))
-    throw OptionError("axes.scale", "must be a finite number greater than 0 (100: centimetres)");
-  const FormatDescriptor& format = format_of(opt.format);
-  if (format.check_options) format.check_options(opt);
-  if (opt.max_frames < 1 || opt.max_frames > 1000000000) throw OptionError("max_frames", "must be in [1, 1e9]");
-  if (opt.max_vertex_frames < 1) throw OptionError("max_vertex_frames", "must be at least 1");
-  if (opt.max_output_bytes < 1) throw OptionError("max_output_bytes", "must be at least 1");
-  if (opt.max_instancing < 1) throw OptionError("max_instancing", "must be at least 1");
-  if (opt.max_vertices < 1) throw OptionError("max_vertices", "must be at least 1");
-  if (opt.first_frame > opt.last_frame) throw OptionError("frames", "the first frame is after the last");
-  if (std::isinf(opt.start_time) || std::isinf(opt.end_time) || opt.start_time > opt.end_time)
-    throw OptionError("frames", "start and end times must be finite, the start not after the end");
-  if ((opt.first_frame || opt.last_frame != SIZE_MAX) && (!std::isnan(opt.start_time) || !std::isnan(opt.end_time)))
-    throw OptionError("frames", "give the frames by index or by time, not both");
-  const bool selection = opt.first_frame || opt.last_frame != SIZE_MAX || !std::isnan(opt.start_time) ||
-                         !std::isnan(opt.end_time);
-  if (!opt.frames.empty()) check_frame_list(opt, selection);
-  if (selection && format.frames == FrameRule::WholeClip) throw OptionError("frames", format.frames_refusal);
-}
-
-BakeSummary bake(const Character& ch, const BakeOptions& opt, const ProgressFn& progress) {
-  const auto start = std::chrono::steady_clock::now();
-  validate(opt);
-  if (!opt.frames.empty()) return bake_frame_list(ch, opt, progress);
+RunFrames prepare_run(const Character& ch, const BakeOptions& opt) {
   if (format_of(opt.format).needs_document && !ch.document)
     throw InternalError("bake: " + format_names([](const FormatDescriptor& d) { return d.needs_document; }, "and") +
                         " output need the character's input document (load_character)");
   check_cancel(opt);
-
-  BakeSummary summary;
-  const Clip* clip = find_clip(ch, opt.animation);
-  summary.clip_name = clip ? clip_label(ch, size_t(clip - ch.clips.data())) : "";
+  RunFrames run;
+  run.clip = find_clip(ch, opt.animation);
   // The clip's grid (refused beyond max_frames before it is allocated), then
   // the frames selected from it.
-  const std::vector<double> grid = sample_times(ch, clip, opt);
-  const FrameRange range = select_frames(opt, grid);
+  run.grid = sample_times(ch, run.clip, opt);
+  run.range = select_frames(opt, run.grid);
+  check_work_limits(ch, opt, run.range.last + 1 - run.range.first);
+  return run;
+}
+
+BakeSummary bake_range(const BakeModel& model, const BakeOptions& opt, const ProgressFn& progress) {
+  const auto start = std::chrono::steady_clock::now();
+  const Character& ch = model.ch;
+  validate_run(opt);
+  const RunFrames run = prepare_run(ch, opt);
+  const Clip* clip = run.clip;
+  const std::vector<double>& grid = run.grid;
+  const FrameRange range = run.range;
+  BakeSummary summary = model.set_up;
+  summary.clip_name = clip ? clip_label(ch, size_t(clip - ch.clips.data())) : "";
   summary.frames = range.last + 1 - range.first;
   summary.first_frame = range.first;
-  if (!clip) summary.warnings.push_back("the file has no animation: baking the rest pose (one frame)");
-
-  check_work_limits(ch, opt, summary.frames);
-  BakeModel model(ch, opt, clip, grid.front(), summary);
+  if (!clip) summary.warnings.insert(summary.warnings.begin(), "the file has no animation: baking the rest pose (one frame)");
   const Topology& topo = model.topo;
   const VolumeCorrector* corrector = model.corrector.get();
-  EvaluatorOptions& eo = model.eo;
+  EvaluatorOptions eo = model.eo;
+  if (opt.reference == ReferenceVolume::FirstFrame) eo.first_frame_volumes = model.first_frame_volumes(clip, grid.front());
 
   // The sink only keeps the folder's name until it writes: made first, so that
   // its size estimate is checked before the folder is touched.
@@ -330,7 +305,7 @@ BakeSummary bake(const Character& ch, const BakeOptions& opt, const ProgressFn& 
   const std::vector<double>& times = spec.times;
   const size_t setup_warnings = sink->warnings().size();
   summary.early_warnings = summary.warnings.size();
-  const double so_far = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const double so_far = model.seconds + std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   summary.estimate = estimate_bake_cost({ch, topo, corrector, eo, clip, times, *sink, opt, so_far});
   check_cancel(opt);
   // Held until the report is written: a second bake into the folder is refused.

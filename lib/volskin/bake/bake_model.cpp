@@ -1,6 +1,7 @@
 #include "bake/bake_model.h"
 
 #include "bake/bake_warnings.h"
+#include "volskin/errors.h"
 
 namespace volskin {
 namespace {
@@ -16,12 +17,17 @@ void count_parts(const Character& ch, const Topology& topo, BakeSummary& s) {
   s.closed_vertex_share = ch.vertex_count() ? double(closed) / ch.vertex_count() : 0;
 }
 
-std::vector<double> probe_first_frame(const Character& ch, const Topology& topo, const Clip* clip, double t0,
-                                      const Skinner& skinner) {
-  EvaluatorOptions eo;
-  eo.oracle = false;
-  eo.skinner = &skinner;
-  FrameEvaluator probe(ch, topo, nullptr, eo);
+}  // namespace
+
+void check_cancel(const OutputOptions& opt) {
+  if (opt.cancel && opt.cancel->load()) throw Interrupted("interrupted");
+}
+
+std::vector<double> BakeModel::first_frame_volumes(const Clip* clip, double t0) const {
+  EvaluatorOptions probe_options;
+  probe_options.oracle = false;
+  probe_options.skinner = skinner.get();
+  FrameEvaluator probe(ch, topo, nullptr, probe_options);
   FrameRow row;
   probe.evaluate(clip, t0, row);
   std::vector<double> volumes;
@@ -29,10 +35,9 @@ std::vector<double> probe_first_frame(const Character& ch, const Topology& topo,
   return volumes;
 }
 
-}  // namespace
-
-BakeModel::BakeModel(const Character& ch, const BakeOptions& opt, const Clip* clip, double t0, BakeSummary& summary)
-    : topo(build_topology(ch, {.close_holes = opt.close_holes})) {
+BakeModel::BakeModel(const Character& character, const BakeOptions& opt)
+    : ch(character), topo(build_topology(ch, {.close_holes = opt.close_holes})) {
+  BakeSummary& summary = set_up;
   const bool correcting = opt.correction.method != CorrectionMethod::None;
   count_parts(ch, topo, summary);
   add_topology_warnings(ch, topo, {correcting, opt.strict, opt.close_holes}, summary.warnings);
@@ -47,8 +52,6 @@ BakeModel::BakeModel(const Character& ch, const BakeOptions& opt, const Clip* cl
   eo = evaluator_options(opt);
   skinner = std::make_unique<Skinner>(ch, eo.skinning);
   eo.skinner = skinner.get();
-  // The grid's first frame, whatever the selection: chunks of a bake agree.
-  if (opt.reference == ReferenceVolume::FirstFrame) eo.first_frame_volumes = probe_first_frame(ch, topo, clip, t0, *skinner);
 }
 
 }  // namespace volskin

@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <memory>
 
+#include "bake/frame_list_bake.h"
 #include "bake/frame_selection.h"
 #include "bake/output_guard.h"
 #include "bake/work_limits.h"
@@ -129,22 +130,37 @@ void add_run(BakeSummary& all, BakeSummary run) {
 }  // namespace
 
 BakeSummary bake_frame_list(const Character& ch, const BakeOptions& options, const ProgressFn& progress) {
-  const auto start = std::chrono::steady_clock::now();
   validate(options);
-  BakeOptions o = options;
-  o.frames.clear();
   const std::vector<FrameRun> runs = frame_runs(options.frames);
   if (runs.size() == 1) {
+    BakeOptions o = options;
+    o.frames.clear();
     o.first_frame = runs[0].first, o.last_frame = runs[0].last;
     return bake(ch, o, progress);
   }
+  check_bake(ch, options);  // frames past the clip are refused before the set-up
+  const Baker baker(ch, options);
+  return bake_frame_runs(baker, options, progress);
+}
+
+BakeSummary bake_frame_runs(const Baker& baker, const BakeOptions& options, const ProgressFn& progress) {
+  const auto start = std::chrono::steady_clock::now();
+  const Character& ch = baker.character();
+  BakeOptions o = options;
+  o.frames.clear();
+  const std::vector<FrameRun> runs = frame_runs(options.frames);
+  auto run = [&](const FrameRun& r, const ProgressFn& p) {
+    o.first_frame = r.first, o.last_frame = r.last;
+    return baker.run(o, o, p);
+  };
+  if (runs.size() == 1) return run(runs[0], progress);
   const Clip* clip = find_clip(ch, options.animation);
   check_frames_in_grid(ch, clip, options.frames, sample_times(ch, clip, options).size());
   const std::vector<std::string> inputs = input_files(ch);
   check_outputs_not_inputs(ch, options, inputs);
   BakeSummary all;
-  if (options.dry_run) {  // each run set up and estimated, nothing written
-    for (const FrameRun& run : runs) o.first_frame = run.first, o.last_frame = run.last, add_run(all, bake(ch, o));
+  if (options.dry_run) {  // each run estimated, nothing written
+    for (const FrameRun& r : runs) add_run(all, run(r, {}));
     all.first_frame = runs.front().first;
     return all;
   }
@@ -153,12 +169,12 @@ BakeSummary bake_frame_list(const Character& ch, const BakeOptions& options, con
   size_t done = 0;
   try {
     fs::remove_all(chunks);
-    for (const FrameRun& run : runs) {
-      o.first_frame = run.first, o.last_frame = run.last, o.force = false;
-      o.output_dir = (chunks / chunk_folder_name(run)).string();
+    o.force = false;
+    for (const FrameRun& r : runs) {
+      o.output_dir = (chunks / chunk_folder_name(r)).string();
       o.on_start = all.frames == 0 ? options.on_start : nullptr;  // the rest-time notes once
       const size_t before = done;
-      add_run(all, bake(ch, o, [&](size_t d, size_t) {
+      add_run(all, run(r, [&](size_t d, size_t) {
                 if (progress) progress(before + d, options.frames.size());
               }));
       done = all.frames;

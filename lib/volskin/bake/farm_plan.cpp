@@ -15,6 +15,7 @@
 #include "core/file_util.h"
 #include "formats/registry.h"
 #include "output/bake_folder.h"
+#include "volskin/baker.h"
 #include "volskin/clip_list.h"
 #include "volskin/errors.h"
 #include "volskin/farm.h"
@@ -77,7 +78,13 @@ FarmPlan plan_farm(const std::vector<std::string>& inputs, const BakeOptions& o,
                    const std::vector<std::string>& bake_args) {
   check_plan_options(o, chunk);
   const fs::path out = fs::absolute(o.output_dir).lexically_normal();
-  FarmPlan plan{(out / kManifestFileName).string(), bake_args, format_of(o.format).name, {}};
+  FarmPlan plan;
+  plan.manifest = (out / kManifestFileName).string();
+  plan.bake_args = bake_args;
+  plan.format = format_of(o.format).name;
+  plan.options = o;
+  plan.options.make_sink = nullptr, plan.options.on_start = nullptr, plan.options.cancel = nullptr;
+  plan.has_options = true;
   std::set<std::string> used_inputs;
   for (size_t i = 0; i < inputs.size(); ++i) {
     const Character ch = load_character(inputs[i], {o.max_vertices, o.max_instancing});
@@ -120,8 +127,9 @@ void prepare_plan_folder(const FarmPlan& plan, bool force) {
 void write_manifest(const FarmPlan& plan, bool force) {
   prepare_plan_folder(plan, force);
   const fs::path dir = fs::path(plan.manifest).parent_path();
-  std::string text = json{{"volskin_plan", 1}, {"tasks", plan.tasks.size()}, {"format", plan.format},
-                          {"bake_args", plan.bake_args}}.dump() + "\n";
+  json header{{"volskin_plan", 1}, {"tasks", plan.tasks.size()}, {"format", plan.format}, {"bake_args", plan.bake_args}};
+  if (plan.has_options) header["options"] = json::parse(options_to_json(plan.options));
+  std::string text = header.dump() + "\n";
   for (const FarmTask& t : plan.tasks)
     text += json{{"task", t.index}, {"input", t.input}, {"input_bytes", t.input_bytes}, {"input_hash", t.input_hash},
                  {"animation", t.animation}, {"first", t.first}, {"last", t.last},
@@ -183,7 +191,8 @@ FarmPlan read_manifest(const std::string& given) {
   const std::string path = fs::is_directory(given, ec) ? (fs::path(given) / kManifestFileName).string() : given;
   const std::string text = read_file(path);
   const fs::path dir = fs::absolute(path).lexically_normal().parent_path();
-  FarmPlan plan{path, {}, "", {}};
+  FarmPlan plan;
+  plan.manifest = path;
   size_t number = 0, declared = 0, from = 0;
   while (from < text.size()) {
     size_t to = text.find('\n', from);
@@ -204,6 +213,14 @@ FarmPlan read_manifest(const std::string& given) {
     for (const json& a : l.field("bake_args", json::value_t::array)) {
       if (!a.is_string()) l.fail("'bake_args' holds a value that is not a string");
       plan.bake_args.push_back(a.get<std::string>());
+    }
+    if (l.j.contains("options")) {
+      try {
+        plan.options = options_from_json(l.field("options", json::value_t::object).dump(), path);
+      } catch (const InputError& e) {
+        l.fail("options." + e.field() + " " + e.problem());
+      }
+      plan.has_options = true;
     }
   }
   if (number == 0) throw InputError(path, "", "empty file: not a volskin plan");
@@ -234,19 +251,27 @@ void check_task(const Character& ch, const BakeOptions& o, const FarmTask& t) {
 
 }  // namespace
 
-BakeSummary bake_task(const Character& ch, const BakeOptions& options, const FarmTask& t, const ProgressFn& progress) {
+namespace {
+
+// The task's bake options: its frames, its clip, its part sink where the
+// format assembles parts.
+BakeOptions task_bake_options(const BakeOptions& options, const FarmTask& t) {
   BakeOptions o = options;
   o.frames.clear();
   o.first_frame = t.first, o.last_frame = t.last, o.start_time = o.end_time = NAN;
   o.animation = t.animation;
   o.force = false;
-  check_task(ch, o, t);
   const FormatDescriptor& format = format_of(o.format);
   if (format.make_part_sink) {  // the parts the merge assembles (the rig, the textures from every frame)
     o.make_sink = format.make_part_sink;
     // A whole-clip format takes no frame selection; the task's sink bakes one.
     if (format.frames == FrameRule::WholeClip) o.format = OutputFormat::None;
   }
+  return o;
+}
+
+// The checked task baked into a temporary folder, renamed into its chunk.
+BakeSummary bake_checked_task(const Baker& baker, BakeOptions o, const FarmTask& t, const ProgressFn& progress) {
   const fs::path chunk = t.chunk(), parent = chunk.parent_path();
   const std::string suffix = chunk.filename().string() + "-" + std::to_string(::getpid());
   const fs::path tmp = parent / (".tmp-" + suffix), old = parent / (".old-" + suffix);
@@ -257,7 +282,7 @@ BakeSummary bake_task(const Character& ch, const BakeOptions& options, const Far
   o.output_dir = tmp.string();
   BakeSummary s;
   try {
-    s = bake(ch, o, progress);
+    s = baker.run(o, o, progress);
   } catch (...) {
     fs::remove_all(tmp, ec);
     throw;
@@ -276,6 +301,22 @@ BakeSummary bake_task(const Character& ch, const BakeOptions& options, const Far
   s.output = chunk.string();
   s.report_path = (chunk / kReportFileName).string();
   return s;
+}
+
+}  // namespace
+
+BakeSummary bake_task(const Baker& baker, const BakeOptions& options, const FarmTask& t, const ProgressFn& progress) {
+  const BakeOptions o = task_bake_options(options, t);
+  check_task(baker.character(), o, t);
+  return bake_checked_task(baker, o, t, progress);
+}
+
+BakeSummary bake_task(const Character& ch, const BakeOptions& options, const FarmTask& t, const ProgressFn& progress) {
+  const BakeOptions o = task_bake_options(options, t);
+  check_task(ch, o, t);
+  check_bake(ch, o);  // refused before the set-up
+  const Baker baker(ch, o);
+  return bake_checked_task(baker, o, t, progress);
 }
 
 }  // namespace volskin
