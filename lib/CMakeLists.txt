@@ -40,10 +40,14 @@ add_library(volskin STATIC
   volskin/gltf/build_meshes.cpp
   volskin/gltf/build_skeleton.cpp
   volskin/gltf/diagnose.cpp
+  volskin/gltf/document.cpp
+  volskin/gltf/document_edit.cpp
+  volskin/gltf/json_view.cpp
   volskin/gltf/images.cpp
   volskin/gltf/json_check.cpp
   volskin/gltf/json_parse.cpp
   volskin/gltf/reader.cpp
+  volskin/gltf/static_mesh.cpp
   volskin/gltf/vertex_scalar.cpp
 
   volskin/correction/bend.cpp

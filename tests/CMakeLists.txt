@@ -10,6 +10,7 @@ add_executable(volskin_tests
   rig/animation_test.cpp
   rig/skinner_test.cpp
   rig/skinning_api_test.cpp
+  gltf/document_test.cpp
   gltf/errors_test.cpp
   gltf/loader_test.cpp
   gltf/hardening_test.cpp

@@ -8,6 +8,7 @@
 #include <filesystem>
 
 #include "formats/rig/rig_replay.h"
+#include "gltf/model.h"
 #include "gltf/reader.h"
 #include "formats/rig/rig_marker.h"
 #include "test_support.h"
@@ -62,14 +63,14 @@ TEST_CASE("diff of rigs: axis vs normal correction differ, the same options agre
 TEST_CASE("the rig records its corrected clip and frame times, without them a rig replays its first clip at 30 fps") {
   const std::string dir = bake_to(test::testdata("features/multi_anim.gltf"), "drig_marker", "--format rig --animation jump --frames 3:9");
   const std::string rig = dir + "/multi_anim.glb";
-  tinygltf::Model model;
-  read_gltf_model(rig, model);
+  const std::shared_ptr<GltfDocument> doc = read_gltf_document(rig);
+  tinygltf::Model& model = model_of(*doc);
   RigMarker m;
-  REQUIRE(read_rig_marker(model, rig, m));
+  REQUIRE(read_rig_marker(*doc, m));
   CHECK(m.clip == 1);
   CHECK(m.first_frame == 3);
   CHECK(m.times.size() == 7);
-  const RigReplay replay(model, rig, nullptr);
+  const RigReplay replay(*doc, nullptr);
   REQUIRE(replay.frames().size() == 7);
   CHECK(replay.frames().begin()->first == 3);
   CHECK(replay.frames().begin()->second == m.times[0]);
@@ -78,11 +79,11 @@ TEST_CASE("the rig records its corrected clip and frame times, without them a ri
   CHECK(diff_bakes(obj, dir, DiffOptions{0, 1e-7, 1e-6}).within_tolerance);
   // Without the marker: the first animation, 30 fps, from frame 0.
   model.asset.extras = tinygltf::Value();
-  const RigReplay plain(model, rig, nullptr);
+  const RigReplay plain(*doc, nullptr);
   CHECK(plain.frames().begin()->first == 0);
   CHECK(plain.origin().find("30 fps") != std::string::npos);
   std::map<size_t, double> csv_times = {{5, 0.25}};
-  const RigReplay from_csv(model, rig, &csv_times);
+  const RigReplay from_csv(*doc, &csv_times);
   CHECK(from_csv.frames() == csv_times);
 }
 

@@ -12,6 +12,7 @@
 
 #include "core/file_util.h"
 #include "gltf/accessor.h"
+#include "gltf/model.h"
 #include "gltf/reader.h"
 #include "output/bake_folder.h"
 #include "formats/rig/rig_marker.h"
@@ -35,7 +36,7 @@ std::string bake_to(const std::string& input, const std::string& name, const std
   return dir;
 }
 
-tinygltf::Model model_of(const std::string& path) {
+tinygltf::Model model_at(const std::string& path) {
   tinygltf::Model m;
   read_gltf_model(path, m);
   return m;
@@ -64,7 +65,7 @@ bool normalised(const std::vector<double>& w, size_t v) {
 // elbow.gltf with a second animation, a copy of its first: the same frames,
 // so one set of targets that both clips' channels drive.
 std::string elbow_two_clips() {
-  tinygltf::Model m = model_of(test::testdata("elbow.gltf"));
+  tinygltf::Model m = model_at(test::testdata("elbow.gltf"));
   m.animations.push_back(m.animations[0]);
   m.animations.back().name = "bend_again";
   const std::string path = test::scratch_dir("lean_elbow_two") + "/elbow2.glb";
@@ -78,9 +79,10 @@ TEST_CASE("rig of every clip: one glb, each clip replays its own corrected frame
   const std::string dir = bake_to(in, "lean_clips_rig", "--format rig --animation all --fps 10");
   const std::string rig = dir + "/elbow2.glb";
   REQUIRE(fs::exists(rig));
-  const tinygltf::Model m = model_of(rig);
+  const std::shared_ptr<GltfDocument> doc = read_gltf_document(rig);
+  const tinygltf::Model& m = model_of(*doc);
   RigMarker marker;
-  REQUIRE(read_rig_marker(m, rig, marker));
+  REQUIRE(read_rig_marker(*doc, marker));
   REQUIRE(marker.clips.size() == 2);
   REQUIRE(m.animations.size() == 2);
   for (size_t c = 0; c < marker.clips.size(); ++c) {
@@ -101,7 +103,7 @@ TEST_CASE("rig of every clip: one glb, each clip replays its own corrected frame
     CHECK_FALSE(diff_bakes(plain, dir + "/" + clip.folder, DiffOptions{0, 1e-7, 1e-6}).within_tolerance);
   }
   // The clips' frames coincide: one target per distinct frame, shared by both channels.
-  const tinygltf::Model one = model_of(bake_to(in, "lean_clips_one", "--format rig --fps 10") + "/elbow2.glb");
+  const tinygltf::Model one = model_at(bake_to(in, "lean_clips_one", "--format rig --fps 10") + "/elbow2.glb");
   CHECK(m.meshes[0].primitives[0].targets.size() == one.meshes[0].primitives[0].targets.size());
   CHECK(m.meshes[0].primitives[0].targets.size() <= marker.clips[0].times.size());
   // --check against itself passes, clip by clip.
@@ -134,7 +136,7 @@ TEST_CASE("rig of every clip on a farm: the merge assembles the same bytes as on
 TEST_CASE("rig of every clip with nothing to correct in any (multi_anim.gltf: translations only)") {
   const std::string in = test::testdata("features/multi_anim.gltf");
   const std::string dir = bake_to(in, "lean_clips_none", "--format rig --animation all --fps 10");
-  const tinygltf::Model m = model_of(dir + "/multi_anim.glb"), input = model_of(in);
+  const tinygltf::Model m = model_at(dir + "/multi_anim.glb"), input = model_at(in);
   CHECK(m.meshes[0].primitives[0].targets.size() == input.meshes[0].primitives[0].targets.size());
   REQUIRE(m.animations.size() == input.animations.size());
   for (const auto& a : m.animations) CHECK(weights_channels(a) == 0);
@@ -146,7 +148,7 @@ TEST_CASE("rig of every clip: the Fox's size, sparse and dense") {
   for (const char* storage : {"sparse", "dense", "smallest"}) {
     const std::string dir = bake_to(in, std::string("lean_fox_") + storage,
                                     std::string("--format rig --animation all --oracle off --rig-targets ") + storage);
-    const tinygltf::Model m = model_of(dir + "/Fox.glb");
+    const tinygltf::Model m = model_at(dir + "/Fox.glb");
     CHECK(m.animations.size() == 3);
     for (const auto& a : m.animations) CHECK(weights_channels(a) == 1);
     std::cout << "Fox rig of 3 clips at 30 fps, " << storage << ": " << fs::file_size(dir + "/Fox.glb") << " bytes, "
@@ -158,7 +160,7 @@ TEST_CASE("rig of every clip: the Fox's size, sparse and dense") {
 TEST_CASE("rig with nothing to correct is the input plus nothing: no targets, no weights channel") {
   const std::string in = test::testdata("elbow.gltf");
   const std::string dir = bake_to(in, "lean_rig_none", "--format rig --correction none");
-  const tinygltf::Model m = model_of(dir + "/elbow.glb"), input = model_of(in);
+  const tinygltf::Model m = model_at(dir + "/elbow.glb"), input = model_at(in);
   REQUIRE(m.meshes.size() == input.meshes.size());
   for (size_t i = 0; i < m.meshes.size(); ++i)
     for (size_t p = 0; p < m.meshes[i].primitives.size(); ++p)
@@ -169,20 +171,20 @@ TEST_CASE("rig with nothing to correct is the input plus nothing: no targets, no
     CHECK(weights_channels(m.animations[a]) == weights_channels(input.animations[a]));
   }
   // A corrected bake of the same file does add them (the test can fail).
-  const tinygltf::Model corrected = model_of(bake_to(in, "lean_rig_some", "--format rig") + "/elbow.glb");
+  const tinygltf::Model corrected = model_at(bake_to(in, "lean_rig_some", "--format rig") + "/elbow.glb");
   CHECK(corrected.meshes[0].primitives[0].targets.size() > 0);
 }
 
 TEST_CASE("rig writes normalised skin weights where the input's are not (unnormalized.gltf)") {
   const std::string in = test::testdata("features/unnormalized.gltf");
-  const tinygltf::Model input = model_of(in);
+  const tinygltf::Model input = model_at(in);
   const int w_in = input.meshes[0].primitives[0].attributes.at("WEIGHTS_0");
   const std::vector<double> before = read_accessor(input, w_in, in, "WEIGHTS_0").values;
   size_t bad = 0;
   for (size_t v = 0; v < before.size() / 4; ++v) bad += !normalised(before, v);
   REQUIRE(bad > 0);  // the input has weights the validator refuses
   const std::string rig = bake_to(in, "lean_rig_weights", "--format rig") + "/unnormalized.glb";
-  const tinygltf::Model m = model_of(rig);
+  const tinygltf::Model m = model_at(rig);
   const std::vector<double> after =
       read_accessor(m, m.meshes[0].primitives[0].attributes.at("WEIGHTS_0"), rig, "WEIGHTS_0").values;
   REQUIRE(after.size() == before.size());
@@ -195,7 +197,7 @@ TEST_CASE("rig writes normalised skin weights where the input's are not (unnorma
   }
   // Normalised input weights are left as they were (the same accessor).
   const std::string elbow = bake_to(test::testdata("elbow.gltf"), "lean_rig_weights_ok", "--format rig") + "/elbow.glb";
-  const tinygltf::Model e = model_of(elbow), e_in = model_of(test::testdata("elbow.gltf"));
+  const tinygltf::Model e = model_at(elbow), e_in = model_at(test::testdata("elbow.gltf"));
   CHECK(e.meshes[0].primitives[0].attributes.at("WEIGHTS_0") == e_in.meshes[0].primitives[0].attributes.at("WEIGHTS_0"));
 }
 
@@ -204,13 +206,13 @@ TEST_CASE("glb frames share one copy of each image by default, --embed-images em
   const std::string in = test::asset("CesiumMan/glTF/CesiumMan.gltf");
   const std::string shared = bake_to(in, "lean_glb_shared", "--format glb --frames 0:2 --oracle off");
   const std::string embedded = bake_to(in, "lean_glb_embedded", "--format glb --frames 0:2 --oracle off --embed-images");
-  const tinygltf::Model m = model_of(shared + "/frame_0000.glb");
+  const tinygltf::Model m = model_at(shared + "/frame_0000.glb");
   REQUIRE(m.images.size() == 1);
   CHECK(m.images[0].bufferView == -1);
   CHECK(m.images[0].uri == "texture_0.jpg");
   REQUIRE(fs::exists(shared + "/texture_0.jpg"));
   const std::string image = read_file(shared + "/texture_0.jpg");
-  const tinygltf::Model e = model_of(embedded + "/frame_0000.glb");
+  const tinygltf::Model e = model_at(embedded + "/frame_0000.glb");
   REQUIRE(e.images.size() == 1);
   CHECK(e.images[0].bufferView >= 0);
   CHECK_FALSE(fs::exists(embedded + "/texture_0.jpg"));

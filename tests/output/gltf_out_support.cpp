@@ -17,6 +17,7 @@
 #include "mesh/normals.h"
 #include "output/glb_sequence.h"
 #include "volskin/bake.h"
+#include "gltf/model.h"
 #include "volskin/gltf.h"
 #include "rig/skinning.h"
 #include "test_support.h"
@@ -25,7 +26,7 @@ namespace fs = std::filesystem;
 
 namespace gltf_test {
 
-Input::Input(const std::string& p) : path(p), doc(std::make_shared<GltfDocument>()), model(doc->model) {
+Input::Input(const std::string& p) : path(p), doc(std::make_shared<GltfDocument>()), model(model_of(*doc)) {
   doc->path = path;
   read_gltf_model(path, model);
   reload(*this);

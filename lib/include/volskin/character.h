@@ -1,5 +1,5 @@
 // The rigged character as volskin sees it after loading and validation: flat,
-// contiguous arrays in glTF order, independent of tinygltf.
+// contiguous arrays in glTF order, independent of the glTF parser.
 #pragma once
 
 #include <cstdint>

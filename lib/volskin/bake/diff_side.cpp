@@ -1,7 +1,5 @@
 #include "bake/diff_side.h"
 
-#include <tiny_gltf.h>
-
 #include <algorithm>
 #include <filesystem>
 
@@ -10,6 +8,7 @@
 #include "core/frame_list.h"
 #include "core/strings.h"
 #include "formats/registry.h"
+#include "gltf/document.h"
 #include "gltf/reader.h"
 #include "output/bake_folder.h"
 #include "output/frame_reader.h"
@@ -70,13 +69,12 @@ void read_side_report(const std::string& csv, Side& side) {
 // A .glb/.gltf with a skin is a rig, replayed (its clip baked into folder
 // `clip_folder` when given); otherwise a static frame.
 std::unique_ptr<FrameSource> open_gltf(const std::string& path, const Side& side, const std::string& clip_folder = "") {
-  tinygltf::Model model;
-  read_gltf_model(path, model);
-  if (model.skins.empty()) return std::make_unique<FrameFiles>(std::map<size_t, std::string>{{0, path}});
+  const std::shared_ptr<GltfDocument> doc = read_gltf_document(path);
+  if (doc->skin_count() == 0) return std::make_unique<FrameFiles>(std::map<size_t, std::string>{{0, path}});
   std::map<size_t, double> times;
   for (const auto& [k, r] : side.report) times[k] = r.time;
   return std::make_unique<RigFrames>(
-      std::make_unique<RigReplay>(model, path, side.has_report ? &times : nullptr, clip_folder));
+      std::make_unique<RigReplay>(*doc, side.has_report ? &times : nullptr, clip_folder));
 }
 
 // The report and the frames of one folder describe the same frames; where
@@ -141,10 +139,8 @@ std::unique_ptr<FrameSource> clips_rig_of(const std::string& path, const Side& s
   if (name.empty() || !fs::is_directory(parent.empty() ? "." : parent, ec)) return nullptr;
   const std::vector<std::string> rigs = rig_files(parent.empty() ? "." : parent.string());
   if (rigs.size() != 1) return nullptr;
-  tinygltf::Model model;
-  read_gltf_model(rigs[0], model);
   RigMarker marker;
-  if (!read_rig_marker(model, rigs[0], marker)) return nullptr;
+  if (!read_rig_marker(*read_gltf_document(rigs[0]), marker)) return nullptr;
   for (const RigMarkerClip& c : marker.clips)
     if (c.folder == name) return open_gltf(rigs[0], side, name);
   return nullptr;

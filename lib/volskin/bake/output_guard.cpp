@@ -44,8 +44,8 @@ std::vector<std::string> input_files(const Character& ch) {
   std::vector<std::string> files{ch.source};
   if (!ch.document) return files;
   const fs::path folder = fs::path(ch.source).parent_path();
-  for (const auto& b : ch.document->model.buffers) add_uri(folder, b.uri, files);
-  for (const auto& i : ch.document->model.images) add_uri(folder, i.uri, files);
+  for (const std::string& uri : ch.document->buffer_uris()) add_uri(folder, uri, files);
+  for (const std::string& uri : ch.document->image_uris()) add_uri(folder, uri, files);
   return files;
 }
 

@@ -13,7 +13,7 @@ namespace volskin {
 void write_file_atomic(const std::string& path, const std::string& data);
 
 /// The largest file volskin reads (an input .gltf/.glb, an external buffer or
-/// image, a report): 2 GiB. Beyond it the parsers' own sizes (tinygltf's are
+/// image, a report): 2 GiB. Beyond it the parsers' own sizes (the glTF parser's are
 /// 32-bit) and memory would run out first.
 constexpr uint64_t kMaxInputFileBytes = uint64_t(1) << 31;
 

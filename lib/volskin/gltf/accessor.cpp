@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <cstring>
 
+#include "gltf/model.h"
 #include "volskin/errors.h"
 
 namespace volskin {
@@ -214,6 +215,10 @@ AccessorData read_accessor(const tinygltf::Model& model, int index, const std::s
                              std::to_string(i % size_t(out.components)) + " is " +
                              (std::isnan(out.values[i]) ? "NaN" : "infinite"));
   return out;
+}
+
+AccessorData read_accessor(const GltfDocument& doc, int index, const std::string& usage) {
+  return read_accessor(model_of(doc), index, doc.path, usage);
 }
 
 }  // namespace volskin

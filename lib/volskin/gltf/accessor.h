@@ -12,6 +12,8 @@ class Model;
 
 namespace volskin {
 
+class GltfDocument;
+
 struct AccessorData {
   int components = 0;          // per element: 1 (SCALAR) .. 16 (MAT4)
   size_t count = 0;            // elements
@@ -46,5 +48,7 @@ AccessorShape accessor_shape(const tinygltf::Model& model, int index, const std:
 /// bad type, non-finite float or malformed sparse block.
 AccessorData read_accessor(const tinygltf::Model& model, int index, const std::string& file,
                            const std::string& usage);
+/// The same of the document's model, naming its path.
+AccessorData read_accessor(const GltfDocument& doc, int index, const std::string& usage);
 
 }  // namespace volskin

@@ -7,6 +7,7 @@
 #include <cstring>
 #include <filesystem>
 
+#include "gltf/model.h"
 #include "volskin/errors.h"
 #include "core/file_util.h"
 
@@ -128,8 +129,8 @@ std::string sniff_image_mime_type(const std::string& b) {
   return "";
 }
 
-ImageReader::ImageReader(const tinygltf::Model& model, const std::string& input_path)
-    : model_(model), input_path_(input_path) {}
+ImageReader::ImageReader(const GltfDocument& doc)
+    : model_(model_of(doc)), input_path_(doc.path), uris_(doc.impl().image_uris) {}
 
 ImageReader::~ImageReader() = default;
 
@@ -138,6 +139,7 @@ std::string ImageReader::source_uri(size_t index) {
   if (image.bufferView >= 0) return "";
   if (!image.uri.empty()) return image.uri;
   // tinygltf decoded a data: URI for the (no-op) image loader and kept nothing.
+  if (!uris_.empty()) return index < uris_.size() ? uris_[index] : "";
   if (!json_) {
     json_ = std::make_unique<Json>();
     const std::string bytes = read_file(input_path_);

@@ -6,6 +6,7 @@
 
 #include <memory>
 #include <string>
+#include <vector>
 
 namespace tinygltf {
 class Model;
@@ -13,17 +14,20 @@ class Model;
 
 namespace volskin {
 
+class GltfDocument;
+
 struct ImageBytes {
   std::string bytes;      // the encoded file (PNG, JPEG, ...), not pixels
   std::string mime_type;  // from the bytes' signature, else as declared, else from the file name
 };
 
-/// Reads the images of one model. Parses the input's JSON again only when an
-/// image's data: URI was lost in loading, and then once.
+/// Reads the images of one document. A data: URI image's URI comes from the
+/// loader's own parse (the document keeps the images' uris); only a model
+/// read without them has the input's JSON parsed again, once.
 class ImageReader {
 public:
-  /// `model` was loaded from `input_path` (read_gltf_model); both must outlive the reader.
-  ImageReader(const tinygltf::Model& model, const std::string& input_path);
+  /// `doc` (its model and path) must outlive the reader.
+  explicit ImageReader(const GltfDocument& doc);
   ~ImageReader();
 
   /// Image `index` from its bufferView, its data: URI or the file its uri names
@@ -43,6 +47,7 @@ public:
 private:
   const tinygltf::Model& model_;
   std::string input_path_;
+  const std::vector<std::string>& uris_;  // images[].uri as the file spells them, kept by the loader, or empty
   struct Json;
   std::unique_ptr<Json> json_;  // the input's images[], parsed on first need
 };

@@ -9,7 +9,7 @@
 #include "core/strings.h"
 #include "gltf/character_builder.h"
 #include "gltf/diagnose.h"
-#include "gltf/document.h"
+#include "gltf/model.h"
 #include "gltf/json_check.h"
 #include "gltf/json_parse.h"
 #include "volskin/gltf.h"
@@ -60,15 +60,28 @@ bool refuse_write(std::string* err, const std::string&, const std::vector<unsign
   return false;
 }
 
+// Per image, its uri as the file spells it ("" for none). The structure
+// check has made `images` an array of objects when present.
+std::vector<std::string> uris_of_images(const nlohmann::json& doc) {
+  std::vector<std::string> uris;
+  const auto images = doc.find("images");
+  if (images == doc.end() || !images->is_array()) return uris;
+  for (const auto& image : *images) {
+    const auto uri = image.is_object() ? image.find("uri") : image.end();
+    uris.push_back(image.is_object() && uri != image.end() && uri->is_string() ? uri->get<std::string>() : "");
+  }
+  return uris;
+}
+
 Character load(std::shared_ptr<GltfDocument> doc, const LoadLimits& limits) {
-  Character ch = character_from_model(doc->model, doc->path, limits);
+  Character ch = character_from_document(*doc, limits);
   ch.document = std::move(doc);
   return ch;
 }
 
 }  // namespace
 
-void read_gltf_model(const std::string& path, tinygltf::Model& model) {
+void read_gltf_model(const std::string& path, tinygltf::Model& model, std::vector<std::string>* image_uris) {
   // A GLB is read up to the length its header declares, and refused before
   // anything else is read when that is more than the file holds (the rest may
   // be a gigabyte of something else).
@@ -78,13 +91,14 @@ void read_gltf_model(const std::string& path, tinygltf::Model& model) {
     check_glb_header(path, head, size);
     uint32_t length;
     std::memcpy(&length, head.data() + 8, 4);
-    read_gltf_model_from_memory(read_file_head(path, length), path, model);
+    read_gltf_model_from_memory(read_file_head(path, length), path, model, image_uris);
     return;
   }
-  read_gltf_model_from_memory(read_file(path), path, model);
+  read_gltf_model_from_memory(read_file(path), path, model, image_uris);
 }
 
-void read_gltf_model_from_memory(const std::string& bytes, const std::string& path, tinygltf::Model& model) {
+void read_gltf_model_from_memory(const std::string& bytes, const std::string& path, tinygltf::Model& model,
+                                 std::vector<std::string>* image_uris) {
   if (bytes.size() > kMaxInputFileBytes)
     throw InputError(path, "", "is " + std::to_string(bytes.size()) + " bytes, more than volskin reads (2 GiB)");
   const bool binary = bytes.size() >= 4 && std::memcmp(bytes.data(), "glTF", 4) == 0;
@@ -97,6 +111,7 @@ void read_gltf_model_from_memory(const std::string& bytes, const std::string& pa
     const nlohmann::json doc = parse_gltf_json(path, bytes.data() + json_at, json_size);
     check_gltf_structure(path, doc);
     check_sources(path, doc, binary, bin_size);
+    if (image_uris) *image_uris = uris_of_images(doc);
   }
   tinygltf::TinyGLTF loader;
   loader.SetImageLoader(skip_image, nullptr);
@@ -134,15 +149,23 @@ Character character_from_model(const tinygltf::Model& model, const std::string& 
 Character load_character_from_memory(const std::string& bytes, const std::string& path, const LoadLimits& limits) {
   auto doc = std::make_shared<GltfDocument>();
   doc->path = path;
-  read_gltf_model_from_memory(bytes, path, doc->model);
+  read_gltf_model_from_memory(bytes, path, model_of(*doc), &doc->impl().image_uris);
   return load(std::move(doc), limits);
 }
 
 Character load_character(const std::string& path, const LoadLimits& limits) {
+  return load(read_gltf_document(path), limits);
+}
+
+std::shared_ptr<GltfDocument> read_gltf_document(const std::string& path) {
   auto doc = std::make_shared<GltfDocument>();
   doc->path = path;
-  read_gltf_model(path, doc->model);
-  return load(std::move(doc), limits);
+  read_gltf_model(path, model_of(*doc), &doc->impl().image_uris);
+  return doc;
+}
+
+Character character_from_document(const GltfDocument& doc, const LoadLimits& limits) {
+  return character_from_model(model_of(doc), doc.path, limits);
 }
 
 }  // namespace volskin

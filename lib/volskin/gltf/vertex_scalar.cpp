@@ -3,7 +3,7 @@
 #include <tiny_gltf.h>
 
 #include "gltf/accessor.h"
-#include "gltf/document.h"
+#include "gltf/model.h"
 #include "volskin/errors.h"
 
 namespace volskin {
@@ -24,7 +24,7 @@ std::pair<std::string, int> split_channel(const std::string& spec) {
 std::vector<double> read_vertex_scalar(const Character& ch, const std::string& spec, double missing,
                                        std::vector<std::string>& warnings) {
   if (!ch.document) throw InputError(ch.source, "", "painted weights need the input file (load_character)");
-  const tinygltf::Model& model = ch.document->model;
+  const tinygltf::Model& model = model_of(*ch.document);
   const auto [name, channel] = split_channel(spec);
   std::vector<double> out(ch.vertex_count(), missing);
   size_t found = 0;

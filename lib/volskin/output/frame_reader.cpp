@@ -1,15 +1,14 @@
 #include "output/frame_reader.h"
 
-#include <tiny_gltf.h>
-
 #include <cmath>
 #include <cstring>
 #include <filesystem>
 
 #include "core/file_util.h"
 #include "core/strings.h"
-#include "gltf/accessor.h"
+#include "gltf/document.h"
 #include "gltf/reader.h"
+#include "gltf/static_mesh.h"
 #include "volskin/errors.h"
 #include "volskin/topology.h"
 
@@ -17,42 +16,12 @@ namespace fs = std::filesystem;
 
 namespace volskin {
 
-ObjMesh frame_from_model(const tinygltf::Model& model, const std::string& path, std::vector<double>* texcoord1) {
+ObjMesh frame_from_document(const GltfDocument& doc, std::vector<double>* texcoord1) {
+  StaticMesh s = read_static_mesh(doc, texcoord1 != nullptr);
   ObjMesh out;
-  for (size_t n = 0; n < model.nodes.size(); ++n) {
-    const int mesh = model.nodes[n].mesh;
-    if (mesh < 0 || size_t(mesh) >= model.meshes.size()) continue;
-    for (size_t p = 0; p < model.meshes[size_t(mesh)].primitives.size(); ++p) {
-      const auto& prim = model.meshes[size_t(mesh)].primitives[p];
-      const std::string field = "meshes[" + std::to_string(mesh) + "].primitives[" + std::to_string(p) + "]";
-      const auto it = prim.attributes.find("POSITION");
-      if (it == prim.attributes.end()) throw InputError(path, field + ".attributes", "has no POSITION");
-      const AccessorData pos = read_accessor(model, it->second, path, field + ".attributes.POSITION");
-      if (pos.components != 3) throw InputError(path, field + ".attributes.POSITION", "is not VEC3");
-      if (prim.mode != -1 && prim.mode != TINYGLTF_MODE_TRIANGLES)
-        throw InputError(path, field + ".mode", "not triangles (volskin writes TRIANGLES)");
-      const uint32_t base = uint32_t(out.positions.size() / 3);
-      out.positions.insert(out.positions.end(), pos.values.begin(), pos.values.end());
-      if (texcoord1) {
-        const auto uv = prim.attributes.find("TEXCOORD_1");
-        if (uv == prim.attributes.end()) throw InputError(path, field + ".attributes", "has no TEXCOORD_1");
-        const AccessorData t = read_accessor(model, uv->second, path, field + ".attributes.TEXCOORD_1");
-        if (t.components != 2 || t.count != pos.count)
-          throw InputError(path, field + ".attributes.TEXCOORD_1", "is not one VEC2 per vertex");
-        texcoord1->insert(texcoord1->end(), t.values.begin(), t.values.end());
-      }
-      if (prim.indices >= 0) {
-        const AccessorData ind = read_accessor(model, prim.indices, path, field + ".indices");
-        for (double i : ind.values) {
-          if (i >= double(pos.count)) throw InputError(path, field + ".indices", "index out of range");
-          out.triangles.push_back(base + uint32_t(i));
-        }
-      } else {
-        for (uint32_t i = 0; i < pos.count; ++i) out.triangles.push_back(base + i);
-      }
-      if (out.triangles.size() % 3) throw InputError(path, field, "not a triangle list");
-    }
-  }
+  out.positions = std::move(s.positions);
+  out.triangles = std::move(s.triangles);
+  if (texcoord1) texcoord1->insert(texcoord1->end(), s.texcoord1.begin(), s.texcoord1.end());
   return out;
 }
 
@@ -67,9 +36,7 @@ ObjMesh read_gltf_mesh(const std::string& path, std::vector<double>* texcoord1) 
       throw InputError(path, "", "the GLB header says " + std::to_string(length) + " bytes, the file holds " +
                                      std::to_string(size));
   }
-  tinygltf::Model model;
-  read_gltf_model(path, model);
-  return frame_from_model(model, path, texcoord1);
+  return frame_from_document(*read_gltf_document(path), texcoord1);
 }
 
 void require_regular_file(const std::string& path) {

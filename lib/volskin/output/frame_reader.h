@@ -6,27 +6,23 @@
 
 #include "output/obj_reader.h"
 
-namespace tinygltf {
-class Model;
-}
-
 namespace volskin {
 
-/// Reads one baked frame: .obj (read_obj) or .glb/.gltf (frame_from_model).
+class GltfDocument;
+
+/// Reads one baked frame: .obj (read_obj) or .glb/.gltf (frame_from_document).
 /// Refuses, with InputError naming the file: a path that is not a regular file
 /// (a folder, FIFO or device is never read), a frame with no vertex, and a
 /// volskin OBJ frame (first line "# volskin frame ...") that is cut short: one
 /// that does not end with a newline, has no faces or fewer `vn` than `v` lines.
 ObjMesh read_frame(const std::string& path);
 
-/// Every mesh primitive of the nodes of `model` (parsed from `path`), in node
-/// order, positions concatenated, as volskin's glb sequence writes them. With
+/// Every mesh primitive of the document's nodes (read_static_mesh). With
 /// `texcoord1`, also appends every primitive's TEXCOORD_1 (2 per vertex;
 /// InputError when one has none).
-ObjMesh frame_from_model(const tinygltf::Model& model, const std::string& path,
-                         std::vector<double>* texcoord1 = nullptr);
+ObjMesh frame_from_document(const GltfDocument& doc, std::vector<double>* texcoord1 = nullptr);
 
-/// The .glb/.gltf part of read_frame: frame_from_model of the file.
+/// The .glb/.gltf part of read_frame: frame_from_document of the file.
 ObjMesh read_gltf_mesh(const std::string& path, std::vector<double>* texcoord1 = nullptr);
 
 /// Throws InputError naming `path` unless it is a regular file (or a link to

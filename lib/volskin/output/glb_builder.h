@@ -1,7 +1,7 @@
 // The binary side of every .glb volskin writes: one BIN chunk of aligned
 // bufferViews (the input's images embedded through one path), and the GLB
-// container around a JSON text. The glb frame sequence writes its JSON with
-// nlohmann::json; the rig output has tinygltf serialise the input's model with
+// container around a JSON text. The glb frame sequence writes its own JSON;
+// the rig output has gltf/document_edit serialise the input's document with
 // its additions, over the same BIN layout.
 #pragma once
 

@@ -1,7 +1,6 @@
 #include "output/glb_sequence.h"
 
 #include <nlohmann/json.hpp>
-#include <tiny_gltf.h>
 
 #include <charconv>
 #include <cmath>
@@ -9,6 +8,7 @@
 #include <filesystem>
 #include <set>
 
+#include "gltf/codes.h"
 #include "gltf/document.h"
 #include "output/glb_builder.h"
 #include "output/gltf_appearance.h"
@@ -25,8 +25,7 @@ using json = nlohmann::json;
 constexpr size_t kSlotWidth = 24;
 const std::string kSlotToken = "volskin-bound-slot";
 
-constexpr int kArrayBuffer = 34962, kElementArrayBuffer = 34963;
-constexpr int kFloat = 5126, kUnsignedByte = 5121, kUnsignedShort = 5123, kUnsignedInt = 5125;
+using namespace gltf_code;
 
 void write_slot(char* at, float v) {
   char text[32];
@@ -83,18 +82,23 @@ void round_to_float32(const double* in, size_t count, double* out) {
 
 // Primitives with something to draw (glTF accessors need count >= 1), and the
 // materials they use.
-void GlbSequenceWriter::choose_primitives(const tinygltf::Model& input, const Character& ch) {
+struct GlbSequenceWriter::Json {
+  json accessors = json::array(), primitives = json::array();
+};
+
+void GlbSequenceWriter::choose_primitives(const GltfDocument& input, const Character& ch) {
   for (size_t r = 0; r < ch.primitives.size(); ++r) {
     const PrimitiveRange& p = ch.primitives[r];
     if (p.vertex_count == 0 || p.triangle_count == 0) continue;
     written_.push_back(r);
-    const int m = input.meshes.at(size_t(p.mesh)).primitives.at(size_t(p.primitive)).material;
-    if (m >= 0 && size_t(m) < input.materials.size()) used_materials_.insert(m);
+    const int m = input.primitive_material(p.mesh, p.primitive);
+    if (m >= 0) used_materials_.insert(m);
   }
 }
 
-json GlbSequenceWriter::lay_out_primitives(const tinygltf::Model& input, const Character& ch,
-                                           const std::vector<float>* texcoord1, GlbBuilder& b, json& accessors) {
+void GlbSequenceWriter::lay_out_primitives(const GltfDocument& input, const Character& ch,
+                                           const std::vector<float>* texcoord1, GlbBuilder& b, Json& out) {
+  json& accessors = out.accessors;
   // Frame data first; its offsets in the template are fixed from here on.
   // Vertex views are shared by the primitives' accessors, which the spec
   // allows only with an explicit byteStride.
@@ -111,7 +115,7 @@ json GlbSequenceWriter::lay_out_primitives(const tinygltf::Model& input, const C
   const int uv1_view = texcoord1 ? b.add_view(texcoord1->data(), size_t(n) * 8, kArrayBuffer, 8) : -1;
 
   const json slot3 = json::array({kSlotToken, kSlotToken, kSlotToken});
-  json primitives = json::array();
+  json& primitives = out.primitives;
   uint32_t uv_at = 0;
   for (size_t r : written_) {
     const PrimitiveRange& p = ch.primitives[r];
@@ -142,7 +146,7 @@ json GlbSequenceWriter::lay_out_primitives(const tinygltf::Model& input, const C
     json prim = {{"attributes", attributes}, {"indices", accessors.size()}};
     accessors.push_back({{"bufferView", view}, {"componentType", type}, {"count", size_t(p.triangle_count) * 3},
                          {"type", "SCALAR"}});
-    const int m = input.meshes[size_t(p.mesh)].primitives[size_t(p.primitive)].material;
+    const int m = input.primitive_material(p.mesh, p.primitive);
     if (used_materials_.count(m)) prim["material"] = m;  // renumbered by the caller
     primitives.push_back(std::move(prim));
     Bounds bounds;
@@ -150,11 +154,11 @@ json GlbSequenceWriter::lay_out_primitives(const tinygltf::Model& input, const C
     bounds.vertex_count = p.vertex_count;
     bounds_.push_back(bounds);
   }
-  return primitives;
 }
 
-json GlbSequenceWriter::document(const tinygltf::Model& input, const Character& ch, json accessors, json primitives,
-                                 Appearance look, const GlbBuilder& b) const {
+std::string GlbSequenceWriter::document(const GltfDocument& input, const Character& ch, Json& laid_out,
+                                        Appearance look, const GlbBuilder& b) const {
+  json accessors = std::move(laid_out.accessors), primitives = std::move(laid_out.primitives);
   for (auto& prim : primitives)
     if (prim.contains("material")) prim["material"] = look.material_index.at(prim["material"].get<int>());
   json doc;
@@ -162,7 +166,7 @@ json GlbSequenceWriter::document(const tinygltf::Model& input, const Character& 
   // holds no input text, so the first slot tokens in the dump are the bounds.
   doc["accessors"] = std::move(accessors);
   doc["asset"] = {{"version", "2.0"}, {"generator", "volskin"}};
-  if (!input.asset.copyright.empty()) doc["asset"]["copyright"] = input.asset.copyright;
+  if (!input.copyright().empty()) doc["asset"]["copyright"] = input.copyright();
   doc["bufferViews"] = views_json(b);
   doc["buffers"] = json::array({{{"byteLength", b.bin().size()}}});
   std::string name = std::filesystem::path(ch.source).stem().string();
@@ -182,11 +186,11 @@ json GlbSequenceWriter::document(const tinygltf::Model& input, const Character& 
     doc["extensionsUsed"] = json::array();
     for (const auto& e : extensions) {
       doc["extensionsUsed"].push_back(e);
-      for (const auto& r : input.extensionsRequired)
+      for (const auto& r : input.extensions_required())
         if (r == e) doc["extensionsRequired"].push_back(e);
     }
   }
-  return doc;
+  return doc.dump();
 }
 
 // Replaces the slot tokens by fixed-width fields, in order: per primitive the
@@ -221,16 +225,14 @@ GlbSequenceWriter::GlbSequenceWriter(const Character& ch, const std::vector<floa
   if (!ch.document) throw InternalError("GlbSequenceWriter: the character has no input document");
   if (texcoord1 && texcoord1->size() != size_t(vertex_count_) * 2)
     throw InternalError("GlbSequenceWriter: texcoord1 needs 2 floats per vertex");
-  const tinygltf::Model& input = ch.document->model;
+  const GltfDocument& input = *ch.document;
   choose_primitives(input, ch);
   GlbBuilder b;
-  json accessors = json::array();
-  json primitives = lay_out_primitives(input, ch, texcoord1, b, accessors);
-  Appearance look =
-      carry_appearance(input, used_materials_, ch.document->path, b, warnings_, embed_images ? nullptr : &image_files_);
+  Json laid_out;
+  lay_out_primitives(input, ch, texcoord1, b, laid_out);
+  Appearance look = carry_appearance(input, used_materials_, b, warnings_, embed_images ? nullptr : &image_files_);
   b.pad();
-  const std::string text =
-      place_slots(document(input, ch, std::move(accessors), std::move(primitives), std::move(look), b).dump());
+  const std::string text = place_slots(document(input, ch, laid_out, std::move(look), b));
   template_ = GlbBuilder::container(text, b.bin());
   const size_t bin_at = 28 + text.size();
   positions_at_ = bin_at + positions_in_bin_;

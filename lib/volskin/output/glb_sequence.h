@@ -15,8 +15,6 @@
 // round_to_float32(positions), not the doubles that were passed in.
 #pragma once
 
-#include <nlohmann/json.hpp>
-
 #include <cstddef>
 #include <cstdint>
 #include <set>
@@ -26,13 +24,10 @@
 #include "output/obj_materials.h"
 #include "volskin/character.h"
 
-namespace tinygltf {
-class Model;
-}
-
 namespace volskin {
 
 class GlbBuilder;
+class GltfDocument;
 struct Appearance;
 
 /// out[i] = double(float(in[i])): what a reader of a float32 file gets back.
@@ -81,11 +76,12 @@ private:
     uint32_t first_vertex = 0, vertex_count = 0;
     size_t max_slot[3] = {0, 0, 0}, min_slot[3] = {0, 0, 0};  // in template_: fixed-width number fields
   };
-  void choose_primitives(const tinygltf::Model& input, const Character& ch);
-  nlohmann::json lay_out_primitives(const tinygltf::Model& input, const Character& ch,
-                                    const std::vector<float>* texcoord1, GlbBuilder& b, nlohmann::json& accessors);
-  nlohmann::json document(const tinygltf::Model& input, const Character& ch, nlohmann::json accessors,
-                          nlohmann::json primitives, Appearance look, const GlbBuilder& b) const;
+  struct Json;  // the accessors and primitives as glTF JSON (glb_sequence.cpp)
+  void choose_primitives(const GltfDocument& input, const Character& ch);
+  void lay_out_primitives(const GltfDocument& input, const Character& ch, const std::vector<float>* texcoord1,
+                          GlbBuilder& b, Json& out);
+  std::string document(const GltfDocument& input, const Character& ch, Json& laid_out, Appearance look,
+                       const GlbBuilder& b) const;
   std::string place_slots(const std::string& dumped);
 
   uint32_t vertex_count_ = 0;

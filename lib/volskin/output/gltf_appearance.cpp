@@ -1,40 +1,15 @@
 #include "output/gltf_appearance.h"
 
-#include <tiny_gltf.h>
-
-#include <sstream>
-
 #include "core/strings.h"
+#include "gltf/document.h"
 #include "gltf/images.h"
+#include "gltf/json_view.h"
 #include "output/glb_builder.h"
 
 namespace volskin {
 namespace {
 
 using json = nlohmann::json;
-
-// tinygltf knows every material field and keeps extensions and extras, so it
-// serialises the appearance; image sources are filled in by the caller.
-json serialize_appearance(const tinygltf::Model& input) {
-  tinygltf::Model mini;
-  mini.asset.version = "2.0";
-  mini.materials = input.materials;
-  mini.textures = input.textures;
-  mini.samplers = input.samplers;
-  for (const auto& src : input.images) {
-    tinygltf::Image image;
-    image.name = src.name;
-    image.extras = src.extras;
-    image.extensions = src.extensions;
-    image.bufferView = 0;  // a bufferView keeps tinygltf from encoding pixels
-    image.mimeType = "image/png";
-    mini.images.push_back(std::move(image));
-  }
-  std::ostringstream out;
-  tinygltf::TinyGLTF writer;
-  writer.WriteGltfSceneToStream(&mini, out, false, false);
-  return json::parse(out.str());
-}
 
 // Calls f(info) for every textureInfo under `j`. By glTF convention those are
 // the members named "...Texture" (baseColorTexture, normalTexture and those of
@@ -92,12 +67,11 @@ struct Renumber {
 // textures is embedded once).
 class TextureImages {
 public:
-  TextureImages(const tinygltf::Model& input, const std::string& input_path, json& textures)
-      : input_(input), reader_(input, input_path), textures_(textures) {}
+  TextureImages(const GltfDocument& input, json& textures) : input_(input), reader_(input), textures_(textures) {}
 
   /// True when every image of texture `t` can be embedded; else `why` says why not.
   bool usable(int t, std::string& why) {
-    if (t < 0 || size_t(t) >= input_.textures.size() || !textures_.is_array()) {
+    if (t < 0 || size_t(t) >= input_.texture_count() || !textures_.is_array()) {
       why = "texture " + std::to_string(t) + " does not exist";
       return false;
     }
@@ -126,7 +100,7 @@ private:
     return true;
   }
 
-  const tinygltf::Model& input_;
+  const GltfDocument& input_;
   ImageReader reader_;
   json& textures_;
   std::map<int, ImageBytes> bytes_;
@@ -149,13 +123,12 @@ void collect_extensions(const json& j, std::set<std::string>& names) {
   }
 }
 
-Appearance carry_appearance(const tinygltf::Model& input, const std::set<int>& used_materials,
-                            const std::string& input_path, GlbBuilder& bin, std::vector<std::string>& warnings,
+Appearance carry_appearance(const GltfDocument& input, const std::set<int>& used_materials, GlbBuilder& bin, std::vector<std::string>& warnings,
                             std::vector<ObjFile>* image_files) {
   Appearance out;
   if (used_materials.empty()) return out;
-  json all = serialize_appearance(input);
-  TextureImages available(input, input_path, all["textures"]);
+  json all = appearance_json(input);
+  TextureImages available(input, all["textures"]);
 
   Renumber textures, samplers, images;
   for (int m : used_materials) {
@@ -184,7 +157,7 @@ Appearance carry_appearance(const tinygltf::Model& input, const std::set<int>& u
     json tj = all["textures"][size_t(t)];
     if (tj.contains("sampler") && tj["sampler"].is_number_integer()) {
       const int s = tj["sampler"].get<int>();
-      if (s >= 0 && size_t(s) < input.samplers.size()) tj["sampler"] = samplers(s);
+      if (s >= 0 && size_t(s) < input.sampler_count()) tj["sampler"] = samplers(s);
       else tj.erase("sampler");
     }
     for (json* ref : image_references(tj)) *ref = images(ref->get<int>());

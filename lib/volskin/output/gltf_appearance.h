@@ -12,13 +12,10 @@
 
 #include "output/obj_materials.h"
 
-namespace tinygltf {
-class Model;
-}
-
 namespace volskin {
 
 class GlbBuilder;
+class GltfDocument;
 
 struct Appearance {
   std::map<int, int> material_index;  // input material -> written material
@@ -26,17 +23,16 @@ struct Appearance {
                  samplers = nlohmann::json::array(), images = nlohmann::json::array();
 };
 
-/// The `used_materials` of `input` (loaded from `input_path`, which locates
-/// external images), as glTF JSON arrays, their images appended to `bin`. A
+/// The `used_materials` of `input` (whose path locates external images), as
+/// glTF JSON arrays (gltf/json_view.h's appearance_json, renumbered), their images appended to `bin`. A
 /// texture whose image cannot be read, or that uses TEXCOORD_1 and up (only
 /// TEXCOORD_0 is written), is left out of its material with a warning.
 /// With `image_files`, the images are not appended to `bin`: each is a file
 /// texture_<input image>.<png|jpg|webp|ktx2|bin> (added to `image_files`,
 /// once) that the image's relative uri names, for the caller to write beside
 /// the .glb.
-Appearance carry_appearance(const tinygltf::Model& input, const std::set<int>& used_materials,
-                            const std::string& input_path, GlbBuilder& bin, std::vector<std::string>& warnings,
-                            std::vector<ObjFile>* image_files = nullptr);
+Appearance carry_appearance(const GltfDocument& input, const std::set<int>& used_materials, GlbBuilder& bin,
+                            std::vector<std::string>& warnings, std::vector<ObjFile>* image_files = nullptr);
 
 /// Names of the extensions used anywhere under `j` (extras excluded).
 void collect_extensions(const nlohmann::json& j, std::set<std::string>& names);

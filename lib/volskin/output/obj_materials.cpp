@@ -1,7 +1,5 @@
 #include "output/obj_materials.h"
 
-#include <tiny_gltf.h>
-
 #include <filesystem>
 #include <map>
 #include <set>
@@ -37,7 +35,7 @@ std::string mtl_name(const std::string& name, int index, std::set<std::string>& 
 // The file of image `i` ("" when it cannot be read), added to `files` once.
 class TextureFiles {
 public:
-  TextureFiles(const GltfDocument& doc, std::vector<ObjFile>& files) : reader_(doc.model, doc.path), files_(files) {}
+  TextureFiles(const GltfDocument& doc, std::vector<ObjFile>& files) : reader_(doc), files_(files) {}
   std::string file(int i, std::string& problem) {
     if (const auto it = names_.find(i); it != names_.end()) return it->second;
     ImageBytes b;
@@ -58,10 +56,10 @@ private:
   std::map<int, std::string> names_;
 };
 
-void append_material(const tinygltf::Model& model, int m, const std::string& name, TextureFiles& textures,
+void append_material(const GltfDocument& doc, int m, const std::string& name, TextureFiles& textures,
                      std::string& mtl, std::vector<std::string>& warnings) {
-  const tinygltf::PbrMetallicRoughness& pbr = model.materials[size_t(m)].pbrMetallicRoughness;
-  const std::vector<double>& c = pbr.baseColorFactor;
+  const MaterialFacts material = doc.material(m);
+  const std::vector<double>& c = material.base_color;
   mtl += "newmtl " + name + "\nKd";
   for (size_t k = 0; k < 3; ++k) {
     mtl += ' ';
@@ -73,11 +71,9 @@ void append_material(const tinygltf::Model& model, int m, const std::string& nam
     append_double(mtl, c[3]);
     mtl += '\n';
   }
-  const int t = pbr.baseColorTexture.index;
-  if (t < 0) return;
+  if (!material.has_base_texture) return;
   std::string problem = "no such texture";
-  const int image = size_t(t) < model.textures.size() ? model.textures[size_t(t)].source : -1;
-  const std::string file = image >= 0 && size_t(image) < model.images.size() ? textures.file(image, problem) : "";
+  const std::string file = material.base_image >= 0 ? textures.file(material.base_image, problem) : "";
   if (file.empty())
     warnings.push_back("obj frames: materials[" + std::to_string(m) + "] '" + name + "' has no map_Kd: " + problem);
   else
@@ -90,16 +86,16 @@ ObjMaterials make_obj_materials(const Character& ch, std::vector<std::string>& w
   ObjMaterials out;
   out.usemtl.assign(ch.primitives.size(), "");
   if (!ch.document) return out;
-  const tinygltf::Model& model = ch.document->model;
+  const GltfDocument& doc = *ch.document;
   std::map<int, std::string> names;  // glTF material -> MTL name, in first-use order of the primitives
   std::vector<int> order;
   std::set<std::string> used;
   for (size_t p = 0; p < ch.primitives.size(); ++p) {
     const PrimitiveRange& r = ch.primitives[p];
-    const int m = model.meshes[size_t(r.mesh)].primitives[size_t(r.primitive)].material;
-    if (m < 0 || size_t(m) >= model.materials.size()) continue;
+    const int m = doc.primitive_material(r.mesh, r.primitive);
+    if (m < 0) continue;
     if (!names.count(m)) {
-      names[m] = mtl_name(model.materials[size_t(m)].name, m, used);
+      names[m] = mtl_name(doc.material(m).name, m, used);
       order.push_back(m);
     }
     out.usemtl[p] = names[m];
@@ -107,7 +103,7 @@ ObjMaterials make_obj_materials(const Character& ch, std::vector<std::string>& w
   if (order.empty()) return out;
   TextureFiles textures(*ch.document, out.files);
   std::string mtl = "# volskin: base colour of the glTF materials (OBJ has no PBR)\n";
-  for (int m : order) append_material(model, m, names[m], textures, mtl, warnings);
+  for (int m : order) append_material(doc, m, names[m], textures, mtl, warnings);
   out.mtllib = "materials.mtl";
   out.files.insert(out.files.begin(), ObjFile{out.mtllib, std::move(mtl)});
   return out;

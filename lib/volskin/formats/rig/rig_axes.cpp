@@ -1,29 +1,27 @@
 #include "formats/rig/rig_axes.h"
 
-#include <tiny_gltf.h>
-
 #include <cmath>
 #include <set>
 
+#include "gltf/document_edit.h"
 #include "volskin/errors.h"
 
 namespace volskin {
 
-void add_axes_root(tinygltf::Model& m, const OutputAxes& axes) {
+void add_axes_root(DocumentEdit& m, const OutputAxes& axes) {
   if (axes.identity()) return;
   std::set<int> parented;
-  for (tinygltf::Scene& scene : m.scenes) {
-    tinygltf::Node root;
+  for (size_t s = 0; s < m.scene_count(); ++s) {
+    NodeSpec root;
     root.name = "volskin_axes";
     if (axes.z_up) root.rotation = {std::sqrt(0.5), 0.0, 0.0, std::sqrt(0.5)};  // +90 degrees about X
     if (axes.scale != 1) root.scale = {axes.scale, axes.scale, axes.scale};
-    for (int n : scene.nodes)
+    root.children = m.scene_nodes(s);
+    for (int n : root.children)
       if (!parented.insert(n).second)
         throw OutputError("rig: --up/--scale: nodes[" + std::to_string(n) +
                           "] is a root of two scenes and cannot have two parents");
-    root.children = scene.nodes;
-    scene.nodes = {int(m.nodes.size())};
-    m.nodes.push_back(std::move(root));
+    m.set_scene_nodes(s, {m.add_node(root)});
   }
 }
 

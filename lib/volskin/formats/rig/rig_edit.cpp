@@ -2,27 +2,27 @@
 
 #include <algorithm>
 
+#include "gltf/codes.h"
+
 namespace volskin {
 namespace {
 
-void bounds(const float* v, size_t count, int width, tinygltf::Accessor& a) {
-  a.minValues.assign(size_t(width), 0.0);
-  a.maxValues.assign(size_t(width), 0.0);
+// The per-component bounds of `count` elements of `width` floats.
+void float_bounds(const float* v, size_t count, int width, AccessorSpec& a) {
+  a.min.assign(size_t(width), 0.0);
+  a.max.assign(size_t(width), 0.0);
   for (int c = 0; c < width; ++c) {
     float lo = v[c], hi = v[c];
     for (size_t i = 1; i < count; ++i) {
       lo = std::min(lo, v[i * size_t(width) + size_t(c)]);
       hi = std::max(hi, v[i * size_t(width) + size_t(c)]);
     }
-    a.minValues[size_t(c)] = lo;
-    a.maxValues[size_t(c)] = hi;
+    a.min[size_t(c)] = lo;
+    a.max[size_t(c)] = hi;
   }
 }
 
-int push_accessor(tinygltf::Model& m, tinygltf::Accessor&& a) {
-  m.accessors.push_back(std::move(a));
-  return int(m.accessors.size()) - 1;
-}
+using namespace gltf_code;
 
 }  // namespace
 
@@ -33,35 +33,24 @@ size_t RigPool::append(const void* p, size_t n) {
   return at;
 }
 
-RigEdit::RigEdit(const tinygltf::Model& input) : m(input) {
-  m.buffers.clear();
+RigEdit::RigEdit(const GltfDocument& input) : m(input) {
   // Dense targets share one vertex view, which needs an explicit stride.
-  dense.target = TINYGLTF_TARGET_ARRAY_BUFFER;
+  dense.target = kArrayBuffer;
   dense.stride = 12;
-  weights.target = TINYGLTF_TARGET_ARRAY_BUFFER;
+  weights.target = kArrayBuffer;
   weights.stride = 16;
 }
 
-int RigEdit::push_view(const GlbBuilder::View& v) {
-  tinygltf::BufferView view;
-  view.buffer = 0;
-  view.byteOffset = v.offset;
-  view.byteLength = v.length;
-  view.target = v.target;
-  view.byteStride = size_t(v.stride);
-  m.bufferViews.push_back(view);
-  return int(m.bufferViews.size()) - 1;
-}
+int RigEdit::push_view(const GlbBuilder::View& v) { return m.add_buffer_view(v.offset, v.length, v.target, v.stride); }
 
 int RigEdit::floats(RigPool& pool, const float* v, size_t count, int width, bool with_bounds) {
-  tinygltf::Accessor a;
-  a.componentType = TINYGLTF_COMPONENT_TYPE_FLOAT;
-  a.type = width == 1 ? TINYGLTF_TYPE_SCALAR : width == 3 ? TINYGLTF_TYPE_VEC3 : TINYGLTF_TYPE_VEC4;
+  AccessorSpec a;
+  a.width = width;
   a.count = count;
-  a.byteOffset = pool.append(v, count * size_t(width) * 4);
-  if (with_bounds) bounds(v, count, width, a);
-  const int index = push_accessor(m, std::move(a));
-  pool.users.push_back({index, RigPool::View});
+  a.byte_offset = pool.append(v, count * size_t(width) * 4);
+  if (with_bounds) float_bounds(v, count, width, a);
+  const int index = m.add_accessor(a);
+  pool.users.push_back({index, DocumentEdit::ViewRole::View});
   return index;
 }
 
@@ -74,35 +63,33 @@ int RigEdit::sparse_vec3(uint32_t count, const std::vector<uint32_t>& local, con
   const size_t n = empty ? 1 : local.size();
   const uint32_t* idx = empty ? zero_index : local.data();
   const float* val = empty ? zero_value : values.data();
-  tinygltf::Accessor a;
-  a.componentType = TINYGLTF_COMPONENT_TYPE_FLOAT;
-  a.type = TINYGLTF_TYPE_VEC3;
+  AccessorSpec a;
+  a.width = 3;
   a.count = count;
-  bounds(val, n, 3, a);
+  float_bounds(val, n, 3, a);
   if (n < count)  // the elements not listed are zero
     for (int c = 0; c < 3; ++c) {
-      a.minValues[size_t(c)] = std::min(a.minValues[size_t(c)], 0.0);
-      a.maxValues[size_t(c)] = std::max(a.maxValues[size_t(c)], 0.0);
+      a.min[size_t(c)] = std::min(a.min[size_t(c)], 0.0);
+      a.max[size_t(c)] = std::max(a.max[size_t(c)], 0.0);
     }
-  a.sparse.isSparse = true;
-  a.sparse.count = int(n);
+  a.sparse_count = n;
   // Sparse indices have no restart value: a byte indexes up to 256 elements.
   if (count <= 256) {
     std::vector<uint8_t> i8(idx, idx + n);
-    a.sparse.indices.componentType = TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE;
-    a.sparse.indices.byteOffset = int(sparse_indices.append(i8.data(), n));
+    a.sparse_index_type = kUnsignedByte;
+    a.sparse_indices_offset = sparse_indices.append(i8.data(), n);
   } else if (count <= 65536) {
     std::vector<uint16_t> i16(idx, idx + n);
-    a.sparse.indices.componentType = TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT;
-    a.sparse.indices.byteOffset = int(sparse_indices.append(i16.data(), n * 2));
+    a.sparse_index_type = kUnsignedShort;
+    a.sparse_indices_offset = sparse_indices.append(i16.data(), n * 2);
   } else {
-    a.sparse.indices.componentType = TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT;
-    a.sparse.indices.byteOffset = int(sparse_indices.append(idx, n * 4));
+    a.sparse_index_type = kUnsignedInt;
+    a.sparse_indices_offset = sparse_indices.append(idx, n * 4);
   }
-  a.sparse.values.byteOffset = int(sparse_values.append(val, n * 12));
-  const int index = push_accessor(m, std::move(a));
-  sparse_indices.users.push_back({index, RigPool::SparseIndices});
-  sparse_values.users.push_back({index, RigPool::SparseValues});
+  a.sparse_values_offset = sparse_values.append(val, n * 12);
+  const int index = m.add_accessor(a);
+  sparse_indices.users.push_back({index, DocumentEdit::ViewRole::SparseIndices});
+  sparse_values.users.push_back({index, DocumentEdit::ViewRole::SparseValues});
   return index;
 }
 
@@ -111,46 +98,38 @@ void RigEdit::lay_out_pools() {
     if (pool->bytes.empty()) continue;
     bin.add_view(pool->bytes.data(), pool->bytes.size(), pool->target, pool->stride);
     const int v = push_view(bin.views().back());
-    for (const auto& [index, role] : pool->users) {
-      tinygltf::Accessor& a = m.accessors[size_t(index)];
-      if (role == RigPool::View) a.bufferView = v;
-      else if (role == RigPool::SparseIndices) a.sparse.indices.bufferView = v;
-      else a.sparse.values.bufferView = v;
-    }
+    for (const auto& [index, role] : pool->users) m.set_view(index, role, v);
   }
 }
 
-void merge_buffers_and_images(const tinygltf::Model& input, const std::vector<EmbeddedImage>& images, RigEdit& e) {
+void merge_buffers_and_images(const GltfDocument& input, const std::vector<EmbeddedImage>& images, RigEdit& e) {
   std::vector<size_t> base;
-  for (const auto& b : input.buffers) base.push_back(e.bin.append(b.data.data(), b.data.size(), 8));
-  for (auto& view : e.m.bufferViews)
-    if (view.buffer >= 0 && size_t(view.buffer) < base.size()) {
-      view.byteOffset += base[size_t(view.buffer)];
-      view.buffer = 0;
-    }
-  for (size_t i = 0; i < e.m.images.size(); ++i) {
-    tinygltf::Image& image = e.m.images[i];
-    if (image.bufferView >= 0) continue;
+  for (size_t b = 0; b < input.buffer_count(); ++b) {
+    const std::vector<unsigned char>& data = input.buffer_data(b);
+    base.push_back(e.bin.append(data.data(), data.size(), 8));
+  }
+  e.m.rebase_buffer_views(base);
+  for (size_t i = 0; i < input.image_count(); ++i) {
+    if (input.image_in_buffer_view(i)) continue;
     const EmbeddedImage& img = images[i];
     if (!img.ok) {
-      image.uri = img.uri;
+      e.m.set_image_uri(i, img.uri);
       continue;
     }
     e.bin.add_view(img.bytes.data(), img.bytes.size());
-    image.bufferView = e.push_view(e.bin.views().back());
-    image.uri.clear();
-    image.mimeType = img.mime_type;
+    e.m.embed_image(i, e.push_view(e.bin.views().back()), img.mime_type);
   }
 }
 
-void assign_meshes(const tinygltf::Model& input, const Character& ch, RigEdit& e) {
-  std::vector<int> users(e.m.meshes.size(), 0), instance_users(e.m.meshes.size(), 0);
-  for (const auto& node : e.m.nodes)
-    if (node.mesh >= 0 && size_t(node.mesh) < users.size()) ++users[size_t(node.mesh)];
+void assign_meshes(const Character& ch, RigEdit& e) {
+  const size_t meshes = e.m.mesh_count();
+  std::vector<int> users(meshes, 0), instance_users(meshes, 0);
+  for (size_t n = 0; n < e.m.node_count(); ++n)
+    if (const int mesh = e.m.node_mesh(n); mesh >= 0 && size_t(mesh) < users.size()) ++users[size_t(mesh)];
   for (const Instance& inst : ch.instances) ++instance_users[size_t(inst.mesh)];
-  std::vector<char> claimed(e.m.meshes.size(), 0);
+  std::vector<char> claimed(meshes, 0);
   e.mesh_of.resize(ch.instances.size());
-  e.node_instance.assign(e.m.nodes.size(), -1);
+  e.node_instance.assign(e.m.node_count(), -1);
   for (size_t i = 0; i < ch.instances.size(); ++i) {
     const Instance& inst = ch.instances[i];
     const size_t mesh = size_t(inst.mesh);
@@ -159,9 +138,8 @@ void assign_meshes(const tinygltf::Model& input, const Character& ch, RigEdit& e
       claimed[mesh] = 1;
       e.mesh_of[i] = int(mesh);
     } else {
-      e.m.meshes.push_back(input.meshes[mesh]);
-      e.mesh_of[i] = int(e.m.meshes.size()) - 1;
-      e.m.nodes[size_t(inst.node)].mesh = e.mesh_of[i];
+      e.mesh_of[i] = e.m.copy_input_mesh(mesh);
+      e.m.set_node_mesh(size_t(inst.node), e.mesh_of[i]);
     }
   }
 }

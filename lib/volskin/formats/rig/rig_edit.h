@@ -2,16 +2,15 @@
 // them in order): merge the buffers and embed the images, give each skinned
 // node its own mesh, append the morph targets, then the weights channels
 // (rig_weights.cpp). New bytes are laid out with the shared GlbBuilder; the
-// model is serialised by tinygltf.
+// document is edited and serialised through the glTF seam (gltf/document_edit.h).
 #pragma once
-
-#include <tiny_gltf.h>
 
 #include <cmath>
 #include <string>
 #include <utility>
 #include <vector>
 
+#include "gltf/document_edit.h"
 #include "output/glb_builder.h"
 #include "formats/rig/rig_targets.h"
 #include "volskin/character.h"
@@ -21,22 +20,21 @@ namespace volskin {
 /// Bytes for one new bufferView. Accessors are created before the views
 /// exist, so each remembers where its view index goes.
 struct RigPool {
-  enum Role { View, SparseIndices, SparseValues };
   std::vector<unsigned char> bytes;
   int target = 0, stride = 0;
-  std::vector<std::pair<int, Role>> users;  // accessor index, which of its bufferView fields
+  std::vector<std::pair<int, DocumentEdit::ViewRole>> users;  // accessor index, which of its bufferView fields
 
   size_t append(const void* p, size_t n);
 };
 
 struct RigEdit {
-  tinygltf::Model m;
+  DocumentEdit m;  // the input document with the rig's additions
   GlbBuilder bin;
   RigPool sparse_indices, sparse_values, dense, animation, weights;
   std::vector<int> mesh_of;        // per Character instance: its mesh in m
   std::vector<int> node_instance;  // per node: Character instance, or -1
 
-  explicit RigEdit(const tinygltf::Model& input);
+  explicit RigEdit(const GltfDocument& input);
 
   /// A new bufferView in m over the bytes of `view`; returns its index.
   int push_view(const GlbBuilder::View& view);
@@ -57,13 +55,12 @@ struct EmbeddedImage {
 
 /// The input's buffers back to back in the BIN chunk, its views rebased, then
 /// every image not in a bufferView embedded (or left with its uri).
-void merge_buffers_and_images(const tinygltf::Model& input, const std::vector<EmbeddedImage>& images, RigEdit& e);
+void merge_buffers_and_images(const GltfDocument& input, const std::vector<EmbeddedImage>& images, RigEdit& e);
 /// Each skinned node gets a mesh of its own unless it is the mesh's only user.
-void assign_meshes(const tinygltf::Model& input, const Character& ch, RigEdit& e);
+void assign_meshes(const Character& ch, RigEdit& e);
 /// WEIGHTS_n of the skinned primitives written again, normalised, where the
 /// glTF-Validator would find a vertex's not normalised (rig_skin_weights.cpp).
-void normalise_skin_weights(const tinygltf::Model& input, const std::string& input_path, const Character& ch,
-                            RigEdit& e);
+void normalise_skin_weights(const Character& ch, RigEdit& e);
 /// The key times of the new targets' weights: target k is 1 at times[k]
 /// (float32 frame times). fade_in / fade_out (NaN: none) are the grid times
 /// just outside a frame selection: there the new weights are 0, so that the
@@ -87,8 +84,7 @@ struct RigClipKeys {
 /// weights channels widened with zeros. Nothing at all when no node has a
 /// target. A single clip without animation and with several frames gets a
 /// new animation "volskin".
-void add_weights_channels(const tinygltf::Model& input, const std::string& input_path, const Character& ch,
-                          std::vector<RigClipKeys> clips, const std::vector<InstanceTargets>& targets,
-                          bool widen_others, RigEdit& e);
+void add_weights_channels(const Character& ch, std::vector<RigClipKeys> clips,
+                          const std::vector<InstanceTargets>& targets, bool widen_others, RigEdit& e);
 
 }  // namespace volskin

@@ -1,86 +1,98 @@
 #include "formats/rig/rig_marker.h"
 
-#include <tiny_gltf.h>
-
 #include <cmath>
 
+#include "gltf/document.h"
+#include "gltf/json_view.h"
 #include "volskin/errors.h"
 
 namespace volskin {
 namespace {
 
-tinygltf::Value::Object clip_object(int clip, size_t first_frame, const std::vector<double>& t) {
-  tinygltf::Value::Array times;
-  for (double x : t) times.push_back(tinygltf::Value(x));
-  tinygltf::Value::Object m;
-  m["clip"] = tinygltf::Value(clip);
-  m["first_frame"] = tinygltf::Value(int(first_frame));
-  m["times"] = tinygltf::Value(std::move(times));
+using json = nlohmann::json;
+
+json clip_object(int clip, size_t first_frame, const std::vector<double>& t) {
+  json times = json::array();
+  for (double x : t) times.push_back(x);
+  json m = json::object();
+  m["clip"] = clip;
+  m["first_frame"] = int(first_frame);
+  m["times"] = std::move(times);
   return m;
+}
+
+// m[key] when `m` is an object that has it, else null.
+const json& marker_member(const json& m, const char* key) {
+  static const json none;
+  if (!m.is_object()) return none;
+  const auto it = m.find(key);
+  return it == m.end() ? none : *it;
 }
 
 // {clip, first_frame, times[, folder]} of `m` into `c`, checked; `fail` throws.
 template <class Fail>
-void read_clip(const tinygltf::Value& m, const tinygltf::Model& model, RigMarkerClip& c, const Fail& fail) {
-  if (!m.IsObject() || !m.Get("clip").IsInt() || !m.Get("first_frame").IsInt() || !m.Get("times").IsArray())
+void read_clip(const json& m, size_t animations, RigMarkerClip& c, const Fail& fail) {
+  if (!m.is_object() || !marker_member(m, "clip").is_number_integer() || !marker_member(m, "first_frame").is_number_integer() ||
+      !marker_member(m, "times").is_array())
     fail("expected {clip, first_frame, times}");
-  c.clip = m.Get("clip").GetNumberAsInt();
-  if (c.clip < -1 || c.clip >= int(model.animations.size()))
-    fail("clip " + std::to_string(c.clip) + " does not exist (" + std::to_string(model.animations.size()) +
-         " animations)");
-  const int first = m.Get("first_frame").GetNumberAsInt();
+  c.clip = m["clip"].get<int>();
+  if (c.clip < -1 || c.clip >= int(animations))
+    fail("clip " + std::to_string(c.clip) + " does not exist (" + std::to_string(animations) + " animations)");
+  const int first = m["first_frame"].get<int>();
   if (first < 0) fail("first_frame is negative");
   c.first_frame = size_t(first);
-  const tinygltf::Value& times = m.Get("times");
+  const json& times = m["times"];
   c.times.clear();
-  for (size_t i = 0; i < times.ArrayLen(); ++i) {
-    const tinygltf::Value& t = times.Get(int(i));
-    if (!t.IsNumber() || !std::isfinite(t.GetNumberAsDouble()) || (i && !(t.GetNumberAsDouble() > c.times.back())))
+  for (size_t i = 0; i < times.size(); ++i) {
+    const json& t = times[i];
+    if (!t.is_number() || !std::isfinite(t.get<double>()) || (i && !(t.get<double>() > c.times.back())))
       fail("times[" + std::to_string(i) + "] is not a finite time after the one before");
-    c.times.push_back(t.GetNumberAsDouble());
+    c.times.push_back(t.get<double>());
   }
   if (c.times.empty()) fail("times is empty");
-  if (m.Has("folder") && m.Get("folder").IsString()) c.folder = m.Get("folder").Get<std::string>();
+  if (marker_member(m, "folder").is_string()) c.folder = m["folder"].get<std::string>();
 }
 
 }  // namespace
 
-bool write_rig_marker(tinygltf::Model& model, const RigMarker& marker) {
-  tinygltf::Value& extras = model.asset.extras;
-  if (extras.Type() == tinygltf::NULL_TYPE) extras = tinygltf::Value(tinygltf::Value::Object{});
-  if (!extras.IsObject()) return false;
-  tinygltf::Value::Object m = clip_object(marker.clip, marker.first_frame, marker.times);
+bool write_rig_marker(DocumentEdit& edit, const RigMarker& marker) {
+  json extras = asset_extras(edit);
+  if (extras.is_null()) extras = json::object();
+  if (!extras.is_object()) return false;
+  json m = clip_object(marker.clip, marker.first_frame, marker.times);
   if (!marker.clips.empty()) {
-    tinygltf::Value::Array clips;
+    json clips = json::array();
     for (const RigMarkerClip& c : marker.clips) {
-      tinygltf::Value::Object o = clip_object(c.clip, c.first_frame, c.times);
-      o["folder"] = tinygltf::Value(c.folder);
-      clips.push_back(tinygltf::Value(std::move(o)));
+      json o = clip_object(c.clip, c.first_frame, c.times);
+      o["folder"] = c.folder;
+      clips.push_back(std::move(o));
     }
-    m["clips"] = tinygltf::Value(std::move(clips));
+    m["clips"] = std::move(clips);
   }
-  extras.Get<tinygltf::Value::Object>()["volskin"] = tinygltf::Value(std::move(m));
+  extras["volskin"] = std::move(m);
+  set_asset_extras(edit, extras);
   return true;
 }
 
-bool read_rig_marker(const tinygltf::Model& model, const std::string& path, RigMarker& marker) {
-  const tinygltf::Value& extras = model.asset.extras;
-  if (!extras.IsObject() || !extras.Has("volskin")) return false;
-  const tinygltf::Value& m = extras.Get("volskin");
+bool read_rig_marker(const GltfDocument& doc, RigMarker& marker) {
+  const json extras = asset_extras(doc);
+  if (!extras.is_object() || !extras.contains("volskin")) return false;
+  const json& m = extras["volskin"];
   const std::string field = "asset.extras.volskin";
-  auto fail = [&](const std::string& what) { throw InputError(path, field, what); };
+  auto fail = [&](const std::string& what) { throw InputError(doc.path, field, what); };
+  const size_t animations = doc.animation_count();
   RigMarkerClip first;
-  read_clip(m, model, first, fail);
+  read_clip(m, animations, first, fail);
   marker.clip = first.clip;
   marker.first_frame = first.first_frame;
   marker.times = std::move(first.times);
   marker.clips.clear();
-  if (!m.Has("clips")) return true;
-  const tinygltf::Value& clips = m.Get("clips");
-  if (!clips.IsArray()) fail("clips is not an array");
-  marker.clips.resize(clips.ArrayLen());
+  if (!m.is_object() || !m.contains("clips")) return true;
+  const json& clips = m["clips"];
+  if (!clips.is_array()) fail("clips is not an array");
+  marker.clips.resize(clips.size());
   for (size_t i = 0; i < marker.clips.size(); ++i)
-    read_clip(clips.Get(int(i)), model, marker.clips[i],
+    read_clip(clips[i], animations, marker.clips[i],
               [&](const std::string& what) { fail("clips[" + std::to_string(i) + "]: " + what); });
   return true;
 }

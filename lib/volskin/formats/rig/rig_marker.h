@@ -16,11 +16,10 @@
 #include <string>
 #include <vector>
 
-namespace tinygltf {
-class Model;
-}
-
 namespace volskin {
+
+class DocumentEdit;
+class GltfDocument;
 
 struct RigMarkerClip {
   int clip = -1;
@@ -36,12 +35,13 @@ struct RigMarker {
   std::vector<RigMarkerClip> clips;  // every corrected clip when there are several, else empty
 };
 
-/// Stores `marker` in model.asset.extras.volskin. Leaves the model as it is
-/// when asset.extras holds something other than an object (returns false).
-bool write_rig_marker(tinygltf::Model& model, const RigMarker& marker);
+/// Stores `marker` in the edit's asset.extras.volskin. Leaves the document as
+/// it is when asset.extras holds something other than an object (returns false).
+bool write_rig_marker(DocumentEdit& edit, const RigMarker& marker);
 
 /// Reads the marker back; false when there is none. Throws InputError (naming
-/// `path` and asset.extras.volskin) when there is one that does not make sense.
-bool read_rig_marker(const tinygltf::Model& model, const std::string& path, RigMarker& marker);
+/// the document's path and asset.extras.volskin) when there is one that does
+/// not make sense.
+bool read_rig_marker(const GltfDocument& doc, RigMarker& marker);
 
 }  // namespace volskin

@@ -1,7 +1,6 @@
 #include "formats/rig/rig_replay.h"
 
-#include <tiny_gltf.h>
-
+#include "gltf/document.h"
 #include "gltf/reader.h"
 #include "formats/rig/rig_marker.h"
 #include "rig/skinning.h"
@@ -10,11 +9,12 @@
 
 namespace volskin {
 
-RigReplay::RigReplay(const tinygltf::Model& model, const std::string& path,
-                     const std::map<size_t, double>* report_times, const std::string& clip_folder)
-    : ch_(character_from_model(model, path)) {
+RigReplay::RigReplay(const GltfDocument& doc, const std::map<size_t, double>* report_times,
+                     const std::string& clip_folder)
+    : ch_(character_from_document(doc)) {
+  const std::string& path = doc.path;
   RigMarker marker;
-  if (read_rig_marker(model, path, marker)) {
+  if (read_rig_marker(doc, marker)) {
     RigMarkerClip chosen{marker.clip, marker.first_frame, marker.times, ""};
     for (const RigMarkerClip& c : marker.clips)
       if (!clip_folder.empty() && c.folder == clip_folder) chosen = c;

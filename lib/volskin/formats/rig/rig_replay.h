@@ -10,23 +10,20 @@
 #include "output/obj_reader.h"
 #include "volskin/character.h"
 
-namespace tinygltf {
-class Model;
-}
-
 namespace volskin {
+
+class GltfDocument;
 
 class RigReplay {
 public:
-  /// `model` was parsed from `path` and has a skin. The frames come from the
+  /// `doc` has a skin (its path names it in messages). The frames come from the
   /// rig's marker (asset.extras.volskin, rig_marker.h); without one, from
   /// `report_times` (frame -> time, e.g. a volume.csv beside it) on its first
   /// animation; without those, the first animation at 30 fps (frame_times), or
   /// the rest pose as frame 0 when it has none. Throws InputError.
   /// A rig of several corrected clips replays the one recorded with folder
   /// `clip_folder` (its bake's subfolder), the first without one.
-  RigReplay(const tinygltf::Model& model, const std::string& path, const std::map<size_t, double>* report_times,
-            const std::string& clip_folder = "");
+  RigReplay(const GltfDocument& doc, const std::map<size_t, double>* report_times, const std::string& clip_folder = "");
 
   /// Frame index -> time, seconds.
   const std::map<size_t, double>& frames() const { return times_; }

@@ -40,8 +40,7 @@ public:
   // vertex and frame dense, 16 sparse (an index beside each delta).
   uint64_t estimated_bytes(size_t frames) const override {
     uint64_t input = 0;
-    if (source_document_)
-      for (const auto& b : source_document_->model.buffers) input += b.data.size();
+    if (source_document_) input = source_document_->buffer_bytes();
     return input + uint64_t(frames) * vertices_ * (storage_ == MorphStorage::Sparse ? 16 : 12);
   }
   void finish() override { write_file_atomic(path_, writer_.finish(storage_)); }

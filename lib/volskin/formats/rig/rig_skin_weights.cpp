@@ -44,13 +44,10 @@ void normalise(const double* in, size_t n, float* out) {
 
 // New WEIGHTS_n accessors for `prim` when one of its vertices needs them,
 // else an empty list.
-std::vector<int> normalised_sets(const tinygltf::Model& input, const std::string& input_path,
-                                 const tinygltf::Primitive& prim, const std::string& pf, RigEdit& e) {
+std::vector<int> normalised_sets(const std::vector<int>& weight_sets, const std::string& pf, RigEdit& e) {
   std::vector<AccessorData> sets;
-  for (int s = 0; prim.attributes.count("WEIGHTS_" + std::to_string(s)); ++s) {
-    const std::string name = "WEIGHTS_" + std::to_string(s);
-    sets.push_back(read_accessor(input, prim.attributes.at(name), input_path, pf + ".attributes." + name));
-  }
+  for (size_t s = 0; s < weight_sets.size(); ++s)
+    sets.push_back(read_accessor(e.m.input(), weight_sets[s], pf + ".attributes.WEIGHTS_" + std::to_string(s)));
   if (sets.empty()) return {};
   const size_t n = sets[0].count, width = 4 * sets.size();
   std::vector<double> in(width);
@@ -76,20 +73,20 @@ std::vector<int> normalised_sets(const tinygltf::Model& input, const std::string
 
 }  // namespace
 
-void normalise_skin_weights(const tinygltf::Model& input, const std::string& input_path, const Character& ch,
-                            RigEdit& e) {
+void normalise_skin_weights(const Character& ch, RigEdit& e) {
   std::map<std::vector<int>, std::vector<int>> done;  // input WEIGHTS_n accessors -> the normalised ones
   for (const PrimitiveRange& r : ch.primitives) {
-    tinygltf::Primitive& prim = e.m.meshes[size_t(e.mesh_of[size_t(r.instance)])].primitives[size_t(r.primitive)];
+    const int mesh = e.mesh_of[size_t(r.instance)];
     std::vector<int> key;
-    for (int s = 0; prim.attributes.count("WEIGHTS_" + std::to_string(s)); ++s)
-      key.push_back(prim.attributes.at("WEIGHTS_" + std::to_string(s)));
+    for (int s = 0, a; (a = e.m.attribute(mesh, r.primitive, "WEIGHTS_" + std::to_string(s))) >= 0; ++s)
+      key.push_back(a);
     auto it = done.find(key);
     if (it == done.end()) {
       const std::string pf = field_index("meshes", size_t(r.mesh)) + "." + field_index("primitives", size_t(r.primitive));
-      it = done.emplace(key, normalised_sets(input, input_path, prim, pf, e)).first;
+      it = done.emplace(key, normalised_sets(key, pf, e)).first;
     }
-    for (size_t s = 0; s < it->second.size(); ++s) prim.attributes["WEIGHTS_" + std::to_string(s)] = it->second[s];
+    for (size_t s = 0; s < it->second.size(); ++s)
+      e.m.set_attribute(mesh, r.primitive, "WEIGHTS_" + std::to_string(s), it->second[s]);
   }
 }
 

@@ -1,13 +1,11 @@
 #include "formats/rig/rig_writer.h"
 
-#include <tiny_gltf.h>
-
 #include <algorithm>
-#include <sstream>
 #include <stdexcept>
 
 #include "core/strings.h"
 #include "gltf/document.h"
+#include "gltf/json_view.h"
 #include "gltf/images.h"
 #include "formats/rig/rig_axes.h"
 #include "formats/rig/rig_marker.h"
@@ -23,28 +21,23 @@ const GltfDocument& document_of(const Character& ch) {
 
 std::string field(const char* array, size_t i) { return field_index(array, i); }
 
-void append_target_names(tinygltf::Mesh& mesh, int old_count, size_t new_count) {
-  tinygltf::Value& extras = mesh.extras;
-  if (extras.Type() == tinygltf::NULL_TYPE) {
+// "volskin_<k>" for the new targets in mesh.extras.targetNames, where the
+// names stay consistent (all targets named, or none yet and no extras).
+void append_target_names(DocumentEdit& m, int mesh, int old_count, size_t new_count) {
+  nlohmann::json extras = mesh_extras(m, mesh);
+  if (extras.is_null()) {
     if (old_count) return;  // names for some targets but not others would mislead
-    extras = tinygltf::Value(tinygltf::Value::Object{});
+    extras = nlohmann::json::object();
   }
-  if (!extras.IsObject()) return;
-  auto& object = extras.Get<tinygltf::Value::Object>();
-  auto it = object.find("targetNames");
-  if (it == object.end()) {
+  if (!extras.is_object()) return;
+  auto it = extras.find("targetNames");
+  if (it == extras.end()) {
     if (old_count) return;
-    it = object.emplace("targetNames", tinygltf::Value(tinygltf::Value::Array{})).first;
+    it = extras.emplace("targetNames", nlohmann::json::array()).first;
   }
-  if (!it->second.IsArray() || it->second.ArrayLen() != size_t(old_count)) return;
-  auto& names = it->second.Get<tinygltf::Value::Array>();
-  for (size_t k = 0; k < new_count; ++k) names.push_back(tinygltf::Value("volskin_" + std::to_string(k)));
-}
-
-// Leaves images that could not be embedded with their uri instead of
-// encoding pixels (there are none: volskin never decodes images).
-bool keep_uri(const std::string*, const std::string*, const tinygltf::Image*, bool, std::string*, void*) {
-  return false;
+  if (!it->is_array() || it->size() != size_t(old_count)) return;
+  for (size_t k = 0; k < new_count; ++k) it->push_back("volskin_" + std::to_string(k));
+  set_mesh_extras(m, mesh, extras);
 }
 
 }  // namespace
@@ -58,17 +51,17 @@ RigWriter::RigWriter(const Character& ch, std::vector<RigClipFrames> clips) : Ri
 }
 
 RigWriter::RigWriter(const Character& ch)
-    : input_(document_of(ch).model), ch_(ch), input_path_(document_of(ch).path) {
+    : input_(document_of(ch)), ch_(ch), input_path_(document_of(ch).path) {
   for (const Instance& inst : ch_.instances)
-    if (inst.node < 0 || size_t(inst.node) >= input_.nodes.size() || input_.nodes[size_t(inst.node)].mesh != inst.mesh ||
-        inst.mesh < 0 || size_t(inst.mesh) >= input_.meshes.size())
+    if (inst.node < 0 || size_t(inst.node) >= input_.node_count() || input_.node_mesh(size_t(inst.node)) != inst.mesh ||
+        inst.mesh < 0 || size_t(inst.mesh) >= input_.mesh_count())
       throw InternalError("RigWriter: the Character was not built from this model");
   read_images();
 }
 
 size_t RigWriter::add_clip(RigClipFrames clip) {
   if (clip.times.empty()) throw InternalError("RigWriter: no frame times");
-  if (clip.clip < -1 || clip.clip >= int(input_.animations.size()) ||
+  if (clip.clip < -1 || clip.clip >= int(input_.animation_count()) ||
       (clip.clip < 0 && !clips_.empty()) || (!clips_.empty() && clips_[0].clip < 0))
     throw InternalError("RigWriter: animation " + std::to_string(clip.clip) + " does not exist or is not the only one");
   for (const RigClipFrames& d : clips_)
@@ -93,10 +86,10 @@ size_t RigWriter::add_clip(RigClipFrames clip) {
 }
 
 void RigWriter::read_images() {
-  ImageReader reader(input_, input_path_);
-  images_.resize(input_.images.size());
-  for (size_t i = 0; i < input_.images.size(); ++i) {
-    if (input_.images[i].bufferView >= 0) continue;
+  ImageReader reader(input_);
+  images_.resize(input_.image_count());
+  for (size_t i = 0; i < input_.image_count(); ++i) {
+    if (input_.image_in_buffer_view(i)) continue;
     EmbeddedImage& e = images_[i];
     ImageBytes bytes;
     std::string problem;
@@ -143,7 +136,7 @@ void RigWriter::add_morph_targets(MorphStorage storage, const std::vector<Instan
   std::vector<uint32_t> local;
   std::vector<float> values, dense;
   for (const PrimitiveRange& r : ch_.primitives) {
-    tinygltf::Primitive& prim = e.m.meshes[size_t(e.mesh_of[size_t(r.instance)])].primitives[size_t(r.primitive)];
+    const int mesh = e.mesh_of[size_t(r.instance)];
     for (size_t frame : targets[size_t(r.instance)].frame) {
       const RigFrameDeltas& f = frames_[frame];
       size_t first, hi;
@@ -166,7 +159,7 @@ void RigWriter::add_morph_targets(MorphStorage storage, const std::vector<Instan
           std::copy_n(f.delta.begin() + long(k * 3), 3, dense.begin() + long(f.vertex[k] - r.first_vertex) * 3);
         accessor = e.floats(e.dense, dense.data(), r.vertex_count, 3, true);
       }
-      prim.targets.push_back({{"POSITION", accessor}});
+      e.m.add_position_target(mesh, r.primitive, accessor);
     }
   }
 }
@@ -176,11 +169,9 @@ void RigWriter::extend_defaults(const std::vector<InstanceTargets>& targets, Rig
     const Instance& inst = ch_.instances[i];
     const size_t old_count = size_t(inst.morph_target_count), added = targets[i].count();
     if (added == 0) continue;
-    tinygltf::Mesh& mesh = e.m.meshes[size_t(e.mesh_of[i])];
-    if (!mesh.weights.empty()) mesh.weights.resize(old_count + added, 0.0);
-    tinygltf::Node& node = e.m.nodes[size_t(inst.node)];
-    if (!node.weights.empty()) node.weights.resize(old_count + added, 0.0);
-    append_target_names(mesh, inst.morph_target_count, added);
+    e.m.extend_mesh_weights(e.mesh_of[i], old_count + added);
+    e.m.extend_node_weights(inst.node, old_count + added);
+    append_target_names(e.m, e.mesh_of[i], inst.morph_target_count, added);
   }
 }
 
@@ -189,15 +180,11 @@ void RigWriter::extend_defaults(const std::vector<InstanceTargets>& targets, Rig
 void RigWriter::write_marker(RigEdit& e) const {
   std::vector<int> corrected;
   for (const RigClipFrames& c : clips_) corrected.push_back(c.clip);
-  if (corrected.size() == 1 && corrected[0] < 0 && e.m.animations.size() > input_.animations.size())
-    corrected[0] = int(input_.animations.size());  // the new "volskin" animation
+  if (corrected.size() == 1 && corrected[0] < 0 && e.m.animation_count() > input_.animation_count())
+    corrected[0] = int(input_.animation_count());  // the new "volskin" animation
   if (clips_.front().span.baked_clip_only && corrected.front() >= 0) {
-    std::vector<tinygltf::Animation> kept;
-    for (int& a : corrected) {
-      kept.push_back(e.m.animations[size_t(a)]);
-      a = int(kept.size()) - 1;
-    }
-    e.m.animations = std::move(kept);
+    e.m.keep_animations(corrected);
+    for (size_t a = 0; a < corrected.size(); ++a) corrected[a] = int(a);
   }
   RigMarker marker{corrected[0], clips_[0].span.first_frame, clips_[0].times, {}};
   if (clips_.size() > 1)
@@ -210,8 +197,8 @@ std::string RigWriter::finish(MorphStorage storage) const {
   if (clips_.empty()) throw InternalError("RigWriter::finish: no clip");
   RigEdit e(input_);
   merge_buffers_and_images(input_, images_, e);
-  assign_meshes(input_, ch_, e);
-  normalise_skin_weights(input_, input_path_, ch_, e);
+  assign_meshes(ch_, e);
+  normalise_skin_weights(ch_, e);
   const std::vector<InstanceTargets> targets = distinct_targets(ch_, frames_);
   add_morph_targets(storage, targets, e);
   extend_defaults(targets, e);
@@ -220,25 +207,12 @@ std::string RigWriter::finish(MorphStorage storage) const {
     keys.push_back({clips_[c].clip,
                     {key_times_[c], float(clips_[c].span.time_before), float(clips_[c].span.time_after)},
                     first_[c]});
-  add_weights_channels(input_, input_path_, ch_, keys, targets, !clips_.front().span.baked_clip_only, e);
+  add_weights_channels(ch_, keys, targets, !clips_.front().span.baked_clip_only, e);
   e.lay_out_pools();
   write_marker(e);
   add_axes_root(e.m, clips_.front().span.axes);
 
-  tinygltf::Buffer merged;
-  if (!input_.buffers.empty()) {
-    merged.name = input_.buffers[0].name;
-    merged.extras = input_.buffers[0].extras;
-  }
-  merged.data.assign(e.bin.bin().begin(), e.bin.bin().end());
-  e.m.buffers.push_back(std::move(merged));
-  e.m.asset.generator = input_.asset.generator.empty() ? "volskin" : "volskin, from " + input_.asset.generator;
-
-  tinygltf::TinyGLTF writer;
-  writer.SetImageWriter(keep_uri, nullptr);
-  std::ostringstream out;
-  if (!writer.WriteGltfSceneToStream(&e.m, out, false, true)) throw OutputError("cannot serialise the rig .glb");
-  return out.str();
+  return e.m.write_glb(e.bin.bin(), input_.generator().empty() ? "volskin" : "volskin, from " + input_.generator());
 }
 
 std::string rig_clips_note(const Character& ch, int clip, bool baked_clip_only) {

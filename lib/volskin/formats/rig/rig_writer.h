@@ -55,10 +55,6 @@
 #include "volskin/character.h"
 #include "volskin/frame_sink.h"
 
-namespace tinygltf {
-class Model;
-}
-
 namespace volskin {
 
 /// Which frames of the clip's grid the rig holds, and what else it keeps.
@@ -127,7 +123,7 @@ private:
   void write_marker(RigEdit& e) const;
   void read_images();
 
-  const tinygltf::Model& input_;
+  const GltfDocument& input_;
   const Character& ch_;
   std::string input_path_;
   std::vector<RigClipFrames> clips_;
