@@ -13,3 +13,4 @@ volskin_bench_program(volskin_bench_exact_volume bench_exact_volume.cpp CGAL::CG
 volskin_bench_program(volskin_make_character make_character.cpp)
 volskin_bench_program(volskin_bench_writers bench_writers.cpp)
 volskin_bench_program(volskin_bench_frame bench_frame.cpp)
+volskin_bench_program(volskin_bench_load bench_load.cpp)
