@@ -18,3 +18,7 @@ target_link_libraries(bake_drifts PRIVATE volskin::volskin)
 # Stream the frames of a bake to a callback as they are finished.
 add_executable(stream_frames stream_frames.cpp)
 target_link_libraries(stream_frames PRIVATE volskin::volskin)
+
+# Set a character up once (volskin::Baker) and bake each of its clips.
+add_executable(bake_clips bake_clips.cpp)
+target_link_libraries(bake_clips PRIVATE volskin::volskin)

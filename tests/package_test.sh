@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # volskin as a package: installs the built library into a fresh prefix
 # (cmake --install), configures examples/ as a project of its own that finds it
-# with find_package(volskin CONFIG REQUIRED), builds it, runs both examples on
-# testdata/elbow.gltf and checks what they print.
+# with find_package(volskin CONFIG REQUIRED), builds it, runs the examples on
+# testdata/elbow.gltf and features/multi_anim.gltf and checks what they print.
 #   tests/package_test.sh BUILD_DIR SOURCE_DIR WORK_DIR CXX_COMPILER [LAUNCHER] [SANITIZE_FLAGS]
 set -euo pipefail
 build=$1 src=$2 work=$3 cxx=$4 launcher=${5:-} sanitize=${6:-}
@@ -52,6 +52,16 @@ grep -q '^streamed 12 of 12 frames' "$work/stream.txt" || fail "stream_frames' s
 # The frames move: the box of the last frame is not the first one's.
 [ "$(grep '^frame 0 ' "$work/stream.txt" | cut -d' ' -f7-)" != "$(grep '^frame 11 ' "$work/stream.txt" | cut -d' ' -f7-)" ] ||
   fail "stream_frames' frames do not move"
+# One Baker, every clip of a character with two: a folder of frames and a report each.
+"$work/examples/bake_clips" "$src/testdata/features/multi_anim.gltf" "$work/clips" >"$work/clips.txt" ||
+  { cat "$work/clips.txt"; fail "bake_clips failed"; }
+grep -q '^set up in .* s: [1-9][0-9]* parts' "$work/clips.txt" || fail "bake_clips did not say its set-up: $(cat "$work/clips.txt")"
+clips=$(grep -c '^clip .*: [1-9][0-9]* frames in ' "$work/clips.txt" || true)
+[ "$clips" -eq "$(ls "$work/clips" | wc -l)" ] && [ "$clips" -ge 2 ] || fail "bake_clips baked $clips clips: $(cat "$work/clips.txt")"
+for d in "$work"/clips/clip_*; do
+  [ -f "$d/volume.csv" ] && ls "$d"/frame_*.obj >/dev/null || fail "bake_clips wrote no frames or report in $d"
+done
+
 # And a bad file is a volskin::Error with the exit code of bad input.
 set +e
 "$work/examples/bake_drifts" "$work/no_such.gltf" 2>"$work/bad.txt"
