@@ -1,6 +1,6 @@
 # The library, one folder per layer (ARCHITECTURE.md): core -> mesh -> rig ->
 # gltf -> correction -> output -> formats (one folder per output format and
-# their registry) -> bake. Public headers are in include/volskin;
+# their registry) -> bake (the engine) -> farm, diff, info. Public headers are in include/volskin;
 # everything under volskin/ is private (included as "layer/file.h").
 
 # CGAL is slow to compile: it is confined to the oracle and the hole filling,
@@ -82,6 +82,7 @@ add_library(volskin STATIC
   volskin/formats/pc2mdd/point_cache_sink.cpp
   volskin/formats/rig/descriptor.cpp
   volskin/formats/rig/farm_rig.cpp
+  volskin/formats/rig/clips_rig.cpp
   volskin/formats/rig/rig_axes.cpp
   volskin/formats/rig/rig_edit.cpp
   volskin/formats/rig/rig_marker.cpp
@@ -106,22 +107,24 @@ add_library(volskin STATIC
   volskin/bake/memory_bake.cpp
   volskin/bake/work_limits.cpp
   volskin/bake/bake_warnings.cpp
-  volskin/bake/diff.cpp
-  volskin/bake/diff_side.cpp
   volskin/bake/frame_checks.cpp
   volskin/bake/frame_evaluator.cpp
-  volskin/bake/chunk_frames.cpp
-  volskin/bake/farm_checks.cpp
-  volskin/bake/farm_frames.cpp
-  volskin/bake/farm_merge.cpp
-  volskin/bake/farm_plan.cpp
   volskin/bake/output_guard.cpp
   volskin/bake/frame_selection.cpp
   volskin/bake/frame_pool.cpp
-  volskin/bake/info.cpp
-  volskin/bake/clips_rig.cpp
   volskin/bake/misplaced_volume.cpp
   volskin/bake/quality.cpp
+
+  volskin/farm/chunk_frames.cpp
+  volskin/farm/farm_checks.cpp
+  volskin/farm/farm_frames.cpp
+  volskin/farm/farm_merge.cpp
+  volskin/farm/farm_plan.cpp
+
+  volskin/diff/diff.cpp
+  volskin/diff/diff_side.cpp
+
+  volskin/info/info.cpp
 
   volskin/report_html/bake_data.cpp
   volskin/report_html/bake_page.cpp
@@ -177,6 +180,6 @@ if(VOLSKIN_QUICK_BUILD)
   target_compile_options(volskin_cgal PRIVATE -O2)
   # Helpers of the same name as another file's in an anonymous namespace: on their own.
   set_source_files_properties(volskin/formats/rig/rig_writer.cpp volskin/gltf/build_meshes.cpp
-                              volskin/gltf/build_skeleton.cpp volskin/bake/frame_checks.cpp volskin/bake/info.cpp
+                              volskin/gltf/build_skeleton.cpp volskin/bake/frame_checks.cpp volskin/info/info.cpp
                               volskin/mesh/self_intersections.cpp PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
 endif()

@@ -8,7 +8,7 @@
 #include <filesystem>
 #include <memory>
 
-#include "bake/diff_side.h"
+#include "diff/diff_side.h"
 #include "core/file_util.h"
 #include "mesh/volume.h"
 #include "output/bake_folder.h"

@@ -4,7 +4,7 @@
 #include <cstdio>
 #include <memory>
 
-#include "bake/diff_side.h"
+#include "diff/diff_side.h"
 #include "core/file_util.h"
 #include "report_html/html_page.h"
 #include "report_html/svg_plot.h"

@@ -1,6 +1,6 @@
 // --format glb: frame_NNNN.glb, float32, any frames; a farm's chunks hold
 // the frame files, which the merge moves up.
-#include "bake/diff_side.h"
+#include "diff/diff_side.h"
 #include "formats/glb/glb_sink.h"
 #include "formats/registry.h"
 #include "output/bake_folder.h"

@@ -1,6 +1,6 @@
 // --format obj: frame_NNNN.obj, exact doubles, any frames; a farm's chunks
 // hold the frame files, which the merge moves up.
-#include "bake/diff_side.h"
+#include "diff/diff_side.h"
 #include "formats/obj/obj_sink.h"
 #include "formats/registry.h"
 #include "output/bake_folder.h"

@@ -6,7 +6,7 @@
 #include <memory>
 #include <string>
 
-#include "bake/diff_side.h"
+#include "diff/diff_side.h"
 
 namespace volskin {
 

@@ -3,7 +3,7 @@
 // bind-space deltas (farm_rig), from which the merge makes the rig.
 #include <filesystem>
 
-#include "bake/diff_side.h"
+#include "diff/diff_side.h"
 #include "formats/rig/farm_rig.h"
 #include "formats/registry.h"
 #include "formats/rig/rig_sink.h"

@@ -6,7 +6,7 @@
 #include <filesystem>
 
 #include "formats/rig/farm_rig.h"
-#include "bake/frame_file_sink.h"
+#include "formats/frame_file_sink.h"
 #include "bake/frame_selection.h"
 #include "bake/work_limits.h"
 #include "core/file_util.h"

@@ -1,7 +1,7 @@
 // --format vat: vertex animation textures of the whole clip. A farm's tasks
 // write each frame quantized as the textures store it (farm_vat), from
 // which the merge writes the textures, mesh.glb and vat.json.
-#include "bake/diff_side.h"
+#include "diff/diff_side.h"
 #include "formats/vat/farm_vat.h"
 #include "formats/registry.h"
 #include "output/bake_folder.h"

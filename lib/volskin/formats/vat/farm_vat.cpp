@@ -10,7 +10,7 @@
 #include <filesystem>
 #include <mutex>
 
-#include "bake/frame_file_sink.h"
+#include "formats/frame_file_sink.h"
 #include "bake/frame_selection.h"
 #include "bake/work_limits.h"
 #include "core/file_util.h"

@@ -8,7 +8,7 @@
 #include <filesystem>
 #include <memory>
 
-#include "bake/farm_checks.h"
+#include "farm/farm_checks.h"
 #include "formats/vat/farm_vat.h"
 #include "bake/frame_selection.h"
 #include "bake/work_limits.h"

@@ -6,7 +6,7 @@
 #include <set>
 #include <stdexcept>
 
-#include "bake/chunk_frames.h"
+#include "farm/chunk_frames.h"
 #include "formats/rig/farm_rig.h"
 #include "bake/frame_selection.h"
 #include "core/file_util.h"

@@ -1,4 +1,4 @@
-#include "bake/chunk_frames.h"
+#include "farm/chunk_frames.h"
 
 #include <cfloat>
 #include <cmath>

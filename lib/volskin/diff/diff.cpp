@@ -4,7 +4,7 @@
 #include <map>
 #include <memory>
 
-#include "bake/diff_side.h"
+#include "diff/diff_side.h"
 #include "core/file_util.h"
 #include "core/frame_list.h"
 #include "core/float_format.h"

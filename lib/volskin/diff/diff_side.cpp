@@ -1,4 +1,4 @@
-#include "bake/diff_side.h"
+#include "diff/diff_side.h"
 
 #include <tiny_gltf.h>
 

@@ -1,7 +1,7 @@
 // A farm's files are checked before they are trusted: the folders a manifest
 // names stay under the plan's folder, the inputs are the files planned, the
 // header's options are those `plan` accepts.
-#include "bake/farm_checks.h"
+#include "farm/farm_checks.h"
 
 #include <cstdio>
 #include <fstream>
