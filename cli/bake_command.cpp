@@ -361,7 +361,8 @@ int bake_input(const BakeArgs& a, size_t i, const std::string& subdir, const std
   volskin::BakeOptions base = a.options;
   base.cancel = &cancel;
   if (!base.output_dir.empty()) base.output_dir = under(base.output_dir, subdir, "");
-  if (base.format == volskin::OutputFormat::Rig && jobs.size() > 1 && !base.dry_run) return bake_clips_rig(ch, a, jobs, goldens, base);
+  if (volskin::clips_in_one_file(base.format) && jobs.size() > 1 && !base.dry_run)
+    return bake_clips_rig(ch, a, jobs, goldens, base);
   int worst = 0;
   for (size_t j = 0; j < jobs.size(); ++j) {
     volskin::BakeOptions o = base;

@@ -143,12 +143,11 @@ void print_end(const volskin::BakeOptions& o, const volskin::BakeSummary& s, con
   if (v.warnings())
     for (size_t i = s.early_warnings; i < s.warnings.size(); ++i) std::cerr << "warning: " << s.warnings[i] << "\n";
   if (!v.summary()) return;
-  const bool rig = o.format == volskin::OutputFormat::Rig;
-  const bool frames = o.format != volskin::OutputFormat::None;
+  const std::string output = volskin::output_label(o.format);  // "rig", "frames in" or "" (none)
   std::printf("%sbaked %s%s in %s: %s; report %s%s%s%s; %s\n", label.c_str(), count_of(s.frames, "frame").c_str(),
               clip_text(o, s).c_str(), seconds_text(s.seconds).c_str(), drift_text(o, s).c_str(), s.report_path.c_str(),
-              rig ? ", rig " : frames ? ", frames in " : "", frames ? s.output.c_str() : "", exact_time_text(s).c_str(),
-              parts_text(o, s).c_str());
+              output.empty() ? "" : (", " + output + " ").c_str(), output.empty() ? "" : s.output.c_str(),
+              exact_time_text(s).c_str(), parts_text(o, s).c_str());
 }
 
 void print_dry_run(const volskin::BakeOptions& o, const volskin::BakeSummary& s, const Verbosity& v,

@@ -70,6 +70,7 @@ add_library(volskin STATIC
   volskin/output/report.cpp
 
   volskin/formats/registry.cpp
+  volskin/formats/frame_files.cpp
   volskin/formats/glb/descriptor.cpp
   volskin/formats/glb/glb_sink.cpp
   volskin/formats/obj/descriptor.cpp
@@ -84,6 +85,7 @@ add_library(volskin STATIC
   volskin/formats/rig/farm_rig.cpp
   volskin/formats/rig/clips_rig.cpp
   volskin/formats/rig/rig_axes.cpp
+  volskin/formats/rig/rig_frames.cpp
   volskin/formats/rig/rig_edit.cpp
   volskin/formats/rig/rig_marker.cpp
   volskin/formats/rig/rig_replay.cpp

@@ -169,12 +169,11 @@ const Table& bake_table() {
   static const Table t = {
       {"format",
        [](BakeOptions& o, py::handle v) {
-         o.format = choice<OutputFormat>("format", v,
-                                         {{"obj", OutputFormat::Obj},
-                                          {"glb", OutputFormat::Glb},
-                                          {"rig", OutputFormat::Rig},
-                                          {"vat", OutputFormat::Vat},
-                                          {"none", OutputFormat::None}});
+         // The registry's formats, in --format's order (pc2 and mdd too).
+         static const std::vector<std::string> names = output_format_names();
+         std::vector<std::pair<const char*, OutputFormat>> table;
+         for (const std::string& name : names) table.emplace_back(name.c_str(), output_format(name));
+         o.format = choice<OutputFormat>("format", v, table);
        }},
       {"force", [](BakeOptions& o, py::handle v) { o.force = v.cast<bool>(); }},
       {"report", [](BakeOptions& o, py::handle v) { o.report_path = text(v); }},

@@ -5,10 +5,11 @@
 #include <cmath>
 #include <filesystem>
 
-#include "test_support.h"
-#include "volskin/diff.h"
+#include "formats/frame_files.h"
 #include "mesh/exact_volume.h"
 #include "output/frame_reader.h"
+#include "test_support.h"
+#include "volskin/diff.h"
 #include "volskin/gltf.h"
 #include "volskin/report.h"
 #include "volskin/topology.h"

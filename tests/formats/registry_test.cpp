@@ -4,6 +4,7 @@
 
 #include <set>
 #include <string>
+#include <vector>
 
 #include "formats/registry.h"
 #include "volskin/errors.h"
@@ -59,4 +60,31 @@ TEST_CASE("format registry: what a descriptor declares, it provides") {
   CHECK(format_names([](const FormatDescriptor& d) { return d.farm_refusal == nullptr; }, "or") ==
         "obj, glb, rig, vat or none");
   CHECK(format_names([](const FormatDescriptor& d) { return d.needs_document; }, "and") == "glb, rig and vat");
+}
+
+TEST_CASE("format registry: frame files, farm parts and the one file of several clips") {
+  std::set<std::string> extensions;
+  for (const FormatDescriptor* d : formats()) {
+    // A format with frame files reads them back and opens one given alone; no two share an extension.
+    CHECK(given(d->frame_file) == given(d->read_frame));
+    CHECK(given(d->frame_file) == given(d->open_file));
+    CHECK(given(d->frame_file) == (std::string(d->frame_label) != ""));
+    if (d->frame_file_alias) CHECK(given(d->frame_file));
+    for (const char* ext : {d->frame_file, d->frame_file_alias, d->part_file})
+      if (ext) CHECK(extensions.insert(ext).second);
+    // Parts come with a part sink; several clips in one file with their assembly.
+    CHECK(given(d->part_file) == given(d->make_part_sink));
+    CHECK(d->clips_in_one_file == given(d->assemble_clips));
+    CHECK(clips_in_one_file(d->format) == d->clips_in_one_file);
+    CHECK(output_label(d->format) == d->output_label);
+  }
+  CHECK(output_label(OutputFormat::None) == "");
+  CHECK(output_label(OutputFormat::Rig) == "rig");
+  CHECK(output_label(OutputFormat::Obj) == "frames in");
+  CHECK(frame_file_extensions(false) == std::vector<std::string>{".obj", ".glb"});
+  CHECK(frame_file_extensions(true) == std::vector<std::string>{".obj", ".glb", ".rigdelta", ".vatframe"});
+  CHECK(frame_file_format("a/frame_0001.obj") == &format_of(OutputFormat::Obj));
+  CHECK(frame_file_format("still.gltf") == &format_of(OutputFormat::Glb));
+  CHECK(frame_file_format("frame_0001.rigdelta") == nullptr);
+  CHECK(frame_file_format("volume.csv") == nullptr);
 }

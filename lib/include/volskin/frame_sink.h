@@ -150,6 +150,14 @@ OutputFormat output_format(const std::string& name);
 /// The name of `f` ("obj", ...).
 std::string output_format_name(OutputFormat f);
 
+/// How a bake's summary names the output of `f`: "rig" (one file), "frames in"
+/// (a folder of files), "" for none (the report alone).
+std::string output_label(OutputFormat f);
+
+/// True when several clips of one input (--animation all) bake into one file
+/// of `f` (the rig: ClipsRig, clips_rig.h), false when each clip has its folder.
+bool clips_in_one_file(OutputFormat f);
+
 /// Each format with what it writes, for a help text: "obj (frame_NNNN.obj,
 /// exact doubles), glb (...), ... or none (report only)".
 std::string output_formats_help();

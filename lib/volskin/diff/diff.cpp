@@ -4,13 +4,13 @@
 #include <map>
 #include <memory>
 
-#include "diff/diff_side.h"
 #include "core/file_util.h"
-#include "core/frame_list.h"
 #include "core/float_format.h"
+#include "core/frame_list.h"
 #include "core/strings.h"
-#include "output/frame_reader.h"
+#include "diff/diff_side.h"
 #include "formats/vat/vat_reader.h"
+#include "output/frame_reader.h"
 #include "volskin/errors.h"
 #include "volskin/report.h"
 

@@ -5,11 +5,11 @@
 #include <algorithm>
 #include <filesystem>
 
-#include "formats/rig/rig_replay.h"
-#include "formats/rig/rig_marker.h"
 #include "core/frame_list.h"
 #include "core/strings.h"
 #include "formats/registry.h"
+#include "formats/rig/rig_frames.h"
+#include "formats/rig/rig_marker.h"
 #include "gltf/reader.h"
 #include "output/bake_folder.h"
 #include "output/frame_reader.h"
@@ -19,40 +19,6 @@ namespace fs = std::filesystem;
 
 namespace volskin {
 namespace {
-
-class FrameFiles : public FrameSource {
-public:
-  explicit FrameFiles(std::map<size_t, std::string> files) : files_(std::move(files)) {}
-  std::vector<size_t> frames() const override {
-    std::vector<size_t> ks;
-    for (const auto& [k, path] : files_) ks.push_back(k);
-    return ks;
-  }
-  ObjMesh read(size_t k) const override { return read_frame(files_.at(k)); }
-  std::string describe() const override {
-    const std::string& any = files_.begin()->second;
-    const char* kind = ends_with(any, ".obj") ? "OBJ" : "glb";
-    return files_.size() == 1 ? std::string(kind) + " frame" : std::string(kind) + " frames";
-  }
-
-private:
-  std::map<size_t, std::string> files_;
-};
-
-class RigFrames : public FrameSource {
-public:
-  explicit RigFrames(std::unique_ptr<RigReplay> rig) : rig_(std::move(rig)) {}
-  std::vector<size_t> frames() const override {
-    std::vector<size_t> ks;
-    for (const auto& [k, t] : rig_->frames()) ks.push_back(k);
-    return ks;
-  }
-  ObjMesh read(size_t k) const override { return rig_->frame(k); }
-  std::string describe() const override { return "rig replayed, " + rig_->origin(); }
-
-private:
-  std::unique_ptr<RigReplay> rig_;
-};
 
 std::map<size_t, FrameRow> index_rows(const std::vector<FrameRow>& rows) {
   std::map<size_t, FrameRow> by_frame;
@@ -65,18 +31,6 @@ void read_side_report(const std::string& csv, Side& side) {
   side.report = index_rows(read_report(csv));
   side.has_report = true;
   if (side.report.empty()) throw InputError(csv, "", "has a header but no rows: not a finished bake's report");
-}
-
-// A .glb/.gltf with a skin is a rig, replayed (its clip baked into folder
-// `clip_folder` when given); otherwise a static frame.
-std::unique_ptr<FrameSource> open_gltf(const std::string& path, const Side& side, const std::string& clip_folder = "") {
-  tinygltf::Model model;
-  read_gltf_model(path, model);
-  if (model.skins.empty()) return std::make_unique<FrameFiles>(std::map<size_t, std::string>{{0, path}});
-  std::map<size_t, double> times;
-  for (const auto& [k, r] : side.report) times[k] = r.time;
-  return std::make_unique<RigFrames>(
-      std::make_unique<RigReplay>(model, path, side.has_report ? &times : nullptr, clip_folder));
 }
 
 // The report and the frames of one folder describe the same frames; where
@@ -97,40 +51,6 @@ void check_rows_match_frames(const std::string& dir, Side& side) {
                             side.geometry->describe() + " lack");
 }
 
-}  // namespace
-
-std::vector<std::string> rig_files(const std::string& dir) {
-  std::vector<std::string> glbs;
-  std::error_code ec;
-  for (const auto& e : fs::directory_iterator(dir, ec)) {
-    const std::string name = e.path().filename().string();
-    if (name.rfind("frame_", 0) != 0 && name[0] != '.' && (ends_with(name, ".glb") || ends_with(name, ".gltf")))
-      glbs.push_back(e.path().string());
-  }
-  if (ec) throw InputError(dir, "", "cannot read folder: " + ec.message());
-  std::sort(glbs.begin(), glbs.end());
-  return glbs;
-}
-
-std::unique_ptr<FrameSource> open_frame_files(const std::string& dir, const Side&) {
-  std::map<size_t, std::string> frames = list_frame_files(dir, {".obj", ".glb"});
-  if (frames.empty()) return nullptr;
-  return std::make_unique<FrameFiles>(std::move(frames));
-}
-
-std::unique_ptr<FrameSource> open_rig_folder(const std::string& dir, const Side& side) {
-  const std::vector<std::string> rigs = rig_files(dir);
-  if (rigs.size() > 1)
-    throw InputError(dir, "", "holds " + std::to_string(rigs.size()) + " .glb/.gltf files (" +
-                                  fs::path(rigs[0]).filename().string() + ", " +
-                                  fs::path(rigs[1]).filename().string() + "...): which is the rig?");
-  if (rigs.empty()) return nullptr;
-  require_regular_file(rigs[0]);
-  return open_gltf(rigs[0], side);
-}
-
-namespace {
-
 // A clip folder of a rig of several clips (--format rig --animation all)
 // holds its report; the rig, one folder up, records the folder's name.
 std::unique_ptr<FrameSource> clips_rig_of(const std::string& path, const Side& side) {
@@ -146,7 +66,7 @@ std::unique_ptr<FrameSource> clips_rig_of(const std::string& path, const Side& s
   RigMarker marker;
   if (!read_rig_marker(model, rigs[0], marker)) return nullptr;
   for (const RigMarkerClip& c : marker.clips)
-    if (c.folder == name) return open_gltf(rigs[0], side, name);
+    if (c.folder == name) return open_gltf_frames(rigs[0], side, name);
   return nullptr;
 }
 
@@ -178,10 +98,14 @@ Side open_side(const std::string& path) {
   require_regular_file(path);
   Side side;
   side.path = path;
-  if (ends_with(path, ".csv")) read_side_report(path, side);
-  else if (ends_with(path, ".glb") || ends_with(path, ".gltf")) side.geometry = open_gltf(path, side);
-  else if (ends_with(path, ".obj")) side.geometry = std::make_unique<FrameFiles>(std::map<size_t, std::string>{{0, path}});
-  else throw InputError(path, "", "not a bake folder, report (.csv), frame (.obj, .glb) or rig (.glb, .gltf)");
+  if (ends_with(path, ".csv")) {
+    read_side_report(path, side);
+    return side;
+  }
+  const FormatDescriptor* d = frame_file_format(path);  // a frame file, or a rig (.glb)
+  if (!d || !d->open_file)
+    throw InputError(path, "", "not a bake folder, report (.csv), frame (.obj, .glb) or rig (.glb, .gltf)");
+  side.geometry = d->open_file(path, side);
   return side;
 }
 

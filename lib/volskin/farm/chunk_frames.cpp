@@ -7,7 +7,8 @@
 #include <vector>
 
 #include "core/file_util.h"
-#include "output/frame_reader.h"
+#include "formats/frame_files.h"
+#include "formats/registry.h"
 #include "volskin/errors.h"
 
 namespace fs = std::filesystem;
@@ -20,8 +21,9 @@ constexpr const char* kDamaged = " (a damaged chunk: bake its task again, then m
 // The frame's size as compared across frames: vertices of a mesh, bytes of raw data.
 uint64_t checked_frame(const std::string& path) {
   if (fs::is_symlink(path)) throw InputError(path, "", "is a symbolic link, not a frame a task wrote");
-  const std::string ext = fs::path(path).extension().string();
-  if (ext == ".obj" || ext == ".glb") {
+  // A format's frame file (a mesh), else a farm part: raw doubles.
+  const FormatDescriptor* format = frame_file_format(path);
+  if (format && format->read_frame) {
     const ObjMesh mesh = read_frame(path);
     for (double v : mesh.positions)
       if (!std::isfinite(v)) throw InputError(path, "", std::string("holds a position that is not finite") + kDamaged);

@@ -6,12 +6,12 @@
 #include <set>
 #include <stdexcept>
 
-#include "farm/chunk_frames.h"
-#include "formats/rig/farm_rig.h"
 #include "bake/frame_selection.h"
 #include "core/file_util.h"
 #include "core/frame_list.h"
+#include "farm/chunk_frames.h"
 #include "formats/registry.h"
+#include "formats/rig/farm_rig.h"
 #include "output/bake_folder.h"
 #include "volskin/errors.h"
 #include "volskin/farm.h"
@@ -43,8 +43,6 @@ std::vector<std::string> split(const std::string& text, char sep) {
   return parts;
 }
 
-constexpr std::initializer_list<const char*> kFrameExtensions = {".obj", ".glb", ".rigdelta", ".vatframe"};
-
 // Written before a merge moves its first frame, removed once the chunks are:
 // a merge cut short (a signal, a crash) is finished by the next.
 constexpr const char* kMergeMarkerName = ".volskin-merging";
@@ -62,7 +60,7 @@ Chunk read_chunk(const fs::path& dir, const std::map<size_t, std::string>& moved
   c.header = lines.front();
   c.lines.assign(lines.begin() + 1, lines.end());
   if (c.lines.size() != c.rows.size()) throw InputError(c.csv, "", "blank lines among the rows: not a chunk's report");
-  c.files = list_frame_files(dir.string(), kFrameExtensions);
+  c.files = list_frame_files(dir.string(), frame_file_extensions(true));
   for (const FrameRow& r : c.rows)
     if (const auto it = moved.find(r.frame); it != moved.end() && !c.files.count(r.frame)) c.files.insert(*it);
   for (const auto& [k, path] : c.files)
@@ -143,7 +141,7 @@ namespace {
 // frame file in the folder that no such merge moved is refused.
 std::vector<Chunk> read_folder_chunks(const fs::path& folder, bool resuming) {
   std::error_code ec;
-  const std::map<size_t, std::string> there = list_frame_files(folder.string(), kFrameExtensions);
+  const std::map<size_t, std::string> there = list_frame_files(folder.string(), frame_file_extensions(true));
   if (!resuming && !there.empty())
     throw InputError(there.begin()->second, "", "is in the bake folder before its merge: no chunk wrote it (remove it)");
   const fs::path chunks = folder / kChunksFolderName;

@@ -8,12 +8,12 @@
 #include <filesystem>
 #include <memory>
 
-#include "farm/farm_checks.h"
-#include "formats/vat/farm_vat.h"
 #include "bake/frame_selection.h"
 #include "bake/work_limits.h"
 #include "core/file_util.h"
+#include "farm/farm_checks.h"
 #include "formats/registry.h"
+#include "formats/vat/farm_vat.h"
 #include "output/bake_folder.h"
 #include "volskin/clip_list.h"
 #include "volskin/errors.h"

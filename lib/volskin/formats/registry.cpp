@@ -2,6 +2,7 @@
 // it: a format by name or value, its sink, the names for messages and help.
 #include "formats/registry.h"
 
+#include "core/strings.h"
 #include "volskin/errors.h"
 
 namespace volskin {
@@ -25,6 +26,7 @@ const FormatDescriptor kNoneFormat{
     .name = "none",
     .format = OutputFormat::None,
     .help = "report only",
+    .output_label = "",
     .make_sink = make_no_sink,
 };
 
@@ -47,6 +49,22 @@ const FormatDescriptor& format_of(OutputFormat f) {
   for (const FormatDescriptor* d : formats())
     if (d->format == f) return *d;
   throw InternalError("format_of: OutputFormat " + std::to_string(int(f)) + " has no descriptor");
+}
+
+const FormatDescriptor* frame_file_format(const std::string& path) {
+  for (const FormatDescriptor* d : formats())
+    for (const char* ext : {d->frame_file, d->frame_file_alias})
+      if (ext && ends_with(path, ext)) return d;
+  return nullptr;
+}
+
+std::vector<std::string> frame_file_extensions(bool parts) {
+  std::vector<std::string> exts;
+  for (const FormatDescriptor* d : formats()) {
+    if (d->frame_file) exts.push_back(d->frame_file);
+    if (parts && d->part_file) exts.push_back(d->part_file);
+  }
+  return exts;
 }
 
 std::string format_names(bool (*pred)(const FormatDescriptor&), const char* word) {
@@ -79,6 +97,10 @@ OutputFormat output_format(const std::string& name) {
 }
 
 std::string output_format_name(OutputFormat f) { return format_of(f).name; }
+
+std::string output_label(OutputFormat f) { return format_of(f).output_label; }
+
+bool clips_in_one_file(OutputFormat f) { return format_of(f).clips_in_one_file; }
 
 std::string output_formats_help() {
   std::string text;

@@ -16,6 +16,7 @@ namespace volskin {
 struct BakeOptions;
 struct Character;
 class FrameSource;
+struct ObjMesh;
 struct RigClipFolder;
 struct Side;
 
@@ -35,6 +36,19 @@ struct FormatDescriptor {
   bool needs_document = false;      // its sink reads the input document (load_character)
   bool own_axes = false;            // its sink applies OutputAxes itself (make_sink_in_axes leaves it alone)
   const char* farm_refusal = nullptr;  // null: a plan may bake it; else why a plan refuses it
+  /// Its frame files, frame_NNNN<frame_file> (".obj"), one per frame; null: it writes none.
+  const char* frame_file = nullptr;
+  const char* frame_file_alias = nullptr;  // another extension read as one of its frames (".gltf")
+  const char* frame_label = "";            // diff's name for such files: "OBJ" ("OBJ frames")
+  /// Reads one of its frame files: positions and triangles (diff, a merge's
+  /// checks). Throws InputError.
+  ObjMesh (*read_frame)(const std::string& path) = nullptr;
+  /// diff: one file of it given alone (a frame, or a rig replayed).
+  std::unique_ptr<FrameSource> (*open_file)(const std::string& path, const Side& side) = nullptr;
+  /// A farm task's part files, frame_NNNN<part_file> (".rigdelta": raw doubles); null: none.
+  const char* part_file = nullptr;
+  const char* output_label = "frames in";  // the bake's summary line: ", frames in DIR"; "": no output
+  bool clips_in_one_file = false;          // several clips (--animation all) bake into one file of it
   /// Its sink (make_frame_sink).
   std::unique_ptr<FrameSink> (*make_sink)(const SinkSpec& spec) = nullptr;
   /// A farm task's sink, when a task writes parts the merge assembles (null:
@@ -69,6 +83,14 @@ const FormatDescriptor* find_format(const std::string& name);
 
 /// The descriptor of `f`.
 const FormatDescriptor& format_of(OutputFormat f);
+
+/// The format one of whose frame files `path` is (by its extension or
+/// alias), null for none.
+const FormatDescriptor* frame_file_format(const std::string& path);
+
+/// The extensions of every format's frame files (".obj", ".glb"), in
+/// formats()'s order; with `parts` also the farm's part files (".rigdelta").
+std::vector<std::string> frame_file_extensions(bool parts);
 
 /// The names of the formats for which `pred` holds, as a sentence lists them
 /// ("obj, glb, rig, vat or none" for `word` "or").

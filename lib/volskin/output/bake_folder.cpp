@@ -30,12 +30,12 @@ void remove_frame_files(const std::string& dir, const char* ext, size_t first, s
   for (size_t k = first; k < end; ++k) std::remove((fs::path(dir) / frame_file_name(k, ext)).string().c_str());
 }
 
-bool parse_frame_file_name(const std::string& name, size_t& k, std::initializer_list<const char*> extensions) {
+bool parse_frame_file_name(const std::string& name, size_t& k, const std::vector<std::string>& extensions) {
   if (name.rfind("frame_", 0) != 0) return false;
   const size_t dot = name.find('.', 6);
   if (dot == std::string::npos || dot == 6) return false;
   bool known = false;
-  for (const char* ext : extensions) known |= name.compare(dot, std::string::npos, ext) == 0;
+  for (const std::string& ext : extensions) known |= name.compare(dot, std::string::npos, ext) == 0;
   if (!known) return false;
   for (size_t i = 6; i < dot; ++i)
     if (name[i] < '0' || name[i] > '9') return false;
@@ -44,7 +44,7 @@ bool parse_frame_file_name(const std::string& name, size_t& k, std::initializer_
   return true;
 }
 
-std::map<size_t, std::string> list_frame_files(const std::string& dir, std::initializer_list<const char*> extensions) {
+std::map<size_t, std::string> list_frame_files(const std::string& dir, const std::vector<std::string>& extensions) {
   std::map<size_t, std::string> frames;
   std::error_code ec;
   for (const auto& e : fs::directory_iterator(dir, ec)) {

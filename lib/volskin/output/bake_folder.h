@@ -29,12 +29,12 @@ void remove_frame_files(const std::string& dir, const char* ext, size_t first, s
 
 /// Parses a frame file name of any extension in `extensions` (e.g. ".obj"),
 /// setting `k`. False for anything else.
-bool parse_frame_file_name(const std::string& name, size_t& k, std::initializer_list<const char*> extensions);
+bool parse_frame_file_name(const std::string& name, size_t& k, const std::vector<std::string>& extensions);
 
 /// Frame files of `dir` by frame index. Throws InputError naming both files
 /// when two have the same index, and naming the entry when one is not a
 /// regular file (or a link to one).
-std::map<size_t, std::string> list_frame_files(const std::string& dir, std::initializer_list<const char*> extensions);
+std::map<size_t, std::string> list_frame_files(const std::string& dir, const std::vector<std::string>& extensions);
 
 /// The lock file in a bake folder while a bake writes into it.
 constexpr const char* kLockFileName = ".volskin.lock";

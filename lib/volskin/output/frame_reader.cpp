@@ -80,8 +80,6 @@ void require_regular_file(const std::string& path) {
     throw InputError(path, "", fs::is_directory(st) ? "is a folder, not a frame file" : "is not a regular file");
 }
 
-namespace {
-
 // volskin's own OBJ frames are checked for truncation: they end with a
 // newline, have one vn per v and have faces. (A cut at a line boundary among
 // the faces still reads as a frame with fewer triangles.)
@@ -95,22 +93,6 @@ ObjMesh read_obj_frame(const std::string& path) {
       throw InputError(path, "", std::to_string(m.positions.size() / 3) + " v but " +
                                      std::to_string(m.normals.size() / 3) + " vn lines: cut short?");
   }
-  return m;
-}
-
-}  // namespace
-
-ObjMesh read_frame(const std::string& path) {
-  require_regular_file(path);
-  ObjMesh m;
-  if (ends_with(path, ".obj")) {
-    m = read_obj_frame(path);
-  } else if (ends_with(path, ".glb") || ends_with(path, ".gltf")) {
-    m = read_gltf_mesh(path);
-  } else {
-    throw InputError(path, "", "not a frame file (.obj, .glb or .gltf)");
-  }
-  if (m.positions.empty()) throw InputError(path, "", "has no vertices");
   return m;
 }
 

@@ -1,4 +1,5 @@
-// Reading baked frames back (OBJ or static glb), for diffs and checks.
+// Reading baked frames back (OBJ or static glb), for diffs and checks; each
+// format's descriptor names its reader (formats/frame_files.h dispatches).
 #pragma once
 
 #include <string>
@@ -12,12 +13,11 @@ class Model;
 
 namespace volskin {
 
-/// Reads one baked frame: .obj (read_obj) or .glb/.gltf (frame_from_model).
-/// Refuses, with InputError naming the file: a path that is not a regular file
-/// (a folder, FIFO or device is never read), a frame with no vertex, and a
-/// volskin OBJ frame (first line "# volskin frame ...") that is cut short: one
-/// that does not end with a newline, has no faces or fewer `vn` than `v` lines.
-ObjMesh read_frame(const std::string& path);
+/// Reads one .obj frame (read_obj). Refuses, with InputError naming the file,
+/// a volskin OBJ frame (first line "# volskin frame ...") that is cut short:
+/// one that does not end with a newline, has no faces or fewer `vn` than `v`
+/// lines. (read_frame, formats/frame_files.h, picks the reader by extension.)
+ObjMesh read_obj_frame(const std::string& path);
 
 /// Every mesh primitive of the nodes of `model` (parsed from `path`), in node
 /// order, positions concatenated, as volskin's glb sequence writes them. With

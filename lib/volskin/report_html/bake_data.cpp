@@ -8,11 +8,11 @@
 #include <filesystem>
 #include <memory>
 
-#include "diff/diff_side.h"
 #include "core/file_util.h"
+#include "diff/diff_side.h"
+#include "formats/vat/vat_reader.h"
 #include "mesh/volume.h"
 #include "output/bake_folder.h"
-#include "formats/vat/vat_reader.h"
 #include "volskin/errors.h"
 #include "volskin/frame_evaluator.h"
 #include "volskin/pose.h"
@@ -185,7 +185,8 @@ BakeData gather_bake_data(const BakeReportInput& in) {
     if (lbs && !plain) d.plain_note = "no plain LBS in the viewer: the frames have another vertex count than the input";
   }
   if (!v.frames.empty() && is_vat_folder(in.bake_dir)) add_vat(in.bake_dir, shown, v);
-  else if (!v.frames.empty() && d.geometry.rfind("rig", 0) == 0) v.rig_glb = read_file(rig_files(in.bake_dir).at(0));
+  else if (!v.frames.empty() && !side.geometry->viewer_file().empty())
+    v.rig_glb = read_file(side.geometry->viewer_file());
   return d;
 }
 

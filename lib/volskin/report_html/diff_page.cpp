@@ -4,8 +4,8 @@
 #include <cstdio>
 #include <memory>
 
-#include "diff/diff_side.h"
 #include "core/file_util.h"
+#include "diff/diff_side.h"
 #include "report_html/html_page.h"
 #include "report_html/svg_plot.h"
 #include "volskin/html_report.h"

@@ -1,9 +1,10 @@
 // --format obj: frame_NNNN.obj, exact doubles, any frames; a farm's chunks
 // hold the frame files, which the merge moves up.
-#include "diff/diff_side.h"
+#include "formats/frame_files.h"
 #include "formats/obj/obj_sink.h"
 #include "formats/registry.h"
 #include "output/bake_folder.h"
+#include "output/frame_reader.h"
 
 namespace volskin {
 namespace {
@@ -19,6 +20,10 @@ extern const FormatDescriptor kObjFormat{
     .name = "obj",
     .format = OutputFormat::Obj,
     .help = "frame_NNNN.obj, exact doubles",
+    .frame_file = ".obj",
+    .frame_label = "OBJ",
+    .read_frame = read_obj_frame,
+    .open_file = open_frame_file,
     .make_sink = make_obj_sink,
     .writes_file = writes_obj_file,
     .open_folder = open_frame_files,

@@ -6,7 +6,7 @@
 #include <memory>
 #include <string>
 
-#include "diff/diff_side.h"
+#include "formats/frame_source.h"
 
 namespace volskin {
 

@@ -3,9 +3,9 @@
 // bind-space deltas (farm_rig), from which the merge makes the rig.
 #include <filesystem>
 
-#include "diff/diff_side.h"
-#include "formats/rig/farm_rig.h"
 #include "formats/registry.h"
+#include "formats/rig/farm_rig.h"
+#include "formats/rig/rig_frames.h"
 #include "formats/rig/rig_sink.h"
 #include "volskin/character.h"
 
@@ -35,6 +35,9 @@ extern const FormatDescriptor kRigFormat{
     .frames_refusal = "a rig holds the frames of one range: bake --format rig with FIRST:LAST, not a list",
     .needs_document = true,
     .own_axes = true,  // a root node carries them
+    .part_file = ".rigdelta",
+    .output_label = "rig",
+    .clips_in_one_file = true,  // ClipsRig (clips_rig.h)
     .make_sink = make_rig_sink,
     .make_part_sink = make_rig_delta_sink,
     .has_parts = has_rig_deltas,

@@ -5,13 +5,13 @@
 #include <cstring>
 #include <filesystem>
 
-#include "formats/rig/farm_rig.h"
-#include "formats/frame_file_sink.h"
 #include "bake/frame_selection.h"
 #include "bake/work_limits.h"
 #include "core/file_util.h"
-#include "output/bake_folder.h"
+#include "formats/frame_file_sink.h"
+#include "formats/rig/farm_rig.h"
 #include "formats/rig/rig_writer.h"
+#include "output/bake_folder.h"
 #include "volskin/errors.h"
 #include "volskin/pose.h"
 

@@ -1,12 +1,12 @@
 // --format vat: vertex animation textures of the whole clip. A farm's tasks
 // write each frame quantized as the textures store it (farm_vat), from
 // which the merge writes the textures, mesh.glb and vat.json.
-#include "diff/diff_side.h"
-#include "formats/vat/farm_vat.h"
+#include "formats/frame_source.h"
 #include "formats/registry.h"
-#include "output/bake_folder.h"
+#include "formats/vat/farm_vat.h"
 #include "formats/vat/vat_reader.h"
 #include "formats/vat/vat_sink.h"
+#include "output/bake_folder.h"
 #include "volskin/bake.h"
 #include "volskin/errors.h"
 
@@ -59,6 +59,7 @@ extern const FormatDescriptor kVatFormat{
     .frames = FrameRule::WholeClip,
     .frames_refusal = "a vertex animation texture holds the whole clip: bake --format vat without a frame selection",
     .needs_document = true,
+    .part_file = ".vatframe",
     .make_sink = make_vat_sink,
     .make_part_sink = make_vat_frame_sink,
     .has_parts = has_vat_frames,

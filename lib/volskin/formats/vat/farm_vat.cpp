@@ -10,13 +10,13 @@
 #include <filesystem>
 #include <mutex>
 
-#include "formats/frame_file_sink.h"
 #include "bake/frame_selection.h"
 #include "bake/work_limits.h"
 #include "core/file_util.h"
+#include "formats/frame_file_sink.h"
+#include "formats/vat/vat_sink.h"
 #include "output/axes_sink.h"
 #include "output/bake_folder.h"
-#include "formats/vat/vat_sink.h"
 #include "volskin/errors.h"
 #include "volskin/farm.h"
 #include "volskin/pose.h"
