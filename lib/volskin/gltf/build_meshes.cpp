@@ -133,6 +133,32 @@ void CharacterBuilder::check_primitive_counts(const tinygltf::Primitive& prim, c
     }
 }
 
+// The primitive's mode: triangles, a strip or a fan (fails on points and lines).
+int CharacterBuilder::triangle_mode(const tinygltf::Primitive& prim, const std::string& pf) {
+  const int mode = prim.mode < 0 ? TINYGLTF_MODE_TRIANGLES : prim.mode;
+  if (mode != TINYGLTF_MODE_TRIANGLES && mode != TINYGLTF_MODE_TRIANGLE_STRIP && mode != TINYGLTF_MODE_TRIANGLE_FAN) {
+    static const char* names[] = {"POINTS", "LINES", "LINE_LOOP", "LINE_STRIP"};
+    fail(pf + ".mode", "mode " + std::to_string(mode) +
+                           (mode >= 0 && mode < 4 ? std::string(" (") + names[mode] + ")" : "") +
+                           " is not supported: volskin needs triangles (4, 5 or 6)");
+  }
+  return mode;
+}
+
+// The instance's morph weights: its node's, else its mesh's, else all 0.
+void CharacterBuilder::read_default_weights(Instance& inst, const tinygltf::Mesh& mesh, const std::string& mf) {
+  const size_t target_count = size_t(inst.morph_target_count);
+  const auto& nw = model.nodes[size_t(inst.node)].weights;
+  const std::vector<double>& w = !nw.empty() ? nw : mesh.weights;
+  inst.default_weights.assign(target_count, 0.0);
+  if (!w.empty()) {
+    if (w.size() != target_count || !all_finite(w))
+      fail(!nw.empty() ? idx("nodes", size_t(inst.node)) + ".weights" : mf + ".weights",
+           "must have " + std::to_string(target_count) + " finite numbers (one per morph target)");
+    inst.default_weights = w;
+  }
+}
+
 void CharacterBuilder::read_mesh(Instance& inst, std::vector<std::vector<Influence>>& influences, size_t& unnormalized) {
   const auto& mesh = model.meshes[size_t(inst.mesh)];
   const Skin& skin = ch.skins[size_t(inst.skin)];
@@ -146,14 +172,7 @@ void CharacterBuilder::read_mesh(Instance& inst, std::vector<std::vector<Influen
   for (size_t p = 0; p < mesh.primitives.size(); ++p) {
     const auto& prim = mesh.primitives[p];
     const std::string pf = mf + "." + idx("primitives", p);
-    const int mode = prim.mode < 0 ? TINYGLTF_MODE_TRIANGLES : prim.mode;
-    if (mode != TINYGLTF_MODE_TRIANGLES && mode != TINYGLTF_MODE_TRIANGLE_STRIP &&
-        mode != TINYGLTF_MODE_TRIANGLE_FAN) {
-      static const char* names[] = {"POINTS", "LINES", "LINE_LOOP", "LINE_STRIP"};
-      fail(pf + ".mode", "mode " + std::to_string(mode) +
-                             (mode >= 0 && mode < 4 ? std::string(" (") + names[mode] + ")" : "") +
-                             " is not supported: volskin needs triangles (4, 5 or 6)");
-    }
+    const int mode = triangle_mode(prim, pf);
     if (!prim.attributes.count("POSITION")) fail(pf + ".attributes", "has no POSITION");
     check_primitive_counts(prim, pf);
     position_read.resize(model.accessors.size(), 0);
@@ -185,15 +204,7 @@ void CharacterBuilder::read_mesh(Instance& inst, std::vector<std::vector<Influen
   }
 
   for (const auto& d : deltas) inst.morph_deltas.insert(inst.morph_deltas.end(), d.begin(), d.end());
-  const auto& nw = model.nodes[size_t(inst.node)].weights;
-  const std::vector<double>& w = !nw.empty() ? nw : mesh.weights;
-  inst.default_weights.assign(target_count, 0.0);
-  if (!w.empty()) {
-    if (w.size() != target_count || !all_finite(w))
-      fail(!nw.empty() ? idx("nodes", size_t(inst.node)) + ".weights" : mf + ".weights",
-           "must have " + std::to_string(target_count) + " finite numbers (one per morph target)");
-    inst.default_weights = w;
-  }
+  read_default_weights(inst, mesh, mf);
 }
 
 void CharacterBuilder::read_vertex_attributes(const tinygltf::Primitive& prim, const std::string& pf,

@@ -54,6 +54,8 @@ struct CharacterBuilder {
                          size_t expected_count);
   void check_primitive_counts(const tinygltf::Primitive& prim, const std::string& pf);
   void read_mesh(Instance& inst, std::vector<std::vector<Influence>>& influences, size_t& unnormalized);
+  int triangle_mode(const tinygltf::Primitive& prim, const std::string& pf);
+  void read_default_weights(Instance& inst, const tinygltf::Mesh& mesh, const std::string& mf);
   void read_vertex_attributes(const tinygltf::Primitive& prim, const std::string& pf, const AccessorData& pos,
                               PrimitiveRange& range);
   void read_morph_targets(const tinygltf::Primitive& prim, const std::string& pf, size_t n, size_t first_vertex,

@@ -237,12 +237,11 @@ ojson range_json(const VatRange& r) {
 
 }  // namespace
 
-std::string vat_json(const VatEncoder& enc, const VatClipInfo& clip, const VatErrorStats& errors) {
+namespace {
+
+// vat.json's first keys: the clip and the texture's grid.
+void add_grid(ojson& j, const VatEncoder& enc, const VatClipInfo& clip) {
   const VatLayout& l = enc.layout();
-  const bool offset = enc.encoding() == VatEncoding::Offset;
-  const bool half = enc.precision() == ExrPrecision::Half;
-  const uint32_t last = l.frames - 1;
-  ojson j;
   j["format"] = "volskin-vat";
   j["version"] = 1;
   j["clip"] = clip.clip_name;
@@ -257,6 +256,10 @@ std::string vat_json(const VatEncoder& enc, const VatClipInfo& clip, const VatEr
   j["used_height"] = l.used_height;
   j["encoding"] = to_string(enc.encoding());
   j["precision"] = to_string(enc.precision());
+}
+
+// How an engine finds a vertex's texel and reads it: the files, the UVs, the texel, axes and units.
+void add_lookup(ojson& j, const VatClipInfo& clip, bool offset) {
   j["files"] = {{"positions", clip.positions_file},
                 {"normals", clip.normals ? ojson(clip.normals_file) : ojson(nullptr)},
                 {"mesh", clip.mesh_file}};
@@ -269,42 +272,59 @@ std::string vat_json(const VatEncoder& enc, const VatClipInfo& clip, const VatEr
                 {"a", "1 where a vertex is stored, 0 on unused texels (RGB 0 there)"}};
   j["axes"] = "glTF: +Y up, +Z forward, -X right; right-handed";
   j["units"] = "metre";
-  j["position_range"] = range_json(enc.position_range());
-  j["normal_range"] = clip.normals ? range_json(enc.normal_range()) : ojson(nullptr);
-  j["error"] = {
-      {"texel_bound", half ? "max(2^-11 |value|, 2^-25) per component (half, round to nearest even)"
-                           : "max(2^-24 |value|, 2^-150) per component (float, round to nearest even)"},
-      {"max_texel_bound", errors.texel_error_bound},
-      {"max_texel_error", errors.max_texel_error},
-      {"max_decoded_error", errors.max_decoded_error},
-      {"decoded", offset ? "rest + texel, added in float32" : "texel"}};
+}
 
-  // Keys under the names those tools' materials show. Both add the decoded
-  // texel to the mesh's own positions, so they only fit the offset encoding.
-  if (offset) {
-    j["houdini_vat3_soft"] = {
-        {"Frame Count", l.frames},
-        {"Houdini FPS", clip.fps},
-        {"Position Texture", clip.positions_file},
-        {"note", "lookup UVs in uv2 (TEXCOORD_1) and frame-major bands match; Bound Min/Max and their layout flags, "
-                 "the rotation texture and the engine axes do not: see volskin's docs/VAT.md"}};
-    j["unreal_anim_to_texture_vertex"] = {
-        {"NumFrames", l.frames},
-        {"SampleRate", clip.fps},
-        {"RowsPerFrame", l.rows_per_frame},
-        {"StartFrame", 0},
-        {"EndFrame", last},
-        {"MinBBox", {0.0, 0.0, 0.0}},
-        {"SizeBBox", {1.0, 1.0, 1.0}},
-        {"UVChannel", 1},
-        {"VertexPositionTexture", clip.positions_file},
-        {"note", "MinBBox 0 and SizeBBox 1 make its decode (texel * SizeBBox + MinBBox) the identity on these "
-                 "unnormalised offsets; its normal texture holds (n + 1) / 2, ours n; axes and units differ: see "
-                 "volskin's docs/VAT.md"}};
-  } else {
+ojson error_json(bool half, bool offset, const VatErrorStats& errors) {
+  return {{"texel_bound", half ? "max(2^-11 |value|, 2^-25) per component (half, round to nearest even)"
+                               : "max(2^-24 |value|, 2^-150) per component (float, round to nearest even)"},
+          {"max_texel_bound", errors.texel_error_bound},
+          {"max_texel_error", errors.max_texel_error},
+          {"max_decoded_error", errors.max_decoded_error},
+          {"decoded", offset ? "rest + texel, added in float32" : "texel"}};
+}
+
+// Keys under the names those tools' materials show. Both add the decoded
+// texel to the mesh's own positions, so they only fit the offset encoding.
+void add_engine_keys(ojson& j, const VatLayout& l, const VatClipInfo& clip, bool offset) {
+  if (!offset) {
     j["houdini_vat3_soft"] = nullptr;
     j["unreal_anim_to_texture_vertex"] = nullptr;
+    return;
   }
+  j["houdini_vat3_soft"] = {
+      {"Frame Count", l.frames},
+      {"Houdini FPS", clip.fps},
+      {"Position Texture", clip.positions_file},
+      {"note",
+       "lookup UVs in uv2 (TEXCOORD_1) and frame-major bands match; Bound Min/Max and their layout flags, "
+       "the rotation texture and the engine axes do not: see volskin's docs/VAT.md"}};
+  j["unreal_anim_to_texture_vertex"] = {
+      {"NumFrames", l.frames},
+      {"SampleRate", clip.fps},
+      {"RowsPerFrame", l.rows_per_frame},
+      {"StartFrame", 0},
+      {"EndFrame", l.frames - 1},
+      {"MinBBox", {0.0, 0.0, 0.0}},
+      {"SizeBBox", {1.0, 1.0, 1.0}},
+      {"UVChannel", 1},
+      {"VertexPositionTexture", clip.positions_file},
+      {"note",
+       "MinBBox 0 and SizeBBox 1 make its decode (texel * SizeBBox + MinBBox) the identity on these "
+       "unnormalised offsets; its normal texture holds (n + 1) / 2, ours n; axes and units differ: see "
+       "volskin's docs/VAT.md"}};
+}
+
+}  // namespace
+
+std::string vat_json(const VatEncoder& enc, const VatClipInfo& clip, const VatErrorStats& errors) {
+  const bool offset = enc.encoding() == VatEncoding::Offset;
+  ojson j;
+  add_grid(j, enc, clip);
+  add_lookup(j, clip, offset);
+  j["position_range"] = range_json(enc.position_range());
+  j["normal_range"] = clip.normals ? range_json(enc.normal_range()) : ojson(nullptr);
+  j["error"] = error_json(enc.precision() == ExrPrecision::Half, offset, errors);
+  add_engine_keys(j, enc.layout(), clip, offset);
   return j.dump(2) + "\n";
 }
 
