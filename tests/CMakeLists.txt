@@ -4,6 +4,9 @@ include(${doctest_DIR}/doctest.cmake)
 add_executable(volskin_tests
   main.cpp
   test_support.cpp
+  core/file_util_test.cpp
+  core/float_format_test.cpp
+  core/frame_list_test.cpp
   mesh/fast_exact_volume_test.cpp
   mesh/topology_test.cpp
   mesh/volume_test.cpp
@@ -31,16 +34,16 @@ add_executable(volskin_tests
   bake/error_base_test.cpp
   bake/evaluator_defaults_test.cpp
   bake/exact_check_test.cpp
-  bake/diff_test.cpp
-  bake/diff_input_test.cpp
-  bake/diff_rig_test.cpp
   bake/lean_outputs_test.cpp
   bake/bake_warnings_test.cpp
   bake/frame_pool_test.cpp
-  bake/farm_test.cpp
   bake/frame_selection_test.cpp
   bake/hardening_test.cpp
   bake/estimate_test.cpp
+  farm/farm_test.cpp
+  diff/diff_test.cpp
+  diff/diff_input_test.cpp
+  diff/diff_rig_test.cpp
   cli/cli_test.cpp
   cli/cli_gltf_test.cpp
   cli/cli_everyday_test.cpp
