@@ -18,4 +18,3 @@ TEST_CASE("frame_list: after 8 runs the rest is '...'") {
   // A long run counts once.
   CHECK(frame_list({0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10}) == "frames 0-10");
 }
-

@@ -36,7 +36,7 @@ struct Side {
   std::unique_ptr<FrameSource> geometry;  // null: a report alone
   std::map<size_t, FrameRow> report;      // by frame index
   bool has_report = false;
-  std::vector<std::string> problems;      // the folder's report and frames disagree (a difference)
+  std::vector<std::string> problems;  // the folder's report and frames disagree (a difference)
 };
 
 }  // namespace volskin

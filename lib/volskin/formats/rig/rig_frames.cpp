@@ -50,7 +50,8 @@ std::vector<std::string> rig_files(const std::string& dir) {
   return glbs;
 }
 
-std::unique_ptr<FrameSource> open_gltf_frames(const std::string& path, const Side& side, const std::string& clip_folder) {
+std::unique_ptr<FrameSource> open_gltf_frames(const std::string& path, const Side& side,
+                                              const std::string& clip_folder) {
   tinygltf::Model model;
   read_gltf_model(path, model);
   if (model.skins.empty()) return open_frame_file(path, side);
@@ -69,9 +70,10 @@ std::unique_ptr<FrameSource> open_gltf_file(const std::string& path, const Side&
 std::unique_ptr<FrameSource> open_rig_folder(const std::string& dir, const Side& side) {
   const std::vector<std::string> rigs = rig_files(dir);
   if (rigs.size() > 1)
-    throw InputError(dir, "", "holds " + std::to_string(rigs.size()) + " .glb/.gltf files (" +
-                                  fs::path(rigs[0]).filename().string() + ", " +
-                                  fs::path(rigs[1]).filename().string() + "...): which is the rig?");
+    throw InputError(dir, "",
+                     "holds " + std::to_string(rigs.size()) + " .glb/.gltf files (" +
+                         fs::path(rigs[0]).filename().string() + ", " + fs::path(rigs[1]).filename().string() +
+                         "...): which is the rig?");
   if (rigs.empty()) return nullptr;
   require_regular_file(rigs[0]);
   return open_gltf_frames(rigs[0], side);
