@@ -134,7 +134,7 @@ struct SinkSpec {
   // The axes of the files. make_frame_sink's sinks write what they are given
   // (the point cache notes the axes in mesh.obj), except the rig (a root node
   // carries them); the bake hands a sink positions, normals and the rest pose
-  // already mapped (make_sink_in_axes, output/axes_sink.h).
+  // already mapped (make_sink_in_axes, formats/registry.h).
   OutputAxes axes;
 };
 

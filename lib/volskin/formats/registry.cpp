@@ -67,6 +67,13 @@ std::vector<std::string> frame_file_extensions(bool parts) {
   return exts;
 }
 
+std::unique_ptr<FrameSink> make_sink_in_axes(const SinkSpec& spec, const SinkMaker& make) {
+  if (spec.axes.identity() || format_of(spec.format).own_axes || !spec.character ||
+      (spec.format == OutputFormat::None && !make))
+    return make ? make(spec) : make_frame_sink(spec);
+  return make_axes_sink(spec, make);
+}
+
 std::string format_names(bool (*pred)(const FormatDescriptor&), const char* word) {
   std::vector<std::string> names;
   for (const FormatDescriptor* d : formats())

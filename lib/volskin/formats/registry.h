@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "output/axes_sink.h"
 #include "volskin/frame_sink.h"
 
 namespace volskin {
@@ -91,6 +92,12 @@ const FormatDescriptor* frame_file_format(const std::string& path);
 /// The extensions of every format's frame files (".obj", ".glb"), in
 /// formats()'s order; with `parts` also the farm's part files (".rigdelta").
 std::vector<std::string> frame_file_extensions(bool parts);
+
+/// The sink of `spec` (`make(spec)`, make_frame_sink when `make` is empty),
+/// receiving its frames in spec.axes (make_axes_sink) unless the axes are
+/// glTF's, the format applies them itself (`own_axes`: the rig's root node) or
+/// it is the report alone.
+std::unique_ptr<FrameSink> make_sink_in_axes(const SinkSpec& spec, const SinkMaker& make);
 
 /// The names of the formats for which `pred` holds, as a sentence lists them
 /// ("obj, glb, rig, vat or none" for `word` "or").

@@ -3,8 +3,6 @@
 #include <algorithm>
 #include <vector>
 
-#include "formats/registry.h"
-
 namespace volskin {
 
 void to_output_axes(const OutputAxes& axes, double* p, size_t count) {
@@ -100,10 +98,7 @@ private:
 
 }  // namespace
 
-std::unique_ptr<FrameSink> make_sink_in_axes(const SinkSpec& spec, const SinkMaker& make) {
-  if (spec.axes.identity() || format_of(spec.format).own_axes || !spec.character ||
-      (spec.format == OutputFormat::None && !make))
-    return make ? make(spec) : make_frame_sink(spec);
+std::unique_ptr<FrameSink> make_axes_sink(const SinkSpec& spec, const SinkMaker& make) {
   return std::make_unique<AxesSink>(spec, make);
 }
 

@@ -25,12 +25,12 @@ Character character_in_axes(const Character& ch, const OutputAxes& axes);
 
 using SinkMaker = std::function<std::unique_ptr<FrameSink>(const SinkSpec&)>;
 
-/// `make(spec)` (make_frame_sink when `make` is empty), wrapped so that with
-/// spec.axes other than glTF's it receives the frames in spec.axes: positions
-/// and normals mapped in write(), quantize() applied to the mapped positions
-/// (the report then measures the file's positions mapped back, in input
-/// units), the sink made on character_in_axes(*spec.character). Format Rig is
-/// made as is (RigWriter adds the root node).
-std::unique_ptr<FrameSink> make_sink_in_axes(const SinkSpec& spec, const SinkMaker& make);
+/// `make(spec)` (make_frame_sink when `make` is empty), wrapped so that it
+/// receives the frames in spec.axes: positions and normals mapped in write(),
+/// quantize() applied to the mapped positions (the report then measures the
+/// file's positions mapped back, in input units), the sink made on
+/// character_in_axes(*spec.character). Which formats get the wrapper is the
+/// registry's to say (make_sink_in_axes, formats/registry.h).
+std::unique_ptr<FrameSink> make_axes_sink(const SinkSpec& spec, const SinkMaker& make);
 
 }  // namespace volskin
