@@ -355,7 +355,7 @@ int bake_input(const BakeArgs& a, size_t i, const std::string& subdir, const std
   }
   // Set up once (topology, corrector, base skinning), then each clip a run.
   const volskin::Baker baker(ch, base);
-  if (base.format == volskin::OutputFormat::Rig && jobs.size() > 1 && !base.dry_run)
+  if (volskin::clips_in_one_file(base.format) && jobs.size() > 1 && !base.dry_run)
     return bake_clips_rig(baker, a, jobs, goldens, base);
   int worst = 0;
   for (size_t j = 0; j < jobs.size(); ++j) {

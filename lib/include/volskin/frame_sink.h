@@ -134,7 +134,7 @@ struct SinkSpec {
   // The axes of the files. make_frame_sink's sinks write what they are given
   // (the point cache notes the axes in mesh.obj), except the rig (a root node
   // carries them); the bake hands a sink positions, normals and the rest pose
-  // already mapped (make_sink_in_axes, output/axes_sink.h).
+  // already mapped (make_sink_in_axes, formats/registry.h).
   OutputAxes axes;
 };
 
@@ -149,6 +149,14 @@ OutputFormat output_format(const std::string& name);
 
 /// The name of `f` ("obj", ...).
 std::string output_format_name(OutputFormat f);
+
+/// How a bake's summary names the output of `f`: "rig" (one file), "frames in"
+/// (a folder of files), "" for none (the report alone).
+std::string output_label(OutputFormat f);
+
+/// True when several clips of one input (--animation all) bake into one file
+/// of `f` (the rig: ClipsRig, clips_rig.h), false when each clip has its folder.
+bool clips_in_one_file(OutputFormat f);
 
 /// Each format with what it writes, for a help text: "obj (frame_NNNN.obj,
 /// exact doubles), glb (...), ... or none (report only)".

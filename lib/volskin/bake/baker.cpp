@@ -6,7 +6,7 @@
 #include <cmath>
 
 #include "bake/bake_model.h"
-#include "bake/frame_list_bake.h"
+#include "farm/frame_list_bake.h"
 #include "bake/frame_selection.h"
 #include "bake/memory_bake.h"
 #include "bake/work_limits.h"

@@ -9,7 +9,7 @@
 #include <filesystem>
 #include <memory>
 
-#include "bake/frame_list_bake.h"
+#include "farm/frame_list_bake.h"
 #include "bake/frame_selection.h"
 #include "bake/output_guard.h"
 #include "bake/work_limits.h"
