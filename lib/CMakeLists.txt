@@ -172,11 +172,7 @@ target_link_libraries(volskin PRIVATE OpenEXR::OpenEXR)
 target_compile_options(volskin PRIVATE -Wall -Wextra)
 
 if(VOLSKIN_QUICK_BUILD)
-  set_target_properties(volskin volskin_cgal PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 24)
-  target_compile_options(volskin PRIVATE -O2)
-  target_compile_options(volskin_cgal PRIVATE -O2)
-  # Helpers of the same name as another file's in an anonymous namespace: on their own.
-  set_source_files_properties(volskin/formats/rig/rig_writer.cpp volskin/gltf/build_meshes.cpp
-                              volskin/gltf/build_skeleton.cpp volskin/bake/frame_checks.cpp volskin/bake/info.cpp
-                              volskin/mesh/self_intersections.cpp PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
+  include(${PROJECT_SOURCE_DIR}/cmake/quick_build.cmake)
+  volskin_unity_groups(volskin)
+  volskin_unity_groups(volskin_cgal)
 endif()

@@ -6,12 +6,12 @@
 
 namespace volskin {
 
-using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
+using InexactKernel = CGAL::Exact_predicates_inexact_constructions_kernel;  // not Kernel: exact_volume.cpp's (exact) shares its unity unit
 using Box = CGAL::Box_intersection_d::Box_with_info_d<double, 3, size_t>;
 
 namespace {
 
-Kernel::Point_3 point(const double* pos, uint32_t i) {
+InexactKernel::Point_3 point(const double* pos, uint32_t i) {
   return {pos[size_t(i) * 3], pos[size_t(i) * 3 + 1], pos[size_t(i) * 3 + 2]};
 }
 
@@ -26,12 +26,12 @@ bool share_vertex(const uint32_t* a, const uint32_t* b) {
 
 size_t count_self_intersections(const uint32_t* tris, size_t count, const double* pos) {
   std::vector<Box> boxes;
-  std::vector<Kernel::Triangle_3> triangles;
+  std::vector<InexactKernel::Triangle_3> triangles;
   boxes.reserve(count);
   triangles.reserve(count);
   for (size_t t = 0; t < count; ++t) {
     const uint32_t* v = tris + t * 3;
-    Kernel::Triangle_3 tri(point(pos, v[0]), point(pos, v[1]), point(pos, v[2]));
+    InexactKernel::Triangle_3 tri(point(pos, v[0]), point(pos, v[1]), point(pos, v[2]));
     triangles.push_back(tri);
     if (tri.is_degenerate()) continue;
     boxes.emplace_back(tri.bbox(), t);
