@@ -26,10 +26,11 @@ option(VOLSKIN_INSTALL "Generate install rules for the library, its headers and 
 # scripts/demo.sh's quick first build: the library and the CLI compiled as a
 # few large translation units (CMake unity builds: tinygltf, nlohmann::json,
 # CLI11 and the standard headers are parsed, and their inline code compiled, a
-# few times instead of once per file) and at -O2 instead of Release's -O3 (the
-# same numbers: neither allows fast-math or contracted FMAs). Off by default:
-# an edit then recompiles its whole batch, and benchmarks want -O3.
-option(VOLSKIN_QUICK_BUILD "Compile the library and the CLI as a few unity translation units, at -O2" OFF)
+# few times instead of once per file; cmake/quick_build.cmake groups them) and
+# at -O2 (the hot loops) or -O1 (the rest) instead of Release's -O3 (the same
+# numbers: none allows fast-math or contracted FMAs). Off by default: an edit
+# then recompiles its whole unit, and benchmarks want -O3.
+option(VOLSKIN_QUICK_BUILD "Compile the library and the CLI as a few unity translation units, at -O2/-O1" OFF)
 option(VOLSKIN_SANITIZE "Build with AddressSanitizer and UBSan" OFF)
 option(VOLSKIN_FUZZ "Build the libFuzzer target (needs clang)" OFF)
 # The Python module (python/): ON, OFF, or AUTO (ON where pybind11 is found: scripts/test.sh).

@@ -4,5 +4,5 @@ target_link_libraries(volskin_cli PRIVATE volskin CLI11::CLI11)
 target_compile_options(volskin_cli PRIVATE -Wall -Wextra)
 if(VOLSKIN_QUICK_BUILD)  # see the top-level CMakeLists.txt
   set_target_properties(volskin_cli PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 0)
-  target_compile_options(volskin_cli PRIVATE -O2)
+  target_compile_options(volskin_cli PRIVATE -O1)  # argument parsing: cold code, CLI11 compiles in 2/3 of the time
 endif()
