@@ -7,7 +7,8 @@
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 # Only the CLI and the library it links (no tests, no benchmarks), compiled as
-# a few unity translation units at -O2: a quick first build.
+# a few unity translation units at -O2/-O1: a quick first build
+# (cmake/quick_build.cmake; its CPU time in BENCHMARKS.md).
 VOLSKIN_BUILD_TARGET=volskin_cli \
   "$root/scripts/setup.sh" "$root/build" -DVOLSKIN_BUILD_TESTS=OFF -DVOLSKIN_BUILD_BENCH=OFF -DVOLSKIN_QUICK_BUILD=ON
 
