@@ -34,7 +34,6 @@ namespace fs = std::filesystem;
 namespace cli {
 namespace {
 
-
 // The value of an option's name (option_names.h); CLI11 has checked the name.
 template <class E>
 E pick(const std::string& name) {

@@ -18,7 +18,6 @@
 #include "volskin/report.h"
 #include "volskin/topology.h"
 
-
 namespace volskin_py {
 
 /// A loaded character and its topology as bake() builds it by default (holes closed).

@@ -10,13 +10,13 @@
 #include <filesystem>
 #include <iostream>
 
+#include "../cli/farm_cli_support.h"
 #include "core/file_util.h"
+#include "formats/rig/rig_marker.h"
 #include "gltf/accessor.h"
 #include "gltf/model.h"
 #include "gltf/reader.h"
 #include "output/bake_folder.h"
-#include "formats/rig/rig_marker.h"
-#include "../cli/farm_cli_support.h"
 #include "test_support.h"
 #include "volskin/diff.h"
 

@@ -79,7 +79,8 @@ TEST_CASE("options JSON that is wrong names the file and the member") {
   CHECK(problem(R"({"model":{"correction":{"mew":3}}})") == "model.correction.mew: is not an option volskin knows");
   CHECK(problem(R"({"modle":{}})") == "modle: is not an option volskin knows");
   CHECK(problem(R"({"model":{"correction":{"p":"two"}}})").find("model.correction.p") == 0);
-  CHECK(problem(R"({"model":{"skinning":{"method":"lbz"}}})") == "model.skinning.method: is not one of lbs, dqs or cor");
+  CHECK(problem(R"({"model":{"skinning":{"method":"lbz"}}})") ==
+        "model.skinning.method: is not one of lbs, dqs or cor");
   CHECK(problem(R"({"output":{"format":"fbx"}})").find("output.format") == 0);
   CHECK(problem(R"({"model":{"threads":-1}})").find("model.threads") == 0);
   CHECK(problem(R"({"limits":{"max_instancing":5000000000}})") == "limits.max_instancing: is out of range");

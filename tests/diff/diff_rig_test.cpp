@@ -7,10 +7,10 @@
 
 #include <filesystem>
 
+#include "formats/rig/rig_marker.h"
 #include "formats/rig/rig_replay.h"
 #include "gltf/model.h"
 #include "gltf/reader.h"
-#include "formats/rig/rig_marker.h"
 #include "test_support.h"
 #include "volskin/diff.h"
 #include "volskin/report.h"

@@ -32,7 +32,8 @@ std::string elbow_with_extras(const std::string& dir) {
   REQUIRE(mesh != std::string::npos);
   text.insert(mesh, extras);
   for (const char* f : {"elbow.bin"})
-    if (fs::exists(test::testdata(f))) fs::copy_file(test::testdata(f), dir + "/" + f, fs::copy_options::overwrite_existing);
+    if (fs::exists(test::testdata(f)))
+      fs::copy_file(test::testdata(f), dir + "/" + f, fs::copy_options::overwrite_existing);
   const std::string path = dir + "/elbow_extras.gltf";
   write_file_atomic(path, text);
   return path;

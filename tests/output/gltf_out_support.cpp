@@ -13,14 +13,14 @@
 
 #include "core/file_util.h"
 #include "gltf/accessor.h"
+#include "gltf/model.h"
 #include "gltf/reader.h"
 #include "mesh/normals.h"
 #include "output/glb_sequence.h"
-#include "volskin/bake.h"
-#include "gltf/model.h"
-#include "volskin/gltf.h"
 #include "rig/skinning.h"
 #include "test_support.h"
+#include "volskin/bake.h"
+#include "volskin/gltf.h"
 
 namespace fs = std::filesystem;
 

@@ -33,20 +33,20 @@ enum class ExactCheck {
 
 /// How each frame is computed and measured: what a Baker builds once.
 struct ModelOptions {
-  SkinningOptions skinning;        // the base skinning under the correction (LBS: glTF's own)
-  CorrectionOptions correction;    // method None: plain skinning, bit for bit
+  SkinningOptions skinning;      // the base skinning under the correction (LBS: glTF's own)
+  CorrectionOptions correction;  // method None: plain skinning, bit for bit
   ReferenceVolume reference = ReferenceVolume::Scaled;
-  bool strict = false;             // an open component is an error
-  bool close_holes = true;         // cap nearly-closed parts (virtual triangles, never written) so they are corrected
+  bool strict = false;      // an open component is an error
+  bool close_holes = true;  // cap nearly-closed parts (virtual triangles, never written) so they are corrected
   ExactCheck exact_check = ExactCheck::Fast;  // exact volume of every written frame
-  bool quality = false;            // shape measures per frame as extra report columns (bake/quality.h);
-                                   // evaluates the previous frame again for the pop measure
-  unsigned threads = 0;            // 0: one per hardware thread
+  bool quality = false;                       // shape measures per frame as extra report columns (bake/quality.h);
+                                              // evaluates the previous frame again for the pop measure
+  unsigned threads = 0;                       // 0: one per hardware thread
 };
 
 /// Which frames: a clip sampled at fps, and a part of its grid.
 struct FrameSelection {
-  std::string animation;           // name or index; empty: the first clip
+  std::string animation;  // name or index; empty: the first clip
   double fps = 30;
   // In indices of the clip's grid k = 0..K (frame_times): first_frame..last_frame
   // inclusive (a last_frame past K stops at K); and/or by time, the frames
@@ -65,20 +65,21 @@ struct FrameSelection {
 
 /// What is written, and where.
 struct OutputOptions {
-  std::string output_dir;          // required unless format == None and report_path is set
+  std::string output_dir;  // required unless format == None and report_path is set
   OutputFormat format = OutputFormat::Obj;
   MorphStorage rig_storage = MorphStorage::Sparse;
-  VatOptions vat;                  // format Vat: encoding, precision, normals, layout
-  OutputAxes axes;                 // the files' up axis and scale (every format; the report stays in input units)
-  std::string report_path;         // empty: output_dir/volume.csv
+  VatOptions vat;                     // format Vat: encoding, precision, normals, layout
+  OutputAxes axes;                    // the files' up axis and scale (every format; the report stays in input units)
+  std::string report_path;            // empty: output_dir/volume.csv
   std::string component_report_path;  // empty: none; else one row per frame and closed component
   // Write no file: no output_dir, no report_path (the report is
   // BakeSummary::rows, format_report() gives volume.csv's text); the frames go
   // to make_sink's sink, or nowhere with format None (bake_to_memory).
   bool in_memory = false;
-  bool force = false;              // write into a non-empty output_dir
+  bool force = false;                // write into a non-empty output_dir
   bool rig_baked_clip_only = false;  // rig: keep only the corrected animation (else every animation)
-  bool embed_images = false;  // glb: each frame embeds the images (else one shared copy, texture_<i>.<ext>, beside them)
+  bool embed_images =
+      false;  // glb: each frame embeds the images (else one shared copy, texture_<i>.<ext>, beside them)
   // The sink for the frames instead of the format's own (make_frame_sink); the
   // farm's rig tasks write per-frame deltas through it (farm.h). Not in JSON.
   std::function<std::unique_ptr<FrameSink>(const SinkSpec&)> make_sink;

@@ -292,11 +292,13 @@ BakeSummary bake_range(const BakeModel& model, const BakeOptions& opt, const Pro
   summary.clip_name = clip ? clip_label(ch, size_t(clip - ch.clips.data())) : "";
   summary.frames = range.last + 1 - range.first;
   summary.first_frame = range.first;
-  if (!clip) summary.warnings.insert(summary.warnings.begin(), "the file has no animation: baking the rest pose (one frame)");
+  if (!clip)
+    summary.warnings.insert(summary.warnings.begin(), "the file has no animation: baking the rest pose (one frame)");
   const Topology& topo = model.topo;
   const VolumeCorrector* corrector = model.corrector.get();
   EvaluatorOptions eo = model.eo;
-  if (opt.reference == ReferenceVolume::FirstFrame) eo.first_frame_volumes = model.first_frame_volumes(clip, grid.front());
+  if (opt.reference == ReferenceVolume::FirstFrame)
+    eo.first_frame_volumes = model.first_frame_volumes(clip, grid.front());
 
   // The sink only keeps the folder's name until it writes: made first, so that
   // its size estimate is checked before the folder is touched.

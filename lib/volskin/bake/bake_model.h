@@ -33,9 +33,9 @@ struct BakeModel {
   Topology topo;
   std::unique_ptr<VolumeCorrector> corrector;  // null without a correction
   std::unique_ptr<Skinner> skinner;
-  EvaluatorOptions eo;                         // eo.skinner is skinner; no first-frame volumes
-  BakeSummary set_up;                          // parts, closed parts and their share, warnings, verdict
-  double seconds = 0;                          // the set-up's wall-clock time (set by whoever builds it)
+  EvaluatorOptions eo;  // eo.skinner is skinner; no first-frame volumes
+  BakeSummary set_up;   // parts, closed parts and their share, warnings, verdict
+  double seconds = 0;   // the set-up's wall-clock time (set by whoever builds it)
 };
 
 /// The frames `opt` selects (no frame list), checked before any set-up:

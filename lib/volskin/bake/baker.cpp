@@ -6,10 +6,10 @@
 #include <cmath>
 
 #include "bake/bake_model.h"
-#include "farm/frame_list_bake.h"
 #include "bake/frame_selection.h"
 #include "bake/memory_bake.h"
 #include "bake/work_limits.h"
+#include "farm/frame_list_bake.h"
 #include "formats/registry.h"
 #include "volskin/errors.h"
 #include "volskin/farm.h"
@@ -44,8 +44,8 @@ void check_selection(const BakeOptions& opt) {
     throw OptionError("frames", "start and end times must be finite, the start not after the end");
   if ((opt.first_frame || opt.last_frame != SIZE_MAX) && (!std::isnan(opt.start_time) || !std::isnan(opt.end_time)))
     throw OptionError("frames", "give the frames by index or by time, not both");
-  const bool selection = opt.first_frame || opt.last_frame != SIZE_MAX || !std::isnan(opt.start_time) ||
-                         !std::isnan(opt.end_time);
+  const bool selection =
+      opt.first_frame || opt.last_frame != SIZE_MAX || !std::isnan(opt.start_time) || !std::isnan(opt.end_time);
   if (!opt.frames.empty()) check_frame_list(opt, selection);
   if (selection && format_of(opt.format).frames == FrameRule::WholeClip)
     throw OptionError("frames", format_of(opt.format).frames_refusal);
@@ -126,7 +126,8 @@ BakeSummary Baker::run_to_memory(const FrameSelection& frames, const FrameCallba
 std::unique_ptr<FrameEvaluator> Baker::make_evaluator(const Clip* clip) const {
   const BakeModel& m = impl_->model;
   EvaluatorOptions eo = m.eo;
-  if (impl_->options.reference == ReferenceVolume::FirstFrame) eo.first_frame_volumes = m.first_frame_volumes(clip, clip ? clip->start : 0.0);
+  if (impl_->options.reference == ReferenceVolume::FirstFrame)
+    eo.first_frame_volumes = m.first_frame_volumes(clip, clip ? clip->start : 0.0);
   return std::make_unique<FrameEvaluator>(m.ch, m.topo, m.corrector.get(), eo);
 }
 

@@ -86,11 +86,16 @@ json::json_pointer pointer(const char* concern, const char* member) {
 
 template <class T>
 json to_value(const T& value) {
-  if constexpr (std::is_same_v<T, OutputFormat>) return format_of(value).name;
-  else if constexpr (std::is_enum_v<T>) return option_name(value);
-  else if constexpr (std::is_same_v<T, double>) return std::isnan(value) ? json() : json(value);  // NaN: open
-  else if constexpr (std::is_same_v<T, size_t>) return value == SIZE_MAX ? json() : json(value);  // SIZE_MAX: to the end
-  else return value;
+  if constexpr (std::is_same_v<T, OutputFormat>)
+    return format_of(value).name;
+  else if constexpr (std::is_enum_v<T>)
+    return option_name(value);
+  else if constexpr (std::is_same_v<T, double>)
+    return std::isnan(value) ? json() : json(value);  // NaN: open
+  else if constexpr (std::is_same_v<T, size_t>)
+    return value == SIZE_MAX ? json() : json(value);  // SIZE_MAX: to the end
+  else
+    return value;
 }
 
 struct Reader {

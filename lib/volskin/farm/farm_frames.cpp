@@ -9,10 +9,10 @@
 #include <filesystem>
 #include <memory>
 
-#include "farm/frame_list_bake.h"
 #include "bake/frame_selection.h"
 #include "bake/output_guard.h"
 #include "bake/work_limits.h"
+#include "farm/frame_list_bake.h"
 #include "output/bake_folder.h"
 #include "volskin/errors.h"
 #include "volskin/farm.h"

@@ -249,7 +249,8 @@ void check_plan_tasks(const FarmPlan& plan, const TaskOptionsFn& options) {
 std::vector<std::string> merge_farm(const std::string& path, const TaskOptionsFn& given) {
   const FarmPlan plan = read_manifest(path);
   // Without the front end's options, those the plan stores.
-  const TaskOptionsFn options = given || !plan.has_options ? given : [](const FarmPlan& p, const FarmTask&) { return p.options; };
+  const TaskOptionsFn options =
+      given || !plan.has_options ? given : [](const FarmPlan& p, const FarmTask&) { return p.options; };
   check_plan_tasks(plan, options);
   std::vector<const FarmTask*> folders;  // the first task of each folder
   std::map<std::string, std::vector<size_t>> expected;

@@ -127,7 +127,8 @@ void prepare_plan_folder(const FarmPlan& plan, bool force) {
 void write_manifest(const FarmPlan& plan, bool force) {
   prepare_plan_folder(plan, force);
   const fs::path dir = fs::path(plan.manifest).parent_path();
-  json header{{"volskin_plan", 1}, {"tasks", plan.tasks.size()}, {"format", plan.format}, {"bake_args", plan.bake_args}};
+  json header{
+      {"volskin_plan", 1}, {"tasks", plan.tasks.size()}, {"format", plan.format}, {"bake_args", plan.bake_args}};
   if (plan.has_options) header["options"] = json::parse(options_to_json(plan.options));
   std::string text = header.dump() + "\n";
   for (const FarmTask& t : plan.tasks)

@@ -73,9 +73,12 @@ int DocumentEdit::add_accessor(const AccessorSpec& spec) {
 
 void DocumentEdit::set_view(int accessor, ViewRole role, int view) {
   tinygltf::Accessor& a = impl_->m.accessors[size_t(accessor)];
-  if (role == ViewRole::View) a.bufferView = view;
-  else if (role == ViewRole::SparseIndices) a.sparse.indices.bufferView = view;
-  else a.sparse.values.bufferView = view;
+  if (role == ViewRole::View)
+    a.bufferView = view;
+  else if (role == ViewRole::SparseIndices)
+    a.sparse.indices.bufferView = view;
+  else
+    a.sparse.values.bufferView = view;
 }
 
 void DocumentEdit::set_image_uri(size_t image, const std::string& uri) { impl_->m.images[image].uri = uri; }

@@ -7,9 +7,9 @@
 #include <cstring>
 #include <filesystem>
 
+#include "core/file_util.h"
 #include "gltf/model.h"
 #include "volskin/errors.h"
-#include "core/file_util.h"
 
 namespace volskin {
 

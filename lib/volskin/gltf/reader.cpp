@@ -9,9 +9,9 @@
 #include "core/strings.h"
 #include "gltf/character_builder.h"
 #include "gltf/diagnose.h"
-#include "gltf/model.h"
 #include "gltf/json_check.h"
 #include "gltf/json_parse.h"
+#include "gltf/model.h"
 #include "volskin/gltf.h"
 
 namespace volskin {

@@ -30,8 +30,7 @@ Character character_from_document(const GltfDocument& doc, const LoadLimits& lim
 /// naming the file when it cannot be read or parsed. `image_uris`, when given,
 /// gets per image its uri as the file spells it ("" for none) from volskin's
 /// own parse: tinygltf keeps no data: URI, and nothing need parse the file again for them.
-void read_gltf_model(const std::string& path, tinygltf::Model& model,
-                     std::vector<std::string>* image_uris = nullptr);
+void read_gltf_model(const std::string& path, tinygltf::Model& model, std::vector<std::string>* image_uris = nullptr);
 
 /// The same from bytes already in memory; `path` names them in messages and
 /// locates external buffers (relative to its folder).

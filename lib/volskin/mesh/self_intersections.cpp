@@ -6,7 +6,8 @@
 
 namespace volskin {
 
-using InexactKernel = CGAL::Exact_predicates_inexact_constructions_kernel;  // not Kernel: exact_volume.cpp's (exact) shares its unity unit
+using InexactKernel = CGAL::Exact_predicates_inexact_constructions_kernel;  // not Kernel: exact_volume.cpp's (exact)
+                                                                            // shares its unity unit
 using Box = CGAL::Box_intersection_d::Box_with_info_d<double, 3, size_t>;
 
 namespace {

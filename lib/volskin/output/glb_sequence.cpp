@@ -156,8 +156,8 @@ void GlbSequenceWriter::lay_out_primitives(const GltfDocument& input, const Char
   }
 }
 
-std::string GlbSequenceWriter::document(const GltfDocument& input, const Character& ch, Json& laid_out,
-                                        Appearance look, const GlbBuilder& b) const {
+std::string GlbSequenceWriter::document(const GltfDocument& input, const Character& ch, Json& laid_out, Appearance look,
+                                        const GlbBuilder& b) const {
   json accessors = std::move(laid_out.accessors), primitives = std::move(laid_out.primitives);
   for (auto& prim : primitives)
     if (prim.contains("material")) prim["material"] = look.material_index.at(prim["material"].get<int>());

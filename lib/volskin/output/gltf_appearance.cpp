@@ -123,8 +123,8 @@ void collect_extensions(const json& j, std::set<std::string>& names) {
   }
 }
 
-Appearance carry_appearance(const GltfDocument& input, const std::set<int>& used_materials, GlbBuilder& bin, std::vector<std::string>& warnings,
-                            std::vector<ObjFile>* image_files) {
+Appearance carry_appearance(const GltfDocument& input, const std::set<int>& used_materials, GlbBuilder& bin,
+                            std::vector<std::string>& warnings, std::vector<ObjFile>* image_files) {
   Appearance out;
   if (used_materials.empty()) return out;
   json all = appearance_json(input);
@@ -157,7 +157,8 @@ Appearance carry_appearance(const GltfDocument& input, const std::set<int>& used
     json tj = all["textures"][size_t(t)];
     if (tj.contains("sampler") && tj["sampler"].is_number_integer()) {
       const int s = tj["sampler"].get<int>();
-      if (s >= 0 && size_t(s) < input.sampler_count()) tj["sampler"] = samplers(s);
+      if (s >= 0 && size_t(s) < input.sampler_count())
+        tj["sampler"] = samplers(s);
       else tj.erase("sampler");
     }
     for (json* ref : image_references(tj)) *ref = images(ref->get<int>());

@@ -56,8 +56,8 @@ private:
   std::map<int, std::string> names_;
 };
 
-void append_material(const GltfDocument& doc, int m, const std::string& name, TextureFiles& textures,
-                     std::string& mtl, std::vector<std::string>& warnings) {
+void append_material(const GltfDocument& doc, int m, const std::string& name, TextureFiles& textures, std::string& mtl,
+                     std::vector<std::string>& warnings) {
   const MaterialFacts material = doc.material(m);
   const std::vector<double>& c = material.base_color;
   mtl += "newmtl " + name + "\nKd";

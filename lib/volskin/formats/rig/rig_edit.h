@@ -10,9 +10,9 @@
 #include <utility>
 #include <vector>
 
+#include "formats/rig/rig_targets.h"
 #include "gltf/document_edit.h"
 #include "output/glb_builder.h"
-#include "formats/rig/rig_targets.h"
 #include "volskin/character.h"
 
 namespace volskin {

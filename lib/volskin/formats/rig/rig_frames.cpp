@@ -56,9 +56,8 @@ std::unique_ptr<FrameSource> open_gltf_frames(const std::string& path, const Sid
   std::map<size_t, double> times;
   for (const auto& [k, r] : side.report) times[k] = r.time;
   // The viewer plays a rig of one clip; a clip folder's rig holds several.
-  return std::make_unique<RigFrames>(
-      std::make_unique<RigReplay>(*doc, side.has_report ? &times : nullptr, clip_folder),
-      clip_folder.empty() ? path : "");
+  return std::make_unique<RigFrames>(std::make_unique<RigReplay>(*doc, side.has_report ? &times : nullptr, clip_folder),
+                                     clip_folder.empty() ? path : "");
 }
 
 std::unique_ptr<FrameSource> open_gltf_file(const std::string& path, const Side& side) {

@@ -32,8 +32,8 @@ const json& marker_member(const json& m, const char* key) {
 // {clip, first_frame, times[, folder]} of `m` into `c`, checked; `fail` throws.
 template <class Fail>
 void read_clip(const json& m, size_t animations, RigMarkerClip& c, const Fail& fail) {
-  if (!m.is_object() || !marker_member(m, "clip").is_number_integer() || !marker_member(m, "first_frame").is_number_integer() ||
-      !marker_member(m, "times").is_array())
+  if (!m.is_object() || !marker_member(m, "clip").is_number_integer() ||
+      !marker_member(m, "first_frame").is_number_integer() || !marker_member(m, "times").is_array())
     fail("expected {clip, first_frame, times}");
   c.clip = m["clip"].get<int>();
   if (c.clip < -1 || c.clip >= int(animations))

@@ -1,8 +1,8 @@
 #include "formats/rig/rig_replay.h"
 
+#include "formats/rig/rig_marker.h"
 #include "gltf/document.h"
 #include "gltf/reader.h"
-#include "formats/rig/rig_marker.h"
 #include "rig/skinning.h"
 #include "volskin/errors.h"
 #include "volskin/pose.h"

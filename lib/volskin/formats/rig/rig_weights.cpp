@@ -70,8 +70,10 @@ Channel read_old_channel(const GltfDocument& input, int anim, int c, size_t old_
 void set_weights_sampler(DocumentEdit& m, int anim, int c, int node, const SamplerFacts& smp) {
   if (c >= 0) {
     const int s = m.channel(anim, size_t(c)).sampler;
-    if (m.sampler_users(anim, s) == 1) m.replace_sampler(anim, s, smp);
-    else m.set_channel_sampler(anim, size_t(c), m.add_sampler(anim, smp));
+    if (m.sampler_users(anim, s) == 1)
+      m.replace_sampler(anim, s, smp);
+    else
+      m.set_channel_sampler(anim, size_t(c), m.add_sampler(anim, smp));
     return;
   }
   m.add_channel(anim, m.add_sampler(anim, smp), node, "weights");
@@ -152,8 +154,10 @@ void widen_other_animations(const Character& ch, const std::vector<RigClipKeys>&
       for (size_t k = 0; k < blocks; ++k)
         for (size_t t = 0; t < old_count; ++t) out[k * width + t] = float(v[k * old_count + t]);
       const int output_accessor = e.floats(e.animation, out.data(), out.size(), 1, false);
-      if (e.m.sampler_users(a, s) == 1) e.m.set_sampler_output(a, s, output_accessor);
-      else e.m.set_channel_sampler(a, j, e.m.copy_sampler(a, s, output_accessor));
+      if (e.m.sampler_users(a, s) == 1)
+        e.m.set_sampler_output(a, s, output_accessor);
+      else
+        e.m.set_channel_sampler(a, j, e.m.copy_sampler(a, s, output_accessor));
     }
   }
 }
@@ -179,8 +183,7 @@ void add_weights_channels(const Character& ch, std::vector<RigClipKeys> clips,
     for (const RigClipKeys& clip : clips) {
       int plain_times = -1;
       for (size_t i = 0; i < ch.instances.size(); ++i)
-        if (targets[i].count() > 0)
-          add_baked_channel(ch.instances[i], targets[i], clip, plain_times, e);
+        if (targets[i].count() > 0) add_baked_channel(ch.instances[i], targets[i], clip, plain_times, e);
     }
   }
   if (widen_others) widen_other_animations(ch, clips, targets, e);

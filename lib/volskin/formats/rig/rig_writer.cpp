@@ -4,11 +4,11 @@
 #include <stdexcept>
 
 #include "core/strings.h"
-#include "gltf/document.h"
-#include "gltf/json_view.h"
-#include "gltf/images.h"
 #include "formats/rig/rig_axes.h"
 #include "formats/rig/rig_marker.h"
+#include "gltf/document.h"
+#include "gltf/images.h"
+#include "gltf/json_view.h"
 #include "volskin/errors.h"
 
 namespace volskin {
@@ -50,8 +50,7 @@ RigWriter::RigWriter(const Character& ch, std::vector<RigClipFrames> clips) : Ri
   for (RigClipFrames& c : clips) add_clip(std::move(c));
 }
 
-RigWriter::RigWriter(const Character& ch)
-    : input_(document_of(ch)), ch_(ch), input_path_(document_of(ch).path) {
+RigWriter::RigWriter(const Character& ch) : input_(document_of(ch)), ch_(ch), input_path_(document_of(ch).path) {
   for (const Instance& inst : ch_.instances)
     if (inst.node < 0 || size_t(inst.node) >= input_.node_count() || input_.node_mesh(size_t(inst.node)) != inst.mesh ||
         inst.mesh < 0 || size_t(inst.mesh) >= input_.mesh_count())
@@ -61,8 +60,8 @@ RigWriter::RigWriter(const Character& ch)
 
 size_t RigWriter::add_clip(RigClipFrames clip) {
   if (clip.times.empty()) throw InternalError("RigWriter: no frame times");
-  if (clip.clip < -1 || clip.clip >= int(input_.animation_count()) ||
-      (clip.clip < 0 && !clips_.empty()) || (!clips_.empty() && clips_[0].clip < 0))
+  if (clip.clip < -1 || clip.clip >= int(input_.animation_count()) || (clip.clip < 0 && !clips_.empty()) ||
+      (!clips_.empty() && clips_[0].clip < 0))
     throw InternalError("RigWriter: animation " + std::to_string(clip.clip) + " does not exist or is not the only one");
   for (const RigClipFrames& d : clips_)
     if (d.clip == clip.clip) throw InternalError("RigWriter: animation " + std::to_string(clip.clip) + " twice");
